@@ -1,0 +1,96 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "common/check.hpp"
+#include "common/hash.hpp"
+#include "common/rng.hpp"
+#include "common/svg_plot.hpp"
+
+namespace cog {
+namespace {
+
+TEST(Hash, Fnv1aKnownValues) {
+  // Reference values of the FNV-1a specification.
+  EXPECT_EQ(fnv1a32(""), 0x811c9dc5u);
+  EXPECT_EQ(fnv1a32("a"), 0xe40c292cu);
+  EXPECT_EQ(fnv1a64("a"), 0xaf63dc4c8601ec8cull);
+}
+
+TEST(Hash, HashedNameIsStableAndFormatted) {
+  const auto n = hashed_name("MMod", "mover 3 on STATE.arm");
+  EXPECT_EQ(n, hashed_name("MMod", "mover 3 on STATE.arm"));
+  EXPECT_NE(n, hashed_name("MMod", "mover 4 on STATE.arm"));
+  ASSERT_EQ(n.size(), std::string("_MMod/0x12345678").size());
+  EXPECT_EQ(n.substr(0, 8), "_MMod/0x");
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%08x", fnv1a32("mover 3 on STATE.arm"));
+  EXPECT_EQ(n.substr(8), buf);
+}
+
+TEST(Rng, SameSeedSameStreamOtherSeedOther) {
+  Rng a(42), b(42), c(43);
+  for (int i = 0; i < 100; ++i) {
+    const auto x = a.next_u64();
+    EXPECT_EQ(x, b.next_u64());
+    (void)c;
+  }
+  EXPECT_NE(Rng(42).next_u64(), c.next_u64());
+}
+
+TEST(Rng, PerModuleSeedsDiffer) {
+  auto a = Rng::for_module(7, "motor/msprings");
+  auto b = Rng::for_module(7, "motor/jlimits");
+  auto a2 = Rng::for_module(7, "motor/msprings");
+  EXPECT_NE(a.next_u64(), b.next_u64());
+  EXPECT_EQ(Rng::for_module(7, "motor/msprings").next_u64(), a2.next_u64());
+}
+
+TEST(Rng, DistributionsHaveTheirMoments) {
+  Rng r(3);
+  double su = 0, sn = 0, sn2 = 0, se = 0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const double u = r.uniform();
+    ASSERT_GE(u, 0.0);
+    ASSERT_LT(u, 1.0);
+    su += u;
+    const double z = r.normal();
+    sn += z;
+    sn2 += z * z;
+    se += r.exponential(4.0);
+  }
+  EXPECT_NEAR(su / n, 0.5, 0.01);
+  EXPECT_NEAR(sn / n, 0.0, 0.01);
+  EXPECT_NEAR(sn2 / n, 1.0, 0.02);
+  EXPECT_NEAR(se / n, 0.25, 0.005);
+  std::set<std::uint64_t> seen;
+  for (int i = 0; i < 1000; ++i) seen.insert(r.below(10));
+  EXPECT_EQ(seen.size(), 10u);
+}
+
+TEST(Check, RequireThrowsInputErrorWithMessage) {
+  try {
+    COG_REQUIRE(1 == 2, "bad value " << 7);
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "bad value 7");
+  }
+  EXPECT_THROW(COG_CHECK(false, "x"), InvariantError);
+}
+
+TEST(SvgChart, RendersSeriesAndEllipses) {
+  SvgChart c("t", "x", "y");
+  c.add(SvgSeries{"line", "#000", {{0, 0}, {1, 2}, {2, 1}}, false});
+  c.add(SvgEllipse{0, 0, 2, 1, 0.3, "#f00", "ell"});
+  c.marker(1.0, "stage");
+  const auto s = c.render();
+  EXPECT_NE(s.find("<polyline"), std::string::npos);
+  EXPECT_NE(s.find("<ellipse"), std::string::npos);
+  EXPECT_NE(s.find(">stage<"), std::string::npos);
+  EXPECT_NE(s.find(">line<"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cog

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Runs every Google Benchmark binary; results go to BUILD/bench/NAME.json too.
+set -euo pipefail
+build=${1:-build}
+mkdir -p "$build/bench"
+for b in "$build"/bench_bin/*; do
+  [ -x "$b" ] || continue
+  name=$(basename "$b")
+  echo "== $name"
+  "$b" --benchmark_out="$build/bench/$name.json" --benchmark_out_format=json
+done

@@ -1,0 +1,1 @@
+# supervision: see cmake/cog.cmake for cog_library / cog_test / cog_bench.
