@@ -1,0 +1,92 @@
+#include "perception/tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "common/check.hpp"
+#include "perception/region.hpp"
+
+namespace cog::perception {
+
+void validate(const TrackerParams& p) {
+  COG_REQUIRE(p.width > 0 && p.height > 0, "TrackerParams: frame size must be positive");
+  COG_REQUIRE(p.patch_size >= 2 && p.patch_size <= std::min(p.width, p.height),
+              "TrackerParams.patch_size must be in [2, frame size], got " << p.patch_size);
+  COG_REQUIRE(p.search_size >= 1 && p.search_size + p.patch_size <= std::min(p.width, p.height),
+              "TrackerParams.search_size must be >= 1 and fit in the frame with the patch, got " << p.search_size);
+  COG_REQUIRE(std::isfinite(p.max_rms_error) && p.max_rms_error > 0,
+              "TrackerParams.max_rms_error must be > 0, got " << p.max_rms_error);
+}
+
+cv::Rect patch_rect(const TrackerParams& p, cv::Point position) {
+  const int h = p.patch_size / 2;
+  const int x = std::clamp(position.x - h, 0, p.width - p.patch_size);
+  const int y = std::clamp(position.y - h, 0, p.height - p.patch_size);
+  return {x, y, p.patch_size, p.patch_size};
+}
+
+void tracker_release(TrackerState& s) {
+  s.tracking = false;
+  s.frames_tracked = 0;
+  s.patch.release();
+}
+
+TrackerOutput tracker_step(const TrackerParams& p, TrackerState& s, const cv::Mat& rgb, cv::Point attention_centre,
+                           bool attention_valid, cv::Point2f expected_shift) {
+  validate(p);
+  require_rgb_frame(rgb, p.width, p.height, "tracker frame");
+  COG_REQUIRE(std::isfinite(expected_shift.x) && std::isfinite(expected_shift.y) &&
+                  std::abs(expected_shift.x) < 1e4 && std::abs(expected_shift.y) < 1e4,
+              "tracker: expected image shift must be finite, got (" << expected_shift.x << ", " << expected_shift.y
+                                                                    << ")");
+  COG_REQUIRE(!attention_valid || (attention_centre.x >= 0 && attention_centre.x < p.width &&
+                                   attention_centre.y >= 0 && attention_centre.y < p.height),
+              "tracker: attention centre (" << attention_centre.x << ", " << attention_centre.y
+                                            << ") is outside the frame");
+  TrackerOutput out;
+  if (s.tracking) {
+    const cv::Point predicted(s.position.x + cvRound(expected_shift.x), s.position.y + cvRound(expected_shift.y));
+    // Candidate top-left corners: search_size x search_size around the predicted patch.
+    const int lo = p.search_size / 2;
+    const cv::Rect centre_patch(predicted.x - p.patch_size / 2, predicted.y - p.patch_size / 2, p.patch_size,
+                                p.patch_size);
+    const cv::Rect area = cv::Rect(centre_patch.x - lo, centre_patch.y - lo, p.patch_size + p.search_size - 1,
+                                   p.patch_size + p.search_size - 1) &
+                          cv::Rect(0, 0, p.width, p.height);
+    bool found = false;
+    if (area.width >= p.patch_size && area.height >= p.patch_size) {
+      cv::matchTemplate(rgb(area), s.patch, s.result, cv::TM_SQDIFF);
+      double best = 0;
+      cv::Point loc;
+      cv::minMaxLoc(s.result, &best, nullptr, &loc, nullptr);
+      out.rms_error = std::sqrt(std::max(0.0, best) / (p.patch_size * p.patch_size * 3.0));
+      if (out.rms_error <= p.max_rms_error) {
+        found = true;
+        const cv::Point tl = area.tl() + loc;
+        s.position = tl + cv::Point(p.patch_size / 2, p.patch_size / 2);
+        rgb(cv::Rect(tl.x, tl.y, p.patch_size, p.patch_size)).copyTo(s.patch);
+        ++s.frames_tracked;
+      }
+    }
+    if (!found) {
+      out.lost = true;
+      tracker_release(s);
+    }
+  }
+  if (!s.tracking && attention_valid) {
+    const cv::Rect r = patch_rect(p, attention_centre);
+    rgb(r).copyTo(s.patch);
+    s.position = r.tl() + cv::Point(p.patch_size / 2, p.patch_size / 2);
+    s.tracking = true;
+    s.frames_tracked = 0;
+    ++s.acquisitions;
+    out.acquired = true;
+  }
+  out.tracking = s.tracking;
+  out.position = s.tracking ? s.position : cv::Point(-1, -1);
+  return out;
+}
+
+}  // namespace cog::perception
