@@ -19,6 +19,11 @@
     <headlight ambient="0.35 0.35 0.35" diffuse="0.45 0.45 0.45" specular="0 0 0"/>
   </visual>
 
+  <asset>
+    <!-- The room's walls and ceiling, seen as a soft grey gradient. -->
+    <texture name="room" type="skybox" builtin="gradient" rgb1="0.82 0.82 0.8" rgb2="0.5 0.5 0.5" width="32" height="32"/>
+  </asset>
+
   <default>
     <joint type="hinge" limited="true" damping="0.5" armature="0.02"/>
     <geom contype="2" conaffinity="0" condim="3" friction="1 0.005 0.0001" rgba="0.62 0.62 0.65 1"/>

@@ -1,0 +1,62 @@
+#pragma once
+// Offscreen rendering of CogSim's eye cameras at 128x128 through EGL on Mesa's
+// surfaceless platform (no display, no GPU needed; llvmpipe does the work).
+// Threading: an OpenGL context is bound to one thread. Make one Renderer per thread
+// that renders, and use it only on the thread that built it (it re-binds its own
+// context on each call, so several renderers may share one thread). The CogSim it
+// reads must not be stepped during a render call.
+#include <array>
+#include <cstdint>
+#include <stdexcept>
+#include <string_view>
+#include <vector>
+
+#include "devices/cog_sim.hpp"
+#include "devices/image.hpp"
+
+namespace cog::devices {
+
+/// Thrown when EGL or OpenGL cannot be set up (the message carries the EGL error).
+class RenderError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Pinhole projection of a world point into a camera of the sim at its current pose.
+struct PixelProjection {
+  double x = 0;        ///< column (pixels from the left; pixel i's centre is at i)
+  double y = 0;        ///< row (pixels from the top; pixel j's centre is at j)
+  double depth = 0;    ///< distance along the camera's viewing axis (m); <= 0 behind
+  bool in_view = false;  ///< in front of the camera and inside the image
+};
+
+/// Project a world point (m) into a named camera (one of kCameras), for an image of
+/// kImageSize square, using the camera's fovy (square pixels). Unknown cameras throw.
+PixelProjection project_point(const CogSim& sim, std::string_view camera, const std::array<double, 3>& world);
+
+/// An offscreen renderer for one CogSim model (see the threading note above).
+class Renderer {
+ public:
+  /// Build the EGL context (desktop OpenGL, surfaceless) and MuJoCo's render context for
+  /// sim's model, whose offscreen buffer must be 128x128. Throws RenderError on failure.
+  explicit Renderer(const CogSim& sim);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Render camera (one of kCameras) at the sim's current state: 128x128 RGB, top row
+  /// first. Unknown camera names throw cog::InputError.
+  Image render(const CogSim& sim, std::string_view camera);
+  /// As render(), writing into `out` (reusing its storage).
+  void render_into(const CogSim& sim, std::string_view camera, Image& out);
+
+  /// The OpenGL renderer string (e.g. "llvmpipe (LLVM ...)").
+  const std::string& gl_renderer() const { return gl_renderer_; }
+
+ private:
+  struct Impl;
+  Impl* impl_;
+  std::string gl_renderer_;
+};
+
+}  // namespace cog::devices

@@ -1,0 +1,144 @@
+#include "devices/renderer.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "common/check.hpp"
+
+namespace cog::devices {
+namespace {
+
+struct Axes {
+  std::array<double, 3> pos, right, up, forward;
+};
+
+Axes camera_axes(const CogSim& sim, const char* camera) {
+  const int cid = require_id(sim, mjOBJ_CAMERA, camera);
+  const double* c = sim.data->cam_xpos + 3 * cid;
+  const double* R = sim.data->cam_xmat + 9 * cid;
+  return {{c[0], c[1], c[2]}, {R[0], R[3], R[6]}, {R[1], R[4], R[7]}, {-R[2], -R[5], -R[8]}};
+}
+
+std::array<double, 3> in_camera(const Axes& a, double fwd, double right, double up) {
+  std::array<double, 3> p;
+  for (int k = 0; k < 3; ++k) p[k] = a.pos[k] + fwd * a.forward[k] + right * a.right[k] + up * a.up[k];
+  return p;
+}
+
+void place_ball(CogSim& sim, const std::array<double, 3>& p) {
+  const int jid = require_id(sim, mjOBJ_JOINT, "red_ball");
+  double* q = sim.data->qpos + sim.model->jnt_qposadr[jid];
+  q[0] = p[0], q[1] = p[1], q[2] = p[2], q[3] = 1, q[4] = q[5] = q[6] = 0;
+  mj_forward(sim.model.get(), sim.data.get());
+}
+
+bool is_red(const std::uint8_t* px) { return px[0] > 2 * px[1] + 30 && px[0] > 2 * px[2] + 30; }
+
+// Centroid (column, row) and count of red pixels.
+std::array<double, 3> red_centroid(const Image& im) {
+  double sx = 0, sy = 0, n = 0;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x)
+      if (is_red(im.at(x, y))) sx += x, sy += y, n += 1;
+  return {n > 0 ? sx / n : -1, n > 0 ? sy / n : -1, n};
+}
+
+class RendererTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    sim_ = make_cog_sim(CogSimParams{}).release();
+    renderer_ = new Renderer(*sim_);
+  }
+  static void TearDownTestSuite() {
+    delete renderer_;
+    delete sim_;
+  }
+  static CogSim* sim_;
+  static Renderer* renderer_;
+};
+CogSim* RendererTest::sim_ = nullptr;
+Renderer* RendererTest::renderer_ = nullptr;
+
+}  // namespace
+
+TEST_F(RendererTest, ProjectionByHand) {
+  const Axes a = camera_axes(*sim_, "right_wide");
+  // On the axis: the image centre.
+  PixelProjection p = project_point(*sim_, "right_wide", in_camera(a, 1.0, 0.0, 0.0));
+  EXPECT_TRUE(p.in_view);
+  EXPECT_NEAR(p.x, 63.5, 1e-9);
+  EXPECT_NEAR(p.y, 63.5, 1e-9);
+  EXPECT_NEAR(p.depth, 1.0, 1e-9);
+  // fovy 120: f = 64 / tan(60 deg) = 36.9504; 0.2 right, 0.1 up at 1 m.
+  p = project_point(*sim_, "right_wide", in_camera(a, 1.0, 0.2, 0.1));
+  EXPECT_NEAR(p.x, 63.5 + 36.950417 * 0.2, 1e-5);
+  EXPECT_NEAR(p.y, 63.5 - 36.950417 * 0.1, 1e-5);
+  // Narrow, fovy 15: f = 64 / tan(7.5 deg) = 486.13; 0.2 right at 1 m is out of view.
+  const Axes n = camera_axes(*sim_, "right_narrow");
+  p = project_point(*sim_, "right_narrow", in_camera(n, 1.0, 0.05, 0.0));
+  EXPECT_NEAR(p.x, 63.5 + 486.1303 * 0.05, 1e-3);
+  EXPECT_FALSE(project_point(*sim_, "right_narrow", in_camera(n, 1.0, 0.2, 0.0)).in_view);
+  EXPECT_FALSE(project_point(*sim_, "right_narrow", in_camera(n, -1.0, 0.0, 0.0)).in_view);
+  EXPECT_THROW(project_point(*sim_, "third_eye", {0, 0, 0}), InputError);
+}
+
+TEST_F(RendererTest, FrameIs128SquareAndShowsTheBlueFloor) {
+  std::cout << "GL renderer: " << renderer_->gl_renderer() << "\n";
+  for (auto cam : kCameras) {
+    const Image im = renderer_->render(*sim_, cam);
+    ASSERT_EQ(im.width, 128);
+    ASSERT_EQ(im.height, 128);
+    ASSERT_EQ(im.rgb.size(), 128u * 128u * 3u);
+  }
+  const Image im = renderer_->render(*sim_, "left_wide");
+  int blue = 0;
+  for (int y = 0; y < 128; ++y)
+    for (int x = 0; x < 128; ++x) {
+      const auto* px = im.at(x, y);
+      if (px[2] > px[0] + 40 && px[2] > px[1] + 20) ++blue;
+    }
+  EXPECT_GT(blue, 300);
+}
+
+TEST_F(RendererTest, RedBallAppearsWhereItIsProjected) {
+  const Axes a = camera_axes(*sim_, "right_wide");
+  for (auto off : {std::array<double, 2>{0.2, -0.1}, std::array<double, 2>{-0.25, 0.15}}) {
+    const auto where = in_camera(a, 0.4, off[0], off[1]);
+    place_ball(*sim_, where);
+    const PixelProjection p = project_point(*sim_, "right_wide", where);
+    ASSERT_TRUE(p.in_view);
+    const auto c = red_centroid(renderer_->render(*sim_, "right_wide"));
+    EXPECT_GT(c[2], 20) << "too few red pixels";
+    EXPECT_NEAR(c[0], p.x, 1.5);
+    EXPECT_NEAR(c[1], p.y, 1.5);
+    // The image is not mirrored: a ball to the camera's right is in the right half.
+    EXPECT_EQ(c[0] > 63.5, off[0] > 0);
+    EXPECT_EQ(c[1] < 63.5, off[1] > 0);
+  }
+  // In the narrow camera a ball near the axis is large (15 deg vs 120 deg field).
+  const Axes n = camera_axes(*sim_, "right_narrow");
+  const auto where = in_camera(n, 1.2, 0.03, -0.02);
+  place_ball(*sim_, where);
+  const PixelProjection p = project_point(*sim_, "right_narrow", where);
+  const auto c = red_centroid(renderer_->render(*sim_, "right_narrow"));
+  EXPECT_GT(c[2], 300);
+  EXPECT_NEAR(c[0], p.x, 1.5);
+  EXPECT_NEAR(c[1], p.y, 1.5);
+}
+
+TEST_F(RendererTest, RenderingIsRepeatable) {
+  const Image a = renderer_->render(*sim_, "left_narrow");
+  const Image b = renderer_->render(*sim_, "left_narrow");
+  EXPECT_EQ(a.rgb, b.rgb);
+  Renderer second(*sim_);
+  EXPECT_EQ(second.render(*sim_, "left_narrow").rgb, a.rgb);
+  EXPECT_EQ(renderer_->render(*sim_, "left_narrow").rgb, a.rgb);  // first one still works
+}
+
+TEST_F(RendererTest, UnknownCameraRefused) {
+  EXPECT_THROW(renderer_->render(*sim_, "left_medium"), InputError);
+  EXPECT_THROW(renderer_->render(*sim_, ""), InputError);
+}
+
+}  // namespace cog::devices
