@@ -1,0 +1,182 @@
+#include "pamet/action_model.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "common/check.hpp"
+
+namespace cog::pamet {
+
+std::vector<std::size_t> claimed_axes(const std::vector<bool>& axes) {
+  std::vector<std::size_t> k;
+  for (std::size_t i = 0; i < axes.size(); ++i)
+    if (axes[i]) k.push_back(i);
+  return k;
+}
+
+void validate(const ActionModel& m) {
+  COG_REQUIRE(m.kind == ActionKind::kPositionConstant || m.kind == ActionKind::kPositionParameter,
+              "action model: unknown kind");
+  COG_REQUIRE(!m.axes.empty() && m.area.size() == m.axes.size(), "action model: axes and areas differ in size");
+  const auto k = claimed_axes(m.axes);
+  COG_REQUIRE(!k.empty(), "action model: no claimed axis");
+  validate(m.rewarded, "action model rewarded Gaussian");
+  validate(m.unrewarded, "action model unrewarded Gaussian");
+  COG_REQUIRE(m.rewarded.mean.size() == k.size() && m.unrewarded.mean.size() == k.size(),
+              "action model: Gaussians do not match the claimed axes");
+  for (double a : m.area) COG_REQUIRE(std::isfinite(a) && a >= 0 && a <= 1 + 1e-12, "action model: area outside [0, 1]");
+}
+
+void validate(const ActionModellerParams& p) {
+  validate(p.reward);
+  COG_REQUIRE(std::isfinite(p.window_s) && p.window_s > 0, "action modeller: window_s must be > 0");
+  COG_REQUIRE(std::isfinite(p.area_threshold) && p.area_threshold >= 0 && p.area_threshold < 1,
+              "action modeller: area_threshold must be in [0, 1)");
+  COG_REQUIRE(std::isfinite(p.var_floor) && p.var_floor > 0, "action modeller: var_floor must be > 0");
+  COG_REQUIRE(std::isfinite(p.merge_sigma) && p.merge_sigma > 0, "action modeller: merge_sigma must be > 0");
+}
+
+namespace {
+
+void check_rows(const std::vector<std::vector<double>>& s, std::size_t n, const char* what) {
+  COG_REQUIRE(s.size() == n, what << ": " << s.size() << " samples but " << n << " rewards");
+  COG_REQUIRE(!s.empty(), what << ": empty batch");
+  const std::size_t d = s.front().size();
+  COG_REQUIRE(d > 0, what << ": zero-dimensional samples");
+  for (const auto& r : s) {
+    COG_REQUIRE(r.size() == d, what << ": ragged samples");
+    require_finite(r, what);
+  }
+}
+
+std::vector<std::vector<double>> select(const std::vector<std::vector<double>>& s, const std::vector<bool>& take,
+                                        bool want, const std::vector<std::size_t>& axes) {
+  std::vector<std::vector<double>> out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (take[i] != want) continue;
+    std::vector<double> row;
+    for (std::size_t k : axes) row.push_back(s[i][k]);
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
+ActionAnalysis analyse(const ActionModellerParams& p, const std::vector<std::vector<double>>& s,
+                       const std::vector<double>& r, ActionKind kind, const std::string& state,
+                       const std::string& goal_state) {
+  ActionAnalysis a;
+  a.events = reward_events(p.reward, r);
+  const std::size_t n = s.size();
+  a.rewarded.assign(n, false);
+  const auto w = static_cast<std::size_t>(std::lround(p.window_s / p.reward.dt));
+  std::size_t nt = 0;
+  for (std::size_t e : a.events) {
+    const std::size_t lo = e >= w ? e - w : 0;
+    for (std::size_t i = lo; i < e && i < n; ++i) a.rewarded[i] = true;
+  }
+  for (bool b : a.rewarded) nt += b ? 1 : 0;
+  if (nt < p.min_t_samples || nt == n) return a;
+  const std::size_t d = s.front().size();
+  std::vector<std::size_t> all(d);
+  for (std::size_t k = 0; k < d; ++k) all[k] = k;
+  const auto t_rows = select(s, a.rewarded, true, all);
+  const auto f_rows = select(s, a.rewarded, false, all);
+  a.relevance = axis_relevance(t_rows, f_rows, p.area_threshold);
+  if (!a.relevance.any()) return a;
+  ActionModel m;
+  m.kind = kind;
+  m.state = state;
+  m.goal_state = goal_state;
+  m.axes = a.relevance.relevant;
+  m.area = a.relevance.area;
+  const auto k = claimed_axes(m.axes);
+  m.rewarded = fit_gaussian(select(s, a.rewarded, true, k), p.var_floor);
+  m.unrewarded = fit_gaussian(select(s, a.rewarded, false, k), p.var_floor);
+  a.model = std::move(m);
+  return a;
+}
+
+}  // namespace
+
+ActionAnalysis analyse_position_constant(const ActionModellerParams& p, const std::vector<std::vector<double>>& s,
+                                         const std::vector<double>& r, const std::string& state) {
+  validate(p);
+  check_rows(s, r.size(), "position-constant batch");
+  require_finite(r, "position-constant reward");
+  return analyse(p, s, r, ActionKind::kPositionConstant, state, "");
+}
+
+ActionAnalysis analyse_position_parameter(const ActionModellerParams& p, const std::vector<std::vector<double>>& sc,
+                                          const std::vector<std::vector<double>>& sg, const std::vector<double>& r,
+                                          const std::string& state, const std::string& goal_state) {
+  validate(p);
+  check_rows(sc, r.size(), "position-parameter batch (s_c)");
+  check_rows(sg, r.size(), "position-parameter batch (s_g)");
+  COG_REQUIRE(sc.front().size() == sg.front().size(), "position-parameter batch: s_c and s_g dimensions differ");
+  require_finite(r, "position-parameter reward");
+  std::vector<std::vector<double>> e(sc.size());
+  for (std::size_t i = 0; i < sc.size(); ++i) {
+    e[i].resize(sc[i].size());
+    for (std::size_t k = 0; k < sc[i].size(); ++k) e[i][k] = sc[i][k] - sg[i][k];
+  }
+  return analyse(p, e, r, ActionKind::kPositionParameter, state, goal_state);
+}
+
+double model_distance(const ActionModel& a, const ActionModel& b) {
+  if (a.kind != b.kind || a.state != b.state || a.goal_state != b.goal_state || a.axes != b.axes)
+    return std::numeric_limits<double>::infinity();
+  double d2 = 0;
+  for (std::size_t k = 0; k < a.rewarded.mean.size(); ++k) {
+    const double dm = a.rewarded.mean[k] - b.rewarded.mean[k];
+    d2 += dm * dm / (0.5 * (a.rewarded.var[k] + b.rewarded.var[k]));
+  }
+  return std::sqrt(d2);
+}
+
+void merge_into(ActionModel& a, const ActionModel& b) {
+  COG_REQUIRE(std::isfinite(model_distance(a, b)), "merge: models are not comparable");
+  auto avg = [](std::vector<double>& x, const std::vector<double>& y) {
+    for (std::size_t k = 0; k < x.size(); ++k) x[k] = 0.5 * (x[k] + y[k]);
+  };
+  avg(a.rewarded.mean, b.rewarded.mean);
+  avg(a.rewarded.var, b.rewarded.var);
+  avg(a.unrewarded.mean, b.unrewarded.mean);
+  avg(a.unrewarded.var, b.unrewarded.var);
+  avg(a.area, b.area);
+  a.merges += 1;
+}
+
+MergeDecision incorporate(const ActionModellerParams& p, ActionModellerState& st, const ActionModel& m) {
+  validate(p);
+  validate(m);
+  COG_CHECK(st.models.size() == st.ids.size(), "action modeller: ids out of step with models");
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t bi = 0;
+  for (std::size_t i = 0; i < st.models.size(); ++i) {
+    const double d = model_distance(st.models[i], m);
+    if (d < best) { best = d; bi = i; }
+  }
+  MergeDecision dec;
+  if (best < p.merge_sigma) {
+    merge_into(st.models[bi], m);
+    dec.merged = true;
+    dec.index = bi;
+    dec.id = st.ids[bi];
+    return dec;
+  }
+  st.models.push_back(m);
+  st.ids.push_back(st.next_id++);
+  dec.index = st.models.size() - 1;
+  dec.id = st.ids.back();
+  return dec;
+}
+
+std::vector<double> goal_offset(const ActionModel& m) {
+  validate(m);
+  std::vector<double> g(m.axes.size(), 0.0);
+  const auto k = claimed_axes(m.axes);
+  for (std::size_t j = 0; j < k.size(); ++j) g[k[j]] = m.rewarded.mean[j];
+  return g;
+}
+
+}  // namespace cog::pamet

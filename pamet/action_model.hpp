@@ -1,0 +1,96 @@
+#pragma once
+// Action models and the action modeller (thesis §5.3.3, §6.2): which values of a
+// controllable state are rewarded. Samples in a fixed window before each reward event
+// are "T", the rest "F"; the per-axis CDF-area test picks the relevant axes; T and F
+// are modelled as diagonal Gaussians over those axes. Similar models are merged.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pamet/reward.hpp"
+#include "pamet/stats.hpp"
+
+namespace cog::pamet {
+
+/// The two implemented kinds of action (§5.3.3).
+enum class ActionKind : std::uint8_t {
+  kPositionConstant = 0,   // drive s to a constant goal
+  kPositionParameter = 1,  // drive s_c so that s_c − s_g equals a constant offset
+};
+
+/// A learned action model. Gaussians are over the claimed axes only, in axis order.
+struct ActionModel {
+  ActionKind kind = ActionKind::kPositionConstant;
+  std::string state;            // controllable state parameter (s, or s_c)
+  std::string goal_state;       // position-parameter only: the goal parameter s_g
+  std::vector<bool> axes;       // claimed axes over the full state dimension
+  std::vector<double> area;     // CDF area per full axis (dimensionless)
+  DiagGaussian rewarded;        // p(s|T) (or p(e|T)), claimed axes only
+  DiagGaussian unrewarded;      // p(s|F) (or p(e|F)), claimed axes only
+  std::uint32_t merges = 0;     // how many later models were blended in
+};
+/// Throws cog::InputError unless the model is consistent.
+void validate(const ActionModel& m);
+/// Indices of the claimed axes.
+std::vector<std::size_t> claimed_axes(const std::vector<bool>& axes);
+
+/// Constants of an action modeller.
+struct ActionModellerParams {
+  RewardParams reward;              // reward conditioning (its dt is the sample period)
+  double window_s = 1.0;            // T window before each reward event (s) (§7.2)
+  double area_threshold = 0.1;      // per-axis CDF-area test threshold (§6.2)
+  std::size_t min_t_samples = 25;   // fewer T samples: no model
+  double var_floor = 1e-6;          // variance floor (state units²)
+  double merge_sigma = 1.5;         // similar when means are within this many σ (§6.2)
+  double batch_s = 120.0;           // analysis batch length (s): "two minute intervals"
+};
+/// Throws cog::InputError unless the params are usable.
+void validate(const ActionModellerParams& p);
+
+/// Everything an analysis of one batch found (for diagnostics and figures).
+struct ActionAnalysis {
+  std::vector<std::size_t> events;  // reward event sample indices
+  std::vector<bool> rewarded;       // per sample: inside a window before an event
+  AxisRelevance relevance;          // empty when there were no T or no F samples
+  std::optional<ActionModel> model; // the new model, if any axis is relevant
+};
+
+/// Analyses one batch of (s, R) samples for a position-constant model on `state`.
+/// s rows and r must have equal length; throws InputError on ragged/NaN input.
+ActionAnalysis analyse_position_constant(const ActionModellerParams& p, const std::vector<std::vector<double>>& s,
+                                         const std::vector<double>& r, const std::string& state);
+/// Analyses (s_c, s_g, R) for a position-parameter model on e = s_c − s_g.
+ActionAnalysis analyse_position_parameter(const ActionModellerParams& p, const std::vector<std::vector<double>>& sc,
+                                          const std::vector<std::vector<double>>& sg, const std::vector<double>& r,
+                                          const std::string& state, const std::string& goal_state);
+
+/// Distance between two models' rewarded means in units of the averaged σ
+/// (sqrt(Σ Δμ²/((σ_a²+σ_b²)/2))); +inf when kind, states or claimed axes differ.
+double model_distance(const ActionModel& a, const ActionModel& b);
+/// Blends b into a: averages means and variances of both Gaussians, merges += 1.
+void merge_into(ActionModel& a, const ActionModel& b);
+
+/// What happened to a new model offered to a modeller.
+struct MergeDecision {
+  bool merged = false;     // true: refined an existing model (tell its actor); false: new
+  std::size_t index = 0;   // index of the refined or registered model in the modeller's list
+  std::uint32_t id = 0;    // that model's id (stable for the modeller's life)
+};
+
+/// The models one action modeller manages, with stable ids.
+struct ActionModellerState {
+  std::vector<ActionModel> models;
+  std::vector<std::uint32_t> ids;
+  std::uint32_t next_id = 1;
+};
+/// Offers a new model: merged into the closest existing model within merge_sigma,
+/// otherwise registered as new (spawn an actor). Validates m first (state unchanged on error).
+MergeDecision incorporate(const ActionModellerParams& p, ActionModellerState& st, const ActionModel& m);
+
+/// The goal of a model for the actor: a full-dimension vector with the T mean on the
+/// claimed axes (position-constant: the goal; position-parameter: the offset e to add to
+/// s_g) and 0 elsewhere.
+std::vector<double> goal_offset(const ActionModel& m);
+
+}  // namespace cog::pamet

@@ -1,0 +1,146 @@
+#include "pamet/action_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/check.hpp"
+#include "common/rng.hpp"
+
+namespace cog::pamet {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// 120 s at 50 Hz: axis 0 sweeps 0.5 ± 0.4 with a 20 s period, axis 1 is noise; a
+// squeeze (leaky reward) arrives at every peak of axis 0 (t = 5 + 20k).
+struct Batch {
+  std::vector<std::vector<double>> s;
+  std::vector<double> r;
+};
+Batch pointing_batch(std::uint64_t seed, double phase_s = 0.0) {
+  Rng rng(seed);
+  Batch b;
+  const double dt = 0.02;
+  for (int i = 0; i < 6000; ++i) {
+    const double t = i * dt;
+    b.s.push_back({0.5 + 0.4 * std::sin(2 * kPi * (t - phase_s) / 20), rng.uniform()});
+    double r = 0;
+    for (int k = 0; k < 6; ++k) {
+      const double tk = 5 + 20 * k + phase_s;
+      if (t >= tk) r += std::exp(-(t - tk) / 2.0);
+    }
+    b.r.push_back(r);
+  }
+  return b;
+}
+
+TEST(ActionModel, RewardedPostureFound) {
+  ActionModellerParams p;
+  const auto b = pointing_batch(11);
+  const auto a = analyse_position_constant(p, b.s, b.r, "STATE.hand");
+  EXPECT_EQ(a.events.size(), 6u);
+  ASSERT_TRUE(a.model);
+  const auto& m = *a.model;
+  EXPECT_EQ(m.axes, (std::vector<bool>{true, false}));
+  EXPECT_GT(m.area[0], 0.1);
+  EXPECT_LT(m.area[1], 0.1);
+  // T windows cover the second before each peak (shifted by the smoothing): s₀ ≈ 0.89.
+  EXPECT_NEAR(m.rewarded.mean[0], 0.89, 0.02);
+  EXPECT_LT(m.rewarded.var[0], 0.001);
+  EXPECT_NEAR(m.unrewarded.mean[0], 0.5, 0.05);
+  const auto g = goal_offset(m);
+  EXPECT_DOUBLE_EQ(g[0], m.rewarded.mean[0]);
+  EXPECT_DOUBLE_EQ(g[1], 0.0);
+}
+
+TEST(ActionModel, UncorrelatedRewardGivesNoModel) {
+  ActionModellerParams p;
+  auto b = pointing_batch(12);
+  Rng rng(13);
+  for (auto& row : b.s) row[0] = rng.uniform();  // the state no longer follows the reward
+  const auto a = analyse_position_constant(p, b.s, b.r, "STATE.hand");
+  EXPECT_FALSE(a.model);
+  EXPECT_FALSE(a.relevance.any());
+  std::vector<double> none(b.r.size(), 0.0);
+  EXPECT_FALSE(analyse_position_constant(p, b.s, none, "STATE.hand").model);
+}
+
+TEST(ActionModel, PositionParameterModelsTheError) {
+  ActionModellerParams p;
+  const auto b = pointing_batch(14);
+  Rng rng(15);
+  std::vector<std::vector<double>> sc, sg;
+  for (const auto& row : b.s) {
+    const double g0 = rng.uniform(-1, 1), g1 = rng.uniform(-1, 1);
+    sg.push_back({g0, g1});
+    sc.push_back({g0 + row[0], g1 + row[1]});
+  }
+  const auto a = analyse_position_parameter(p, sc, sg, b.r, "STATE.arm", "STATE.gaze");
+  ASSERT_TRUE(a.model);
+  EXPECT_EQ(a.model->kind, ActionKind::kPositionParameter);
+  EXPECT_EQ(a.model->goal_state, "STATE.gaze");
+  EXPECT_EQ(a.model->axes, (std::vector<bool>{true, false}));
+  EXPECT_NEAR(a.model->rewarded.mean[0], 0.89, 0.02);
+}
+
+ActionModel one_axis(double mean, double var) {
+  ActionModel m;
+  m.state = "STATE.hand";
+  m.axes = {true};
+  m.area = {0.5};
+  m.rewarded = {{mean}, {var}};
+  m.unrewarded = {{0.0}, {1.0}};
+  return m;
+}
+
+TEST(ActionModel, DistanceAndMergeByHand) {
+  // Δμ = 1.2, σ̄² = (1 + 0.44)/2 = 0.72 → 1.2/√0.72 = 1.4142 < 1.5.
+  const auto a = one_axis(0.0, 1.0), b = one_axis(1.2, 0.44);
+  EXPECT_NEAR(model_distance(a, b), 1.2 / std::sqrt(0.72), 1e-12);
+  auto m = a;
+  merge_into(m, b);
+  EXPECT_DOUBLE_EQ(m.rewarded.mean[0], 0.6);
+  EXPECT_DOUBLE_EQ(m.rewarded.var[0], 0.72);
+  EXPECT_EQ(m.merges, 1u);
+  auto other = b;
+  other.axes = {true, false};
+  other.area = {0.5, 0.0};
+  EXPECT_TRUE(std::isinf(model_distance(a, other)));
+  EXPECT_THROW(merge_into(m, other), InputError);
+}
+
+TEST(ActionModel, IncorporateMergesOrRegisters) {
+  ActionModellerParams p;
+  ActionModellerState st;
+  auto d = incorporate(p, st, one_axis(0.0, 1.0));
+  EXPECT_FALSE(d.merged);
+  EXPECT_EQ(d.id, 1u);
+  d = incorporate(p, st, one_axis(1.2, 0.44));  // within 1.5σ: refine model 1
+  EXPECT_TRUE(d.merged);
+  EXPECT_EQ(d.id, 1u);
+  EXPECT_DOUBLE_EQ(st.models[0].rewarded.mean[0], 0.6);
+  d = incorporate(p, st, one_axis(5.0, 0.1));  // far: new model, new actor
+  EXPECT_FALSE(d.merged);
+  EXPECT_EQ(d.id, 2u);
+  EXPECT_EQ(d.index, 1u);
+  EXPECT_EQ(st.models.size(), 2u);
+  auto bad = one_axis(0.0, -1.0);
+  EXPECT_THROW(incorporate(p, st, bad), InputError);
+  EXPECT_EQ(st.models.size(), 2u);
+  EXPECT_DOUBLE_EQ(st.models[0].rewarded.mean[0], 0.6);
+}
+
+TEST(ActionModel, BadBatchesRefused) {
+  ActionModellerParams p;
+  EXPECT_THROW(analyse_position_constant(p, {{1}, {2}}, {0}, "s"), InputError);
+  EXPECT_THROW(analyse_position_constant(p, {{1}, {2, 3}}, {0, 0}, "s"), InputError);
+  EXPECT_THROW(analyse_position_constant(p, {{1}, {NAN}}, {0, 0}, "s"), InputError);
+  EXPECT_THROW(analyse_position_constant(p, {{1}, {2}}, {0, NAN}, "s"), InputError);
+  EXPECT_THROW(analyse_position_parameter(p, {{1}, {2}}, {{1, 2}, {2, 3}}, {0, 0}, "s", "g"), InputError);
+  p.window_s = 0;
+  EXPECT_THROW(analyse_position_constant(p, {{1}, {2}}, {0, 0}, "s"), InputError);
+}
+
+}  // namespace
+}  // namespace cog::pamet

@@ -1,0 +1,57 @@
+#pragma once
+// Byte encodings of every learned model, for parameter memory and the model registry.
+// Layout: "COGP", type tag (1 byte), version (1 byte), payload length (u32 LE), payload,
+// FNV-1a-64 of all preceding bytes (u64 LE). Decoding checks all of it and the model's
+// own invariants; bad bytes throw cog::InputError and produce nothing.
+#include <string>
+#include <string_view>
+
+#include "pamet/action_model.hpp"
+#include "pamet/mover.hpp"
+#include "pamet/mover_modeller.hpp"
+#include "pamet/transform.hpp"
+#include "pamet/trigger_model.hpp"
+
+namespace cog::pamet {
+
+/// Type tags of the encodings.
+enum class ModelTag : std::uint8_t {
+  kMoverModel = 1,
+  kActionModel = 2,
+  kTriggerModel = 3,
+  kLooseTransform = 4,
+  kMemoryTransform = 5,
+  kActionModellerState = 6,
+  kTriggerModellerState = 7,
+  kMoverGroupState = 8,
+};
+
+/// The tag of an encoding (validates header and checksum; throws InputError otherwise).
+ModelTag peek_tag(std::string_view bytes);
+
+std::string to_bytes(const MoverModel& m);
+std::string to_bytes(const ActionModel& m);
+std::string to_bytes(const TriggerModel& m);
+std::string to_bytes(const LooseTransform& t);
+std::string to_bytes(const MemoryTransform& t);
+std::string to_bytes(const ActionModellerState& s);
+std::string to_bytes(const TriggerModellerState& s);
+std::string to_bytes(const MoverGroupState& s);
+
+MoverModel mover_model_from_bytes(std::string_view bytes);
+ActionModel action_model_from_bytes(std::string_view bytes);
+TriggerModel trigger_model_from_bytes(std::string_view bytes);
+LooseTransform loose_transform_from_bytes(std::string_view bytes);
+MemoryTransform memory_transform_from_bytes(std::string_view bytes);
+ActionModellerState action_modeller_state_from_bytes(std::string_view bytes);
+TriggerModellerState trigger_modeller_state_from_bytes(std::string_view bytes);
+MoverGroupState mover_group_state_from_bytes(std::string_view bytes);
+
+/// Decodes bytes into `out` only if they are valid; on error `out` is untouched.
+template <typename T, typename Decode>
+void load_into(T& out, std::string_view bytes, Decode decode) {
+  T tmp = decode(bytes);
+  out = std::move(tmp);
+}
+
+}  // namespace cog::pamet

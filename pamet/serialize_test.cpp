@@ -1,0 +1,141 @@
+#include "pamet/serialize.hpp"
+
+#include <gtest/gtest.h>
+
+#include "common/check.hpp"
+
+namespace cog::pamet {
+namespace {
+
+MoverModel a_mover() { return MoverModel{"E+", "STATE.arm", {0, 0.02}, {0.08, 0.82}, {false, true}}; }
+
+ActionModel an_action() {
+  ActionModel m;
+  m.kind = ActionKind::kPositionParameter;
+  m.state = "STATE.arm";
+  m.goal_state = "STATE.gaze";
+  m.axes = {true, false, true};
+  m.area = {0.3, 0.01, 0.2};
+  m.rewarded = {{0.1, -0.2}, {0.01, 0.02}};
+  m.unrewarded = {{0.0, 0.0}, {0.5, 0.5}};
+  m.merges = 3;
+  return m;
+}
+
+TriggerModel a_trigger() {
+  TriggerModel m;
+  m.basis = TriggerBasis::kRewardCoincident;
+  m.stimulus = "STATE.features";
+  m.actor = "_PCA/0x2F788AD2";
+  m.axes = {true, true, false};
+  m.area = {0.4, 0.3, 0.0};
+  m.stimulus_g = {{0.9, 0.1}, {0.01, 0.02}};
+  m.background_g = {{0.4, 0.4}, {0.1, 0.1}};
+  m.p_t = 0.03;
+  m.lag_s = -0.5;
+  return m;
+}
+
+TEST(Serialize, RoundTrips) {
+  const auto mv = mover_model_from_bytes(to_bytes(a_mover()));
+  EXPECT_EQ(mv.mover, "E+");
+  EXPECT_EQ(mv.m, a_mover().m);
+  EXPECT_EQ(mv.axes, a_mover().axes);
+  const auto ac = action_model_from_bytes(to_bytes(an_action()));
+  EXPECT_EQ(ac.kind, ActionKind::kPositionParameter);
+  EXPECT_EQ(ac.goal_state, "STATE.gaze");
+  EXPECT_EQ(ac.rewarded.mean, an_action().rewarded.mean);
+  EXPECT_EQ(ac.unrewarded.var, an_action().unrewarded.var);
+  EXPECT_EQ(ac.merges, 3u);
+  const auto tr = trigger_model_from_bytes(to_bytes(a_trigger()));
+  EXPECT_EQ(tr.basis, TriggerBasis::kRewardCoincident);
+  EXPECT_EQ(tr.actor, a_trigger().actor);
+  EXPECT_DOUBLE_EQ(tr.p_t, 0.03);
+  EXPECT_DOUBLE_EQ(tr.lag_s, -0.5);
+  EXPECT_EQ(tr.stimulus_g.var, a_trigger().stimulus_g.var);
+
+  auto lt = make_loose_transform(2, 3);
+  for (std::size_t i = 0; i < lt.w.size(); ++i) lt.w[i] = 0.1 * static_cast<double>(i);
+  EXPECT_EQ(loose_transform_from_bytes(to_bytes(lt)).w, lt.w);
+  MemoryTransform mt;
+  mt.sigma = 0.3;
+  add_sample(mt, {1, 2}, {3});
+  add_sample(mt, {4, 5}, {6});
+  const auto mt2 = memory_transform_from_bytes(to_bytes(mt));
+  EXPECT_EQ(mt2.xs, mt.xs);
+  EXPECT_EQ(mt2.ys, mt.ys);
+  EXPECT_DOUBLE_EQ(mt2.sigma, 0.3);
+
+  ActionModellerState as;
+  as.models = {an_action(), an_action()};
+  as.ids = {4, 7};
+  as.next_id = 8;
+  const auto as2 = action_modeller_state_from_bytes(to_bytes(as));
+  EXPECT_EQ(as2.ids, as.ids);
+  EXPECT_EQ(as2.next_id, 8u);
+  EXPECT_EQ(as2.models.size(), 2u);
+  TriggerModellerState ts;
+  ts.models = {a_trigger()};
+  ts.ids = {1};
+  ts.next_id = 2;
+  EXPECT_EQ(trigger_modeller_state_from_bytes(to_bytes(ts)).models[0].actor, a_trigger().actor);
+  MoverGroupState ms;
+  ms.external_s = {1.5, 0.0};
+  ms.active = 1;
+  ms.spontaneous = true;
+  ms.level = -0.4;
+  ms.remaining_s = 0.7;
+  ms.rate_scale = 0.25;
+  const auto ms2 = mover_group_state_from_bytes(to_bytes(ms));
+  EXPECT_EQ(ms2.external_s, ms.external_s);
+  EXPECT_EQ(ms2.active, 1);
+  EXPECT_TRUE(ms2.spontaneous);
+  EXPECT_DOUBLE_EQ(ms2.rate_scale, 0.25);
+  EXPECT_EQ(peek_tag(to_bytes(a_trigger())), ModelTag::kTriggerModel);
+}
+
+TEST(Serialize, EncodingIsDeterministic) {
+  EXPECT_EQ(to_bytes(an_action()), to_bytes(an_action()));
+  EXPECT_EQ(to_bytes(a_trigger()).substr(0, 4), "COGP");
+}
+
+TEST(Serialize, CorruptBytesRefused) {
+  const std::string good = to_bytes(an_action());
+  for (std::size_t i = 0; i < good.size(); i += 7) {  // flip a bit anywhere
+    std::string bad = good;
+    bad[i] = static_cast<char>(bad[i] ^ 0x10);
+    EXPECT_THROW(action_model_from_bytes(bad), InputError) << "byte " << i;
+  }
+  EXPECT_THROW(action_model_from_bytes(good.substr(0, good.size() - 1)), InputError);
+  EXPECT_THROW(action_model_from_bytes(good + "x"), InputError);
+  EXPECT_THROW(action_model_from_bytes(""), InputError);
+  EXPECT_THROW(action_model_from_bytes("garbage bytes that are long enough"), InputError);
+  EXPECT_THROW(mover_model_from_bytes(good), InputError);  // wrong type
+  EXPECT_THROW(trigger_model_from_bytes(to_bytes(a_mover())), InputError);
+}
+
+TEST(Serialize, FailedLoadLeavesTargetUntouched) {
+  ActionModel target = an_action();
+  target.state = "keep me";
+  std::string bad = to_bytes(an_action());
+  bad[12] = static_cast<char>(bad[12] ^ 1);
+  EXPECT_THROW(load_into(target, bad, action_model_from_bytes), InputError);
+  EXPECT_EQ(target.state, "keep me");
+  load_into(target, to_bytes(an_action()), action_model_from_bytes);
+  EXPECT_EQ(target.state, "STATE.arm");
+}
+
+TEST(Serialize, InvalidModelsNotEncoded) {
+  auto m = an_action();
+  m.rewarded.var[0] = -1;
+  EXPECT_THROW(to_bytes(m), InputError);
+  auto t = a_trigger();
+  t.p_t = 1.0;
+  EXPECT_THROW(to_bytes(t), InputError);
+  auto mv = a_mover();
+  mv.axes = {false, false};
+  EXPECT_THROW(to_bytes(mv), InputError);
+}
+
+}  // namespace
+}  // namespace cog::pamet
