@@ -30,7 +30,7 @@
     <motor ctrllimited="true"/>
     <site group="4"/>
     <default class="room"><geom contype="1" conaffinity="3"/></default>
-    <default class="toy"><geom contype="1" conaffinity="3" condim="4" friction="0.8 0.01 0.001"/></default>
+    <default class="toy"><geom contype="1" conaffinity="3" condim="6" friction="0.8 0.01 0.002"/></default>
     <default class="digit">
       <geom contype="2" conaffinity="4" rgba="0.22 0.22 0.24 1"/>
       <joint damping="0.01" armature="0.0005"/>

@@ -1,0 +1,117 @@
+#pragma once
+// The trainer: a scripted person who acts on the simulated robot, scheduled in robot
+// time and stepped with the sim. It squeezes or taps the hand's tactile pads (a free
+// "finger" body pushed onto a pad, so the touch sensors read a real contact force),
+// grabs an arm (a mocap body welded to the hand at run time), moves it along a joint
+// path to a posture and lets go, presents a toy at a place in the robot's view and
+// withdraws it, and walks about the room. Pure code, no CAF; one trainer per CogSim.
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "devices/cog_sim.hpp"
+
+namespace cog::devices {
+
+/// Constant parameters of the trainer's effectors.
+struct TrainerParams {
+  double press_stiffness_n_m = 200.0;  ///< finger's lateral servo toward the pad centre (N/m)
+  double press_damping_n_s_m = 4.0;    ///< lateral damping of that servo (N*s/m)
+  double approach_damping_n_s_m = 20.0;  ///< normal damping; limits the approach speed to F/c (N*s/m)
+  double approach_gap_m = 0.004;       ///< the finger starts this far off the pad surface (m)
+  double tap_duration_s = 0.1;         ///< duration of a tap (s)
+  double max_force_n = 20.0;           ///< largest squeeze force accepted (N)
+};
+
+/// One point of the person's walk: be at (x, y) on the floor (m, world) at time t (s).
+struct PersonWaypoint {
+  double t = 0;  ///< robot time (s)
+  double x = 0;  ///< m
+  double y = 0;  ///< m
+};
+
+/// A pending or running squeeze of one tactile channel.
+struct TouchAction {
+  std::size_t channel = 0;  ///< kTactileChannels index
+  double t_start = 0, t_end = 0;  ///< s
+  double force_n = 0;  ///< pressing force (N)
+  bool started = false;
+};
+
+/// A pending or running grab of an arm.
+struct GrabAction {
+  bool right = true;  ///< which arm
+  double t_start = 0, move_s = 0, hold_s = 0;  ///< s
+  std::array<double, 6> posture{};  ///< target angles of the arm's 6 joints (rad, shared order)
+  std::array<double, 6> start{};    ///< angles when grabbed (rad)
+  bool started = false;
+};
+
+/// A pending or running presentation of a toy.
+struct PresentAction {
+  std::string object;  ///< toy body name
+  double t_start = 0, move_s = 0, hold_s = 0;  ///< s
+  double pan = 0, tilt = 0, distance = 0;  ///< place relative to the head (rad, rad, m)
+  std::array<double, 3> from{}, to{};  ///< world positions (m), set when it starts
+  std::array<double, 4> quat{1, 0, 0, 0};
+  bool started = false;
+};
+
+/// The trainer's state: its schedule and the model ids of its effectors.
+struct Trainer {
+  TrainerParams params;
+  std::vector<TouchAction> touches;
+  std::vector<GrabAction> grabs;
+  std::vector<PresentAction> presents;
+  std::vector<PersonWaypoint> walk;
+  // Model ids, resolved by make_trainer.
+  int finger_body = -1, finger_qpos = -1, finger_dof = -1;
+  int grip_mocap = -1, present_mocap = -1, person_mocap = -1;
+  int grab_eq_right = -1, grab_eq_left = -1;
+  std::array<std::array<int, 2>, 6> channel_pad_sites{};  ///< a middle pad per channel, and its side sign
+  std::unique_ptr<mjData, MjDataDeleter> scratch;  ///< for forward kinematics of postures
+};
+
+/// The toys a trainer can present: red_ball, green_tube, yellow_block, purple_cube.
+inline constexpr std::array<std::string_view, 4> kToys = {"red_ball", "green_tube", "yellow_block", "purple_cube"};
+
+/// Build a trainer for a sim (its model must have the trainer bodies of cog.xml).
+/// Throws cog::InputError if they are missing or params are not positive.
+Trainer make_trainer(const CogSim& sim, const TrainerParams& params = {});
+
+/// Schedule pressing a tactile channel (kTactileChannels name) with force_n newtons
+/// (0 < F <= max_force) from t_start for duration_s seconds. t_start must not be in the
+/// sim's past; overlapping touches are refused (one finger). Bad input throws
+/// cog::InputError and schedules nothing.
+void squeeze(Trainer& tr, const CogSim& sim, std::string_view channel, double t_start, double force_n,
+             double duration_s);
+/// A squeeze lasting params.tap_duration_s.
+void tap(Trainer& tr, const CogSim& sim, std::string_view channel, double t_start, double force_n);
+
+/// Schedule grabbing an arm ("right" or "left") at t_start, moving it over move_s
+/// seconds (smoothly, in joint space) from where it is to `posture` (its 6 joint
+/// angles, rad, shared order, within range), holding it there hold_s seconds, and
+/// letting go. Overlapping grabs are refused (one gripping hand).
+void grab_arm(Trainer& tr, const CogSim& sim, std::string_view arm, double t_start,
+              const std::array<double, 6>& posture, double move_s, double hold_s);
+
+/// Schedule presenting a toy (kToys) at a place in the robot's view: pan (rad, + left),
+/// tilt (rad, + up) and distance (m, 0.1..3) from the head_center point in the head's
+/// frame at t_start. The toy is picked up where it lies, carried there over move_s,
+/// held hold_s, carried back over move_s and put down. Overlaps are refused.
+void present_object(Trainer& tr, const CogSim& sim, std::string_view object, double t_start, double pan,
+                    double tilt, double distance, double move_s, double hold_s);
+
+/// Set the person's walk: waypoints with strictly increasing times; the person moves
+/// linearly between them, stands at the ends, and always faces the robot. Replaces
+/// any earlier walk. Bad input throws and changes nothing.
+void walk_person(Trainer& tr, const std::vector<PersonWaypoint>& path);
+
+/// Step the sim n_steps physics steps, applying the trainer's actions before each.
+void trainer_step(Trainer& tr, CogSim& sim, int n_steps);
+
+/// Whether any touch, grab or presentation is scheduled or running at or after time t.
+bool trainer_busy(const Trainer& tr, double t);
+
+}  // namespace cog::devices
