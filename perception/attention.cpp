@@ -73,7 +73,14 @@ AttentionOutput attention_step(const AttentionParams& p, AttentionState& s, cons
   cv::Point loc;
   cv::minMaxLoc(s.map, nullptr, &max_v, nullptr, &loc);
   if (max_v > 0) {
-    out.centre = loc;
+    // Plateau: pixels within a relative 1e-6 of the maximum (float accumulation).
+    cv::compare(s.map, max_v * (1.0 - 1e-6), s.plateau, cv::CMP_GE);
+    cv::connectedComponentsWithStats(s.plateau, s.labels, s.stats, s.centroids, 8, CV_32S);
+    const int label = s.labels.at<int>(loc);
+    out.centre = cv::Point(cvRound(s.centroids.at<double>(label, 0)), cvRound(s.centroids.at<double>(label, 1)));
+    // A non-convex plateau's centroid may fall outside it; then use the first maximum.
+    if (s.labels.at<int>(out.centre) != label) out.centre = loc;
+    out.first_max = loc;
     out.value = max_v;
     out.valid = true;
   }

@@ -3,7 +3,10 @@
 // the decay factor delta, then for every region reported by filter f (weight w_f),
 // w_f (1 - delta) is added to each pixel inside the region (box or disc). A region that
 // stays put therefore converges to w_f. The location of the map's maximum is the new
-// centre of attention. Weights are run-time settable; a weight of 0 lesions a filter.
+// centre of attention; since boxes add uniformly, the maximum is usually a plateau, and
+// the centre is the centroid of the (8-connected) plateau holding the first maximum in
+// raster order, rounded to the nearest pixel (cvRound: halves to even). The first raster
+// maximum itself would be a box's top-left corner, often outside the object. Weights are run-time settable; a weight of 0 lesions a filter.
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -37,12 +40,13 @@ struct AttentionState {
   std::array<double, kFilterCount> weights{};  ///< current weights; set from params at the first step
   bool weights_set = false;
   long frames = 0;
-  cv::Mat disc_mask;  ///< scratch
+  cv::Mat disc_mask, plateau, labels, stats, centroids;  ///< scratch
 };
 
 /// Output of one attention step.
 struct AttentionOutput {
-  cv::Point centre{-1, -1};  ///< pixel of the map maximum (first in raster order); (-1,-1) if none
+  cv::Point centre{-1, -1};  ///< centroid pixel of the maximal plateau; (-1,-1) if none
+  cv::Point first_max{-1, -1};  ///< first maximum in raster order (pixels)
   double value = 0;          ///< saliency at the centre
   bool valid = false;        ///< true when the maximum is > 0
 };

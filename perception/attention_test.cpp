@@ -29,7 +29,8 @@ TEST(Attention, DecayAndAccumulationNumbers) {
     const AttentionOutput o = attention_step(p, s, in);
     EXPECT_TRUE(o.valid);
     EXPECT_NEAR(o.value, w, 1e-6);
-    EXPECT_EQ(o.centre, cv::Point(20, 30));  // first maximum in raster order
+    EXPECT_EQ(o.first_max, cv::Point(20, 30));  // first maximum in raster order
+    EXPECT_EQ(o.centre, cv::Point(24, 34));     // plateau centroid (24.5, 34.5), halves to even
   }
   EXPECT_EQ(s.map.at<float>(29, 20), 0.f);
   // Without input it decays by delta each frame: 0.488 * 0.8 = 0.3904, then 0.31232.
@@ -52,14 +53,15 @@ TEST(Attention, WeightsPickTheWinnerAndZeroLesions) {
   disc.box = cv::Rect(85, 65, 11, 11);
   in[static_cast<int>(Filter::kMotion)] = {disc};
   AttentionOutput o = attention_step(p, s, in);
-  EXPECT_EQ(o.centre.y, 65);  // top of the disc
+  EXPECT_EQ(o.centre, cv::Point(90, 70));  // the disc's centre
+  EXPECT_EQ(o.first_max.y, 65);            // top of the disc
   EXPECT_NEAR(o.value, 2 * (1 - p.decay), 1e-6);
   EXPECT_NEAR(s.map.at<float>(70, 90), 2 * (1 - p.decay), 1e-6);
   EXPECT_EQ(s.map.at<float>(65, 85), 0.f);  // box corner lies outside the disc
   set_weight(p, s, Filter::kMotion, 0.0);   // lesion motion
   s.map.setTo(0);
   o = attention_step(p, s, in);
-  EXPECT_EQ(o.centre, cv::Point(10, 10));
+  EXPECT_EQ(o.centre, cv::Point(14, 14));  // centroid (13.5, 13.5)
   EXPECT_EQ(s.map.at<float>(70, 90), 0.f);
 }
 
@@ -70,8 +72,19 @@ TEST(Attention, EmptyMapHasNoCentreAndRegionsAreClipped) {
   EXPECT_FALSE(attention_step(p, s, in).valid);
   in[1] = {box({120, 120, 20, 20})};
   const AttentionOutput o = attention_step(p, s, in);
-  EXPECT_EQ(o.centre, cv::Point(120, 120));
+  EXPECT_EQ(o.centre, cv::Point(124, 124));  // clipped box 120..127: centroid 123.5
   EXPECT_NEAR(cv::sum(s.map)[0], 64 * (1 - p.decay), 1e-4);
+}
+
+TEST(Attention, OverlapOfTwoFiltersWins) {
+  AttentionParams p;
+  AttentionState s;
+  FilterRegions in;
+  in[0] = {box({10, 10, 30, 30})};
+  in[1] = {box({30, 20, 30, 10})};  // overlap x 30..39, y 20..29
+  const AttentionOutput o = attention_step(p, s, in);
+  EXPECT_NEAR(o.value, 2 * (1 - p.decay), 1e-6);
+  EXPECT_EQ(o.centre, cv::Point(34, 24));  // (34.5, 24.5) rounded half to even
 }
 
 TEST(Attention, BadInputIsRefusedAndChangesNothing) {

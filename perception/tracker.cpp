@@ -18,6 +18,7 @@ void validate(const TrackerParams& p) {
               "TrackerParams.search_size must be >= 1 and fit in the frame with the patch, got " << p.search_size);
   COG_REQUIRE(std::isfinite(p.max_rms_error) && p.max_rms_error > 0,
               "TrackerParams.max_rms_error must be > 0, got " << p.max_rms_error);
+  COG_REQUIRE(p.max_frames_tracked >= 0, "TrackerParams.max_frames_tracked must be >= 0");
 }
 
 cv::Rect patch_rect(const TrackerParams& p, cv::Point position) {
@@ -46,6 +47,10 @@ TrackerOutput tracker_step(const TrackerParams& p, TrackerState& s, const cv::Ma
               "tracker: attention centre (" << attention_centre.x << ", " << attention_centre.y
                                             << ") is outside the frame");
   TrackerOutput out;
+  if (s.tracking && p.max_frames_tracked > 0 && s.frames_tracked >= p.max_frames_tracked && attention_valid) {
+    out.expired = true;
+    tracker_release(s);
+  }
   if (s.tracking) {
     const cv::Point predicted(s.position.x + cvRound(expected_shift.x), s.position.y + cvRound(expected_shift.y));
     // Candidate top-left corners: search_size x search_size around the predicted patch.
@@ -58,10 +63,23 @@ TrackerOutput tracker_step(const TrackerParams& p, TrackerState& s, const cv::Ma
     bool found = false;
     if (area.width >= p.patch_size && area.height >= p.patch_size) {
       cv::matchTemplate(rgb(area), s.patch, s.result, cv::TM_SQDIFF);
+      // Tie-break toward the prediction: add 0.01 d^2 (d = candidate's distance from the
+      // predicted place, pixels). One grey level of real difference over the patch costs
+      // 108, so this only decides between equally good matches (e.g. a uniform patch).
+      const cv::Point pred_in_result = centre_patch.tl() - area.tl();
+      for (int y = 0; y < s.result.rows; ++y) {
+        float* row = s.result.ptr<float>(y);
+        for (int x = 0; x < s.result.cols; ++x) {
+          const int dx = x - pred_in_result.x, dy = y - pred_in_result.y;
+          row[x] += 0.01f * static_cast<float>(dx * dx + dy * dy);
+        }
+      }
       double best = 0;
       cv::Point loc;
       cv::minMaxLoc(s.result, &best, nullptr, &loc, nullptr);
-      out.rms_error = std::sqrt(std::max(0.0, best) / (p.patch_size * p.patch_size * 3.0));
+      const int ddx = loc.x - pred_in_result.x, ddy = loc.y - pred_in_result.y;
+      const double ssd = best - 0.01 * (ddx * ddx + ddy * ddy);  // remove the tie-break term
+      out.rms_error = std::sqrt(std::max(0.0, ssd) / (p.patch_size * p.patch_size * 3.0));
       if (out.rms_error <= p.max_rms_error) {
         found = true;
         const cv::Point tl = area.tl() + loc;

@@ -9,7 +9,9 @@
 // as an RMS error in grey levels per channel, rms = sqrt(SSD / (6*6*3)). The target is
 // lost when rms > max_rms_error (default 30 grey levels, about 12% of full scale: a
 // patch that has merely moved or dimmed a little still matches; a patch that has left
-// for a plain background does not).
+// for a plain background does not). Equally good matches (a uniform patch inside a
+// uniform object) go to the candidate nearest the prediction, so the target does not drift.
+// The 10x10 candidates are displacements -5..+4 from the prediction in x and y.
 #include <opencv2/core.hpp>
 
 namespace cog::perception {
@@ -20,6 +22,10 @@ struct TrackerParams {
   int patch_size = 6;             ///< side of the target patch (pixels); thesis: 6
   int search_size = 10;           ///< side of the square of candidate positions (pixels); thesis: 10
   double max_rms_error = 30;      ///< worst acceptable match, RMS grey levels per channel (0..255)
+  /// Longest a target is held before a new one is taken from attention (frames; 0 = no
+  /// limit). Our choice, 3 s at 30 Hz, after the thesis' "a new target will usually get
+  /// its attention every few seconds"; it keeps the tracker from holding a blank patch forever.
+  long max_frames_tracked = 90;
 };
 
 /// The current target.
@@ -38,6 +44,7 @@ struct TrackerOutput {
   cv::Point position{-1, -1};  ///< target pixel (valid when tracking)
   bool lost = false;           ///< the previous target was lost this step
   bool acquired = false;       ///< a new target was taken from attention this step
+  bool expired = false;        ///< the previous target was dropped after max_frames_tracked
   double rms_error = 0;        ///< RMS error of this step's match (grey levels); 0 on acquisition
 };
 

@@ -78,6 +78,20 @@ TEST(Tracker, LostAfterAJumpAndReacquiredFromAttention) {
   EXPECT_EQ(s.acquisitions, 2);
 }
 
+TEST(Tracker, TargetExpiresAfterMaxFramesWhenAttentionOffersAnother) {
+  TrackerParams p;
+  p.max_frames_tracked = 5;
+  TrackerState s;
+  const cv::Point c(30, 40);
+  const cv::Mat f = object_frame(c);
+  tracker_step(p, s, f, c, true, {0, 0});
+  for (int i = 0; i < 5; ++i) EXPECT_FALSE(tracker_step(p, s, f, {90, 90}, true, {0, 0}).expired);
+  const TrackerOutput o = tracker_step(p, s, f, {90, 90}, true, {0, 0});
+  EXPECT_TRUE(o.expired);
+  EXPECT_TRUE(o.acquired);
+  EXPECT_EQ(o.position, cv::Point(90, 90));
+}
+
 TEST(Tracker, PatchIsKeptInsideTheFrame) {
   TrackerParams p;
   EXPECT_EQ(patch_rect(p, {0, 0}), cv::Rect(0, 0, 6, 6));

@@ -1,0 +1,80 @@
+#include "perception/vision_pipeline.hpp"
+
+#include <cmath>
+
+#include "common/check.hpp"
+
+namespace cog::perception {
+
+VisionParams make_vision_params(int width, int height) {
+  VisionParams p;
+  p.width = p.vividness.width = p.skin.width = p.motion.width = p.attention.width = p.tracker.width = width;
+  p.height = p.vividness.height = p.skin.height = p.motion.height = p.attention.height = p.tracker.height = height;
+  p.camera.width = width;
+  p.camera.height = height;
+  return p;
+}
+
+void validate(const VisionParams& p) {
+  validate(p.vividness);
+  validate(p.skin);
+  validate(p.motion);
+  validate(p.attention);
+  validate(p.tracker);
+  validate(p.features);
+  validate(p.camera);
+  if (p.log_polar_fovea) validate(p.log_polar);
+  COG_REQUIRE(std::isfinite(p.switch_saliency_ratio) && p.switch_saliency_ratio >= 0 && p.switch_saliency_ratio <= 1,
+              "VisionParams.switch_saliency_ratio must be in [0, 1], got " << p.switch_saliency_ratio);
+  auto same = [&](int w, int h, const char* what) {
+    COG_REQUIRE(w == p.width && h == p.height,
+                "VisionParams: " << what << " size " << w << "x" << h << " differs from " << p.width << "x" << p.height);
+  };
+  same(p.vividness.width, p.vividness.height, "vividness");
+  same(p.skin.width, p.skin.height, "skin");
+  same(p.motion.width, p.motion.height, "motion");
+  same(p.attention.width, p.attention.height, "attention");
+  same(p.tracker.width, p.tracker.height, "tracker");
+  same(p.camera.width, p.camera.height, "camera");
+}
+
+VisionOutput vision_step(const VisionParams& p, VisionState& s, const cv::Mat& rgb, const HeadPose& pose) {
+  // Validate everything first, so no stage is left half-updated by bad input.
+  validate(p);
+  require_rgb_frame(rgb, p.width, p.height, "vision frame");
+  for (std::size_t i = 0; i < kHeadJoints; ++i)
+    COG_REQUIRE(std::isfinite(pose[i]), "vision: head joint " << kHeadJointNames[i] << " is not finite");
+
+  VisionOutput out;
+  out.regions[static_cast<std::size_t>(Filter::kVividness)] = vividness_step(p.vividness, s.vividness, rgb);
+  out.regions[static_cast<std::size_t>(Filter::kSkin)] = skin_step(p.skin, s.skin, rgb);
+  out.regions[static_cast<std::size_t>(Filter::kMotion)] = motion_step(p.motion, s.motion, rgb);
+  out.motion_suppressed = s.motion.suppressed;
+  out.attention = attention_step(p.attention, s.attention, out.regions);
+
+  if (s.tracker.tracking && out.attention.valid && p.switch_saliency_ratio > 0 &&
+      s.attention.map.at<float>(s.tracker.position) < p.switch_saliency_ratio * out.attention.value) {
+    tracker_release(s.tracker);
+    out.switched = true;
+  }
+  if (s.has_pose && s.tracker.tracking)
+    out.expected_shift = expected_pixel_shift(p.camera, s.last_pose, pose, Eye::kRight, s.tracker.position);
+  out.tracker = tracker_step(p.tracker, s.tracker, rgb, out.attention.centre, out.attention.valid, out.expected_shift);
+  s.last_pose = pose;
+  s.has_pose = true;
+
+  for (std::size_t f = 0; f < kFilterCount; ++f)
+    for (const Region& r : out.regions[f])
+      out.region_gaze[f].push_back(pixel_to_gaze(p.camera, pose, Eye::kRight, r.centre));
+  out.target_valid = out.tracker.tracking;
+  if (out.target_valid) {
+    out.target_gaze = pixel_to_gaze(p.camera, pose, Eye::kRight, out.tracker.position);
+    out.features = target_features(p.features, rgb, s.vividness.chroma, s.skin.skin, s.motion.moving,
+                                   out.tracker.position);
+    if (p.log_polar_fovea) to_log_polar(p.log_polar, rgb, out.tracker.position, out.fovea);
+  }
+  ++s.frames;
+  return out;
+}
+
+}  // namespace cog::perception

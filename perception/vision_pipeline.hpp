@@ -1,0 +1,78 @@
+#pragma once
+// The whole vision front end for one frame of the right wide camera (thesis Fig. 4-5):
+// vividness, skin and motion filters -> attention map -> tracker (anticipating the image
+// shift caused by the head's motion since the last frame) -> target features and gaze
+// angles in the shoulder frame. A module wrapper only has to feed frames and head poses
+// and publish the output. Frames are CV_8UC3 RGB (see region.hpp).
+#include <array>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "perception/attention.hpp"
+#include "perception/features.hpp"
+#include "perception/gaze.hpp"
+#include "perception/log_polar.hpp"
+#include "perception/motion.hpp"
+#include "perception/skin_tone.hpp"
+#include "perception/tracker.hpp"
+#include "perception/vividness.hpp"
+
+namespace cog::perception {
+
+/// Constant parameters of the pipeline (each stage's own, plus the camera).
+struct VisionParams {
+  int width = 128, height = 128;  ///< frame size (pixels); copied into the stages by make_vision_params
+  VividnessParams vividness;
+  SkinParams skin;
+  MotionParams motion;
+  AttentionParams attention;
+  TrackerParams tracker;
+  FeatureParams features;
+  CameraModel camera;             ///< the right wide camera
+  /// A held target whose saliency has fallen below this fraction of the attention maximum
+  /// is dropped and a new one taken (0 = never). Our addition: without it the tracker can
+  /// hold a blank patch where an object used to be (a blank patch always matches itself).
+  double switch_saliency_ratio = 0.1;
+  bool log_polar_fovea = false;   ///< also produce a log-polar view around the target
+  LogPolarParams log_polar;
+};
+
+/// Default parameters for frames of the given size (every stage set to that size).
+VisionParams make_vision_params(int width = 128, int height = 128);
+
+/// All stage states, plus the head pose of the previous frame.
+struct VisionState {
+  VividnessState vividness;
+  SkinState skin;
+  MotionState motion;
+  AttentionState attention;
+  TrackerState tracker;
+  bool has_pose = false;
+  HeadPose last_pose{};
+  long frames = 0;
+};
+
+/// Everything one frame yields.
+struct VisionOutput {
+  FilterRegions regions;                                ///< per filter (Filter order), strongest first
+  std::array<std::vector<GazeAngles>, kFilterCount> region_gaze;  ///< each region centre as shoulder-frame gaze
+  bool motion_suppressed = false;                       ///< the motion filter saw too much motion
+  AttentionOutput attention;                            ///< the centre of attention (pixels)
+  TrackerOutput tracker;                                ///< the tracked target (pixels)
+  bool switched = false;                                ///< the held target was dropped as no longer salient
+  cv::Point2f expected_shift;                           ///< image shift anticipated from head motion (pixels)
+  bool target_valid = false;                            ///< tracker holds a target
+  GazeAngles target_gaze;                               ///< target as shoulder-frame gaze (rad), if valid
+  FeatureVector features{};                             ///< features of the target window (0..1), if valid
+  cv::Mat fovea;                                        ///< log-polar view around the target, if enabled and valid
+};
+
+/// Checks every stage's parameters and that their frame sizes agree; throws cog::InputError.
+void validate(const VisionParams& p);
+
+/// Processes one RGB frame seen at head pose `pose` (rad). Bad frame, bad pose or bad
+/// params -> cog::InputError before any state changes.
+VisionOutput vision_step(const VisionParams& p, VisionState& s, const cv::Mat& rgb, const HeadPose& pose);
+
+}  // namespace cog::perception
