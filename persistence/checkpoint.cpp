@@ -112,19 +112,20 @@ std::vector<std::string> unknown_kinds(const Checkpoint& cp,
   return {unknown.begin(), unknown.end()};
 }
 
-std::vector<msg::Connection> dangling_connections(const Checkpoint& cp) {
+std::vector<msg::Connection> dangling_connections(const Checkpoint& cp, const IsRunning& is_running) {
   std::set<std::string> names;
   for (const auto& r : cp.modules) names.insert(r.spec().name());
   std::vector<msg::Connection> out;
   for (const auto& r : cp.modules)
     for (const auto& c : r.connections())
-      if (!names.count(c.dst_module())) out.push_back(c);
+      if (!names.count(c.dst_module()) && !(is_running && is_running(c.dst_module()))) out.push_back(c);
   return out;
 }
 
-void require_restorable(const Checkpoint& cp, const std::function<bool(const std::string&)>& is_known) {
+void require_restorable(const Checkpoint& cp, const std::function<bool(const std::string&)>& is_known,
+                        const IsRunning& is_running) {
   auto kinds = unknown_kinds(cp, is_known);
-  auto dangling = dangling_connections(cp);
+  auto dangling = dangling_connections(cp, is_running);
   if (kinds.empty() && dangling.empty()) return;
   std::ostringstream os;
   os << "refusing to restore checkpoint " << cp.meta.id() << ":";
@@ -136,7 +137,7 @@ void require_restorable(const Checkpoint& cp, const std::function<bool(const std
   if (!dangling.empty()) {
     const auto& c = dangling.front();
     os << " " << dangling.size() << " connection" << (dangling.size() > 1 ? "s" : "")
-       << " to modules not in the checkpoint (first " << c.src_module() << "." << c.src_port() << " -> "
+       << " to modules neither in the checkpoint nor running (first " << c.src_module() << "." << c.src_port() << " -> "
        << c.dst_module() << "." << c.dst_port() << ")";
   }
   throw InputError(os.str());

@@ -86,10 +86,17 @@ class CheckpointBuilder {
 std::vector<std::string> unknown_kinds(const Checkpoint& cp,
                                        const std::function<bool(const std::string&)>& is_known);
 
-/// Connections of cp whose destination module is not in cp, in record order.
-std::vector<msg::Connection> dangling_connections(const Checkpoint& cp);
+/// Predicate on a module name: is a module of that name already running outside cp.
+using IsRunning = std::function<bool(const std::string&)>;
 
-/// Throws cog::InputError naming the unknown kinds (and dangling connections) of cp, if any.
-void require_restorable(const Checkpoint& cp, const std::function<bool(const std::string&)>& is_known);
+/// Connections of cp whose destination module is neither in cp nor running (is_running
+/// may be empty: nothing runs), in record order. A partial checkpoint (some modules
+/// only) can connect to modules that run already.
+std::vector<msg::Connection> dangling_connections(const Checkpoint& cp, const IsRunning& is_running = {});
+
+/// Throws cog::InputError naming the unknown kinds and dangling connections of cp, if
+/// any; the integrator calls it before spawning anything.
+void require_restorable(const Checkpoint& cp, const std::function<bool(const std::string&)>& is_known,
+                        const IsRunning& is_running = {});
 
 }  // namespace cog::persistence

@@ -60,6 +60,22 @@ TEST(Store, CreatesWithAFormatMarker) {
   EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(dir) / "CURRENT"));
 }
 
+TEST(Store, AdoptsAnEmptyRocksDbLeftByACrashBeforeTheMarker) {
+  const auto dir = scratch_dir("adopt_empty");
+  {
+    rocksdb::Options o;
+    o.create_if_missing = true;
+    rocksdb::DB* raw = nullptr;
+    ASSERT_TRUE(rocksdb::DB::Open(o, dir, &raw).ok());
+    delete raw;
+  }
+  {
+    auto store = CheckpointStore::open(dir);
+    EXPECT_EQ(store.write(make_synthetic(1, small_shape())), 1u);
+  }
+  EXPECT_EQ(all_keys(dir).front(), "!format");
+}
+
 TEST(Store, WriteThenLoadRoundTripsEveryField) {
   const auto dir = scratch_dir("roundtrip");
   auto store = CheckpointStore::open(dir);

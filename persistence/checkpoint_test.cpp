@@ -172,6 +172,11 @@ TEST(Restore, DanglingConnectionsAndRefusal) {
     EXPECT_NE(msg.find("unknown module kind 'odd'"), std::string::npos) << msg;
     EXPECT_NE(msg.find("a.out -> ghost.in"), std::string::npos) << msg;
   }
+  // A partial checkpoint may connect to a module that runs already.
+  auto ghost_runs = [](const std::string& n) { return n == "ghost"; };
+  EXPECT_TRUE(dangling_connections(cp, ghost_runs).empty());
+  EXPECT_NO_THROW(require_restorable(cp, all_known, ghost_runs));
+  EXPECT_THROW(require_restorable(cp, all_known), InputError);
   cp.modules[0].mutable_connections()->RemoveLast();
   EXPECT_NO_THROW(require_restorable(cp, all_known));
   EXPECT_THROW(require_restorable(cp, [](const std::string& k) { return k != "odd"; }), InputError);

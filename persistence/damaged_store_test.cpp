@@ -127,6 +127,10 @@ TEST(Damaged, NewerFormatIsRefused) {
     ASSERT_TRUE(db.Put(rocksdb::WriteOptions(), keys::format_marker(), marker_value(kFormatVersion + 1)).ok());
   });
   refused(dir, "newer format: written in format version 2, this build reads version 1");
+  with_raw_db(dir, [](rocksdb::DB& db) {
+    ASSERT_TRUE(db.Put(rocksdb::WriteOptions(), keys::format_marker(), marker_value(0)).ok());
+  });
+  refused(dir, "corrupt database (unsupported format version 0)");
 }
 
 TEST(Damaged, GarbageInSstIsRefused) {
