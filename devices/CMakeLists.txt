@@ -14,3 +14,5 @@ cog_test(devices_sim_test SOURCES cog_sim_test.cpp DEPS cog_devices)
 cog_test(devices_render_test SOURCES renderer_test.cpp DEPS cog_devices)
 cog_test(devices_trainer_test SOURCES trainer_test.cpp DEPS cog_devices)
 cog_test(devices_adapters_test SOURCES sim_devices_test.cpp DEPS cog_devices)
+
+cog_bench(devices_bench SOURCES sim_bench.cpp DEPS cog_devices)

@@ -1,0 +1,92 @@
+// Speed of the simulated Cog: robot-seconds simulated per wall-clock second (the
+// "x_realtime" counter), for physics alone, physics with the trainer, and physics with
+// all four eye cameras rendered at 30 frames per robot-second through EGL/llvmpipe.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "devices/cog_sim.hpp"
+#include "devices/renderer.hpp"
+#include "devices/trainer.hpp"
+
+namespace {
+
+using namespace cog::devices;
+
+// A postural PD on every torque joint, as meso would send.
+void hold(CogSim& sim) {
+  for (std::size_t i = 0; i < kTorqueJoints.size(); ++i) {
+    const auto j = kTorqueJoints[i];
+    const double kp = i >= kFirstEncoderJoint ? 800.0 : 30.0, kd = i >= kFirstEncoderJoint ? 80.0 : 2.0;
+    set_torque(sim, j, -kp * joint_angle(sim, j) - kd * joint_velocity(sim, j));
+  }
+}
+
+// One robot-second: torques every 1 ms step (the boards' command rate here).
+void BM_Physics(benchmark::State& state) {
+  auto sim = make_cog_sim(CogSimParams{});
+  for (auto _ : state) {
+    for (int i = 0; i < 1000; ++i) {
+      hold(*sim);
+      step(*sim, 1);
+    }
+    benchmark::DoNotOptimize(sim->data->qpos[0]);
+  }
+  state.counters["x_realtime"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_Physics)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One robot-second with the trainer squeezing the hand and walking the person about.
+void BM_PhysicsWithTrainer(benchmark::State& state) {
+  auto sim = make_cog_sim(CogSimParams{});
+  Trainer tr = make_trainer(*sim);
+  walk_person(tr, {{0.0, 2.0, 1.0}, {1e6, 2.0, -1.0}});
+  for (auto _ : state) {
+    squeeze(tr, *sim, "finger_inner", sim_time(*sim), 2.0, 0.5);
+    for (int i = 0; i < 1000; ++i) {
+      hold(*sim);
+      trainer_step(tr, *sim, 1);
+    }
+  }
+  state.counters["x_realtime"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_PhysicsWithTrainer)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One robot-second with 4 cameras x 30 frames (120 renders of 128x128).
+void BM_PhysicsAndFourCameras(benchmark::State& state) {
+  auto sim = make_cog_sim(CogSimParams{});
+  Renderer renderer(*sim);
+  Image frame;
+  for (auto _ : state) {
+    for (int i = 0; i < 1000; ++i) {
+      hold(*sim);
+      step(*sim, 1);
+      // A frame is due every 1/30 s of robot time: steps 33, 66, 100, ... of each second.
+      if ((i + 1) * 30 / 1000 != i * 30 / 1000)
+        for (auto cam : kCameras) {
+          renderer.render_into(*sim, cam, frame);
+          benchmark::DoNotOptimize(frame.rgb.data());
+        }
+    }
+  }
+  state.counters["x_realtime"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+  state.SetLabel(renderer.gl_renderer());
+}
+BENCHMARK(BM_PhysicsAndFourCameras)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One 128x128 frame.
+void BM_RenderOneFrame(benchmark::State& state) {
+  auto sim = make_cog_sim(CogSimParams{});
+  Renderer renderer(*sim);
+  Image frame;
+  for (auto _ : state) {
+    renderer.render_into(*sim, "right_wide", frame);
+    benchmark::DoNotOptimize(frame.rgb.data());
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_RenderOneFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
