@@ -9,3 +9,6 @@ cog_test(pamet_test SOURCES
   action_model_test.cpp actor_test.cpp trigger_model_test.cpp emotion_test.cpp transform_test.cpp
   serialize_test.cpp
   DEPS cog_pamet)
+cog_test(pamet_finger_robot_test SOURCES finger_robot_test.cpp DEPS cog_pamet)
+
+cog_bench(pamet_bench SOURCES pamet_bench.cpp DEPS cog_pamet)

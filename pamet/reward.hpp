@@ -11,7 +11,8 @@ namespace cog::pamet {
 struct RewardParams {
   double dt = 0.02;               // sample period (s)
   std::size_t smooth_half = 5;    // half-width of the centred moving average (samples)
-  double rise_threshold = 0.2;    // dR/dt above this marks a pulse (reward units/s)
+  double rise_threshold = 0.5;    // dR/dt above this marks a pulse (reward units/s): a squeeze
+                                  // (two channels at 1) lifts emo/happy by ~1/s, a light tap ~0.3/s
   double refractory_s = 1.0;      // minimum time between two events (s)
   bool detrend = true;            // subtract the batch's least-squares line first
 };
