@@ -35,21 +35,19 @@ find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 enable_testing()
 
-# Layer 0-1: schemas and shared utilities.
-add_subdirectory(messages)
-add_subdirectory(common)
-# Layer 2: pure models (no CAF).
-add_subdirectory(meso)
-add_subdirectory(perception)
-add_subdirectory(pamet)
-add_subdirectory(devices)
-add_subdirectory(persistence)
-# Layer 3-4: module runtime and what stands on it.
-add_subdirectory(actors)
-add_subdirectory(supervision)
-# Layer 6: the command line, cross-cutting tests.
-add_subdirectory(apps)
-add_subdirectory(tests)
+# COG_SKIP: folders to leave out of this build tree (for working on one subsystem
+# while another is mid-edit), e.g. -DCOG_SKIP="devices;pamet".
+set(COG_SKIP "" CACHE STRING "folders to leave out of the build")
+set(COG_FOLDERS
+  messages common                             # layer 0-1: schemas, utilities
+  meso perception pamet devices persistence   # layer 2: pure models (no CAF)
+  actors supervision                          # layer 3-4: module runtime and above
+  apps tests)                                 # layer 6: command line, cross-cutting tests
+foreach(f ${COG_FOLDERS})
+  if(NOT f IN_LIST COG_SKIP)
+    add_subdirectory(${f})
+  endif()
+endforeach()
 
 get_property(_benches GLOBAL PROPERTY COG_BENCHES)
 add_custom_target(benches DEPENDS ${_benches})

@@ -1,0 +1,308 @@
+#include "actors/generic_kinds.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+#include "common/check.hpp"
+#include "messages/payloads.pb.h"
+
+namespace cog::actors {
+namespace {
+
+double read_double_param(const std::string& bytes, double dflt) {
+  if (bytes.size() != sizeof(double)) return dflt;
+  double v;
+  std::memcpy(&v, bytes.data(), sizeof v);
+  return std::isfinite(v) ? v : dflt;
+}
+std::string write_double_param(double v) { return std::string(reinterpret_cast<const char*>(&v), sizeof v); }
+
+std::vector<double> read_vector_param(const std::string& bytes) {
+  std::vector<double> v(bytes.size() / sizeof(double));
+  if (!v.empty()) std::memcpy(v.data(), bytes.data(), v.size() * sizeof(double));
+  return v;
+}
+std::string write_vector_param(const std::vector<double>& v) {
+  return std::string(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+}
+
+msg::Vector make_vector(double t, const std::vector<double>& v) {
+  msg::Vector out;
+  out.set_t(t);
+  out.mutable_v()->Add(v.begin(), v.end());
+  return out;
+}
+
+// ------------------------------------------------------------------ signal
+class SignalBody : public Body {
+ public:
+  explicit SignalBody(const msg::ModuleSpec& s)
+      : shape_(param_string(s, "shape", "sine")),
+        freq_(param_double(s, "freq", 1.0)),
+        amp_(param_double(s, "amp", 1.0)),
+        offset_(param_double(s, "offset", 0.0)),
+        dim_(static_cast<int>(param_int(s, "dim", 1))) {}
+  void on_tick(BodyContext& ctx) override {
+    const double t = ctx.now();
+    std::vector<double> v(dim_);
+    for (int i = 0; i < dim_; ++i) {
+      const double phase = 2 * M_PI * freq_ * t + i * M_PI / 2;
+      double x = 0;
+      if (shape_ == "sine") x = std::sin(phase);
+      else if (shape_ == "square") x = std::sin(phase) >= 0 ? 1.0 : -1.0;
+      else if (shape_ == "ramp") x = 2.0 * (freq_ * t - std::floor(freq_ * t)) - 1.0;
+      else if (shape_ == "noise") x = ctx.rng().normal();
+      else x = 1.0;
+      v[i] = offset_ + amp_ * x;
+    }
+    ctx.emit(out_, make_payload(make_vector(t, v)));
+  }
+  void start(BodyContext& ctx) override { out_ = ctx.port("STATE.out"); }
+
+ private:
+  std::string shape_;
+  double freq_, amp_, offset_;
+  int dim_;
+  std::size_t out_ = 0;
+};
+
+ModuleDecl declare_signal(const msg::ModuleSpec& s) {
+  const auto shape = param_string(s, "shape", "sine");
+  COG_REQUIRE(shape == "sine" || shape == "square" || shape == "ramp" || shape == "noise" || shape == "constant",
+              s.name() << ": unknown shape '" << shape << "' (sine, square, ramp, noise, constant)");
+  const long dim = param_int(s, "dim", 1);
+  COG_REQUIRE(dim >= 1 && dim <= 4096, s.name() << ": dim must be 1..4096, got " << dim);
+  const double rate = param_double(s, "rate", 50.0);
+  COG_REQUIRE(rate > 0 && rate <= 10000, s.name() << ": rate must be in (0, 10000] Hz, got " << rate);
+  param_double(s, "freq", 1.0);
+  param_double(s, "amp", 1.0);
+  param_double(s, "offset", 0.0);
+  ModuleDecl d;
+  d.ports.push_back(outport("STATE.out", vector_type(static_cast<std::uint32_t>(dim))));
+  d.rate_hz = rate;
+  return d;
+}
+
+// ----------------------------------------------------------------- lowpass
+class LowpassBody : public Body {
+ public:
+  explicit LowpassBody(const msg::ModuleSpec& s) : tau_(param_double(s, "tau", 0.2)) {}
+  void start(BodyContext& ctx) override {
+    in_ = ctx.port("STATE.in");
+    out_ = ctx.port("STATE.out");
+    y_ = read_vector_param(ctx.params());
+  }
+  void on_input(BodyContext& ctx, std::size_t port) override {
+    double t;
+    std::vector<double> v;
+    if (!payload_values(ctx.take(port), t, v)) return;
+    if (y_.size() != v.size()) {
+      y_ = v;
+    } else {
+      const double a = 1.0 - std::exp(-std::max(0.0, t - t_) / tau_);
+      for (size_t i = 0; i < v.size(); ++i) y_[i] += a * (v[i] - y_[i]);
+    }
+    t_ = t;
+    ctx.emit(out_, make_payload(make_vector(t, y_)));
+  }
+
+ private:
+  double tau_;
+  double t_ = 0;
+  std::vector<double> y_;
+  std::size_t in_ = 0, out_ = 0;
+};
+
+ModuleDecl declare_lowpass(const msg::ModuleSpec& s) {
+  const double tau = param_double(s, "tau", 0.2);
+  COG_REQUIRE(tau > 0, s.name() << ": tau must be positive, got " << tau);
+  ModuleDecl d;
+  d.ports.push_back(inport("STATE.in", vector_type(0)));
+  d.ports.push_back(outport("STATE.out", vector_type(0)));
+  return d;
+}
+
+// ------------------------------------------------------------- accumulator
+class AccumulatorBody : public Body {
+ public:
+  void start(BodyContext& ctx) override {
+    out_ = ctx.port("STATE.sum");
+    sum_ = read_vector_param(ctx.params());
+    report(ctx);
+  }
+  void on_input(BodyContext& ctx, std::size_t port) override {
+    double t;
+    std::vector<double> v;
+    if (!payload_values(ctx.take(port), t, v)) return;
+    if (sum_.size() != v.size()) sum_.assign(v.size(), 0.0);
+    for (size_t i = 0; i < v.size(); ++i) sum_[i] += v[i];
+    ctx.save_params(write_vector_param(sum_));
+    report(ctx);
+    ctx.emit(out_, make_payload(make_vector(t, sum_)));
+  }
+
+ private:
+  void report(BodyContext& ctx) {
+    std::string s = "sum=";
+    for (size_t i = 0; i < sum_.size(); ++i) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%s%.6g", i ? "," : "", sum_[i]);
+      s += buf;
+    }
+    ctx.set_status(s);
+  }
+  std::vector<double> sum_;
+  std::size_t out_ = 0;
+};
+
+ModuleDecl declare_accumulator(const msg::ModuleSpec&) {
+  ModuleDecl d;
+  d.ports.push_back(inport("STATE.in", vector_type(0)));
+  d.ports.push_back(outport("STATE.sum", vector_type(0)));
+  return d;
+}
+
+// ---------------------------------------------------------------- recorder
+class RecorderBody : public Body {
+ public:
+  explicit RecorderBody(const msg::ModuleSpec& s) : path_(param_string(s, "file", "")) {}
+  void start(BodyContext& ctx) override {
+    f_.open(path_, std::ios::app);
+    COG_REQUIRE(f_, ctx.spec().name() << ": cannot open " << path_ << " for writing");
+  }
+  void on_input(BodyContext& ctx, std::size_t port) override {
+    double t;
+    std::vector<double> v;
+    const Payload& p = ctx.take(port);
+    if (payload_values(p, t, v)) {
+      f_ << t;
+      for (double x : v) f_ << ',' << x;
+      f_ << '\n';
+    } else {
+      f_ << payload_time(p) << ",\"" << payload_to_text(p) << "\"\n";
+    }
+    f_.flush();
+  }
+
+ private:
+  std::string path_;
+  std::ofstream f_;
+};
+
+ModuleDecl declare_recorder(const msg::ModuleSpec& s) {
+  COG_REQUIRE(!param_string(s, "file", "").empty(), s.name() << ": recorder needs file=PATH");
+  ModuleDecl d;
+  d.ports.push_back(inport("STATE.in", vector_type(0)));
+  d.detached = true;  // blocking file I/O stays off the shared scheduler
+  return d;
+}
+
+// --------------------------------------------------------------------- age
+class AgeBody : public Body {
+ public:
+  explicit AgeBody(const msg::ModuleSpec& s)
+      : rate_(param_double(s, "rate", 1.0)), start_days_(param_double(s, "start_days", 0.0)) {}
+  void start(BodyContext& ctx) override {
+    out_ = ctx.port("STATE.age");
+    adjust_ = ctx.port("CTL.adjust");
+    age_days_ = ctx.params().empty() ? start_days_ : read_double_param(ctx.params(), start_days_);
+    last_t_ = ctx.now();
+  }
+  void on_tick(BodyContext& ctx) override {
+    advance(ctx);
+    msg::Vector v;
+    v.set_t(ctx.now());
+    v.add_v(age_days_);
+    ctx.emit(out_, make_payload(std::move(v)));
+  }
+  void on_input(BodyContext& ctx, std::size_t port) override {
+    double t;
+    std::vector<double> v;
+    if (port != adjust_ || !payload_values(ctx.take(port), t, v) || v.size() != 1 || !std::isfinite(v[0])) return;
+    advance(ctx);
+    age_days_ = std::max(0.0, age_days_ + v[0]);
+    ctx.save_params(write_double_param(age_days_));
+  }
+
+ private:
+  void advance(BodyContext& ctx) {
+    const double t = ctx.now();
+    age_days_ += rate_ * (t - last_t_) / 86400.0;
+    last_t_ = t;
+    ctx.save_params(write_double_param(age_days_));
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "age=%.6f days", age_days_);
+    ctx.set_status(buf);
+  }
+  double rate_, start_days_;
+  double age_days_ = 0, last_t_ = 0;
+  std::size_t out_ = 0, adjust_ = 0;
+};
+
+ModuleDecl declare_age(const msg::ModuleSpec& s) {
+  const double rate = param_double(s, "rate", 1.0);
+  COG_REQUIRE(rate >= 0 && rate <= 1e7, s.name() << ": rate must be in [0, 1e7], got " << rate);
+  COG_REQUIRE(param_double(s, "start_days", 0.0) >= 0, s.name() << ": start_days must be >= 0");
+  ModuleDecl d;
+  d.ports.push_back(outport("STATE.age", vector_type(1, {"days"})));
+  d.ports.push_back(inport("CTL.adjust", vector_type(1, {"days"})));
+  d.rate_hz = 1.0;
+  return d;
+}
+
+template <class B>
+ModuleKind kind(std::string name, std::string desc, ModuleDecl (*declare)(const msg::ModuleSpec&)) {
+  return ModuleKind{std::move(name), std::move(desc), declare,
+                    [](const msg::ModuleSpec& s) -> std::unique_ptr<Body> {
+                      if constexpr (std::is_constructible_v<B, const msg::ModuleSpec&>)
+                        return std::make_unique<B>(s);
+                      else
+                        return std::make_unique<B>();
+                    }};
+}
+
+}  // namespace
+
+void register_generic_kinds(KindRegistry& reg) {
+  reg.add(kind<SignalBody>("signal", "signal source: sine, square, ramp, noise or constant", declare_signal));
+  reg.add(kind<LowpassBody>("lowpass", "first-order low-pass filter (tau s)", declare_lowpass));
+  reg.add(kind<AccumulatorBody>("accumulator", "running sum kept in parameter memory", declare_accumulator));
+  reg.add(kind<RecorderBody>("recorder", "writes port streams to a file", declare_recorder));
+  reg.add(kind<AgeBody>("age", "the robot's age in days, broadcast each robot-second", declare_age));
+}
+
+std::vector<msg::ModuleSpec> example_network_modules() {
+  auto spec = [](std::string kind, std::string name, std::map<std::string, std::string> params) {
+    msg::ModuleSpec s;
+    s.set_kind(std::move(kind));
+    s.set_name(std::move(name));
+    for (auto& [k, v] : params) (*s.mutable_params())[k] = v;
+    return s;
+  };
+  return {
+      spec("signal", "example/sine", {{"shape", "sine"}, {"freq", "0.5"}, {"dim", "2"}, {"rate", "50"}}),
+      spec("signal", "example/noise", {{"shape", "noise"}, {"amp", "0.1"}, {"dim", "2"}, {"rate", "20"}}),
+      spec("lowpass", "example/smooth", {{"tau", "0.3"}}),
+      spec("accumulator", "example/sum", {}),
+      spec("age", "age", {{"rate", "1"}}),
+  };
+}
+
+std::vector<msg::Connection> example_network_connections() {
+  auto conn = [](std::string sm, std::string sp, std::string dm, std::string dp) {
+    msg::Connection c;
+    c.set_src_module(std::move(sm));
+    c.set_src_port(std::move(sp));
+    c.set_dst_module(std::move(dm));
+    c.set_dst_port(std::move(dp));
+    return c;
+  };
+  return {
+      conn("example/sine", "STATE.out", "example/smooth", "STATE.in"),
+      conn("example/smooth", "STATE.out", "example/sum", "STATE.in"),
+      conn("example/noise", "STATE.out", "example/sum", "STATE.in"),
+  };
+}
+
+}  // namespace cog::actors

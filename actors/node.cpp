@@ -1,0 +1,331 @@
+#include "actors/node.hpp"
+
+#include <map>
+
+#include "actors/arbitrator.hpp"
+#include "actors/atoms.hpp"
+#include "actors/locator.hpp"
+#include "actors/shell.hpp"
+#include "common/check.hpp"
+#include "messages/control.pb.h"
+
+namespace cog::actors {
+namespace {
+
+struct ModuleEntry {
+  caf::actor shell;
+  msg::ModuleSpec spec;
+  ModuleDecl decl;
+};
+
+struct NodeState {
+  static inline const char* name = "cog.node";
+  NodeContextPtr ctx;
+  NodeOptions opts;
+  std::map<std::string, ModuleEntry> modules;
+  caf::actor locator;
+};
+using node_actor = caf::stateful_actor<NodeState>;
+
+std::string reply_error(const std::string& what) {
+  msg::ControlReply r;
+  r.set_ok(false);
+  r.set_error(what);
+  return r.SerializeAsString();
+}
+std::string reply_ok(const std::string& text = {}) {
+  msg::ControlReply r;
+  r.set_ok(true);
+  r.set_text(text);
+  return r.SerializeAsString();
+}
+
+std::string err_text(const caf::error& e) {
+  // CAF errors made by cog carry the message as their context.
+  auto s = caf::to_string(e.context());
+  // to_string of a message with one string is ("text"); strip the wrapping.
+  if (s.size() >= 4 && s.front() == '(' && s.back() == ')') s = s.substr(1, s.size() - 2);
+  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
+  return s.empty() ? caf::to_string(e) : s;
+}
+
+const msg::PortDecl* find_decl(const ModuleDecl& d, const std::string& port, bool inport) {
+  for (const auto& p : d.ports)
+    if (p.name() == port && p.inport() == inport) return &p;
+  return nullptr;
+}
+
+std::string port_list(const ModuleDecl& d, bool inport) {
+  std::string s;
+  for (const auto& p : d.ports)
+    if (p.inport() == inport) s += (s.empty() ? "" : ", ") + p.name();
+  return s.empty() ? "none" : s;
+}
+
+void register_module(node_actor* self, const std::string& name) {
+  auto& st = self->state;
+  auto it = st.modules.find(name);
+  if (it == st.modules.end() || !st.locator) return;
+  auto shell = it->second.shell;
+  self->request(shell, std::chrono::seconds(10), info_atom::value)
+      .then(
+          [=](const std::string& info) {
+            if (self->state.locator) self->send(self->state.locator, register_atom::value, info, shell);
+          },
+          [](const caf::error&) {});
+}
+
+void attach_locator(node_actor* self, caf::actor loc) {
+  auto& st = self->state;
+  st.locator = std::move(loc);
+  self->monitor(st.locator);
+  for (auto& [name, e] : st.modules) register_module(self, name);
+}
+
+void spawn_own_locator(node_actor* self) { attach_locator(self, self->spawn(locator_fun)); }
+
+// Validates and spawns one module; returns "" or an error line.
+std::string do_spawn(node_actor* self, msg::ModuleSpec spec, const std::string& params, std::uint32_t restarts) {
+  auto& st = self->state;
+  if (spec.name().empty()) return "a module needs a name";
+  if (st.modules.count(spec.name())) return "a module named '" + spec.name() + "' already exists";
+  if (!st.ctx->kinds->has(spec.kind())) {
+    std::string known;
+    for (auto& k : st.ctx->kinds->names()) known += (known.empty() ? "" : ", ") + k;
+    return "unknown module kind '" + spec.kind() + "' (known: " + known + ")";
+  }
+  ModuleDecl decl;
+  try {
+    decl = st.ctx->kinds->get(spec.kind()).declare(spec);
+    for (const auto& p : decl.ports)
+      if (p.inport()) {
+        ParamMap ap(p.arbitrator_params().begin(), p.arbitrator_params().end());
+        make_arbitrator(p.arbitrator(), ap);
+      }
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  if (spec.node().empty()) spec.set_node(st.ctx->node_name);
+  if (spec.start_time() == 0) spec.set_start_time(st.ctx->robot_time(self->clock().now()));
+  auto shell = spawn_shell(self, st.ctx, spec, params, restarts);
+  self->monitor(shell);
+  st.modules[spec.name()] = ModuleEntry{shell, spec, std::move(decl)};
+  register_module(self, spec.name());
+  return {};
+}
+
+// The type check of a connection: "" or an error line naming both types.
+std::string check_connection(const NodeState& st, const msg::Connection& c) {
+  auto s = st.modules.find(c.src_module());
+  if (s == st.modules.end()) return "unknown module '" + c.src_module() + "'";
+  auto d = st.modules.find(c.dst_module());
+  if (d == st.modules.end()) return "unknown module '" + c.dst_module() + "'";
+  const auto* out = find_decl(s->second.decl, c.src_port(), false);
+  if (!out)
+    return c.src_module() + " has no outport '" + c.src_port() + "' (outports: " + port_list(s->second.decl, false) + ")";
+  const auto* in = find_decl(d->second.decl, c.dst_port(), true);
+  if (!in)
+    return c.dst_module() + " has no inport '" + c.dst_port() + "' (inports: " + port_list(d->second.decl, true) + ")";
+  if (!types_compatible(out->type(), in->type()))
+    return "type mismatch: " + c.src_module() + ":" + c.src_port() + " is " + describe_type(out->type()) + " but " +
+           c.dst_module() + ":" + c.dst_port() + " is " + describe_type(in->type());
+  return {};
+}
+
+void do_connect(node_actor* self, const msg::Connection& c, caf::response_promise rp) {
+  auto& st = self->state;
+  const auto problem = check_connection(st, c);
+  if (!problem.empty()) {
+    rp.deliver(reply_error(problem));
+    return;
+  }
+  auto src = st.modules[c.src_module()].shell;
+  auto dst = st.modules[c.dst_module()].shell;
+  const auto bytes = c.SerializeAsString();
+  self->request(dst, std::chrono::seconds(10), add_in_atom::value, bytes)
+      .then(
+          [=](std::uint32_t dst_port) mutable {
+            self->request(src, std::chrono::seconds(10), add_out_atom::value, bytes, dst, dst_port)
+                .then(
+                    [=]() mutable {
+                      register_module(self, c.src_module());
+                      register_module(self, c.dst_module());
+                      rp.deliver(reply_ok("connected " + describe(c)));
+                    },
+                    [=](const caf::error& e) mutable {
+                      self->send(dst, del_in_atom::value, bytes);
+                      rp.deliver(reply_error(err_text(e)));
+                    });
+          },
+          [=](const caf::error& e) mutable { rp.deliver(reply_error(err_text(e))); });
+}
+
+void do_disconnect(node_actor* self, const msg::Connection& c, caf::response_promise rp) {
+  auto& st = self->state;
+  auto s = st.modules.find(c.src_module());
+  auto d = st.modules.find(c.dst_module());
+  if (s == st.modules.end() || d == st.modules.end()) {
+    rp.deliver(reply_error("no such connection: " + describe(c)));
+    return;
+  }
+  auto src = s->second.shell, dst = d->second.shell;
+  const auto bytes = c.SerializeAsString();
+  self->request(src, std::chrono::seconds(10), del_out_atom::value, bytes)
+      .then(
+          [=]() mutable {
+            self->request(dst, std::chrono::seconds(10), del_in_atom::value, bytes)
+                .then(
+                    [=]() mutable {
+                      register_module(self, c.src_module());
+                      register_module(self, c.dst_module());
+                      rp.deliver(reply_ok("disconnected " + describe(c)));
+                    },
+                    [=](const caf::error& e) mutable { rp.deliver(reply_error(err_text(e))); });
+          },
+          [=](const caf::error& e) mutable { rp.deliver(reply_error(err_text(e))); });
+}
+
+void do_ls(node_actor* self, caf::response_promise rp) {
+  auto& st = self->state;
+  struct Gather {
+    msg::ControlReply reply;
+    size_t pending = 0;
+  };
+  auto g = std::make_shared<Gather>();
+  g->reply.set_ok(true);
+  g->pending = st.modules.size();
+  if (g->pending == 0) {
+    rp.deliver(g->reply.SerializeAsString());
+    return;
+  }
+  auto finish = [=]() mutable {
+    if (--g->pending > 0) return;
+    auto* mods = g->reply.mutable_modules();
+    std::sort(mods->begin(), mods->end(),
+              [](const msg::ModuleInfo& a, const msg::ModuleInfo& b) { return a.spec().name() < b.spec().name(); });
+    rp.deliver(g->reply.SerializeAsString());
+  };
+  for (auto& [name, e] : st.modules) {
+    auto spec = e.spec;
+    self->request(e.shell, std::chrono::seconds(10), info_atom::value)
+        .then(
+            [=](const std::string& bytes) mutable {
+              g->reply.add_modules()->ParseFromString(bytes);
+              finish();
+            },
+            [=](const caf::error& err) mutable {
+              auto* m = g->reply.add_modules();
+              *m->mutable_spec() = spec;
+              m->set_state("unreachable");
+              finish();
+            });
+  }
+}
+
+// Forwards a lifecycle command to one module's shell.
+template <class... Ts>
+void to_shell(node_actor* self, const std::string& module, caf::response_promise rp, std::string done, Ts... xs) {
+  auto it = self->state.modules.find(module);
+  if (it == self->state.modules.end()) {
+    rp.deliver(reply_error("unknown module '" + module + "'"));
+    return;
+  }
+  self->request(it->second.shell, std::chrono::seconds(10), xs...)
+      .then([=]() mutable { rp.deliver(reply_ok(done)); },
+            [=](const caf::error& e) mutable { rp.deliver(reply_error(err_text(e))); });
+}
+
+void quit_node(node_actor* self, const caf::error& reason) {
+  for (auto& [name, e] : self->state.modules) self->send_exit(e.shell, reason);
+  if (self->state.locator && self->state.opts.own_locator) self->send_exit(self->state.locator, reason);
+  self->quit(reason);
+}
+
+void handle_control(node_actor* self, const msg::ControlRequest& req, caf::response_promise rp) {
+  using Op = msg::ControlRequest;
+  switch (req.op()) {
+    case Op::LS:
+      return do_ls(self, rp);
+    case Op::SPAWN: {
+      const auto err = do_spawn(self, req.spec(), {}, 0);
+      rp.deliver(err.empty() ? reply_ok("spawned " + req.spec().name()) : reply_error(err));
+      return;
+    }
+    case Op::CONNECT:
+      return do_connect(self, req.connection(), rp);
+    case Op::DISCONNECT:
+      return do_disconnect(self, req.connection(), rp);
+    case Op::KILL:
+      return to_shell(self, req.module(), rp, "killed " + req.module() + "'s body", kill_atom::value, req.hold(),
+                      req.hold_for_s());
+    case Op::SUSPEND:
+      return to_shell(self, req.module(), rp, "suspended " + req.module(), suspend_atom::value);
+    case Op::RESUME:
+      return to_shell(self, req.module(), rp, "resumed " + req.module(), resume_atom::value);
+    case Op::EXIT:
+      return to_shell(self, req.module(), rp, req.module() + " exited", exit_atom::value);
+    case Op::SHUTDOWN:
+      rp.deliver(reply_ok("node shutting down"));
+      quit_node(self, caf::exit_reason::user_shutdown);
+      return;
+    default:
+      rp.deliver(reply_error("operation not supported by this node: " + Op::Op_Name(req.op())));
+  }
+}
+
+caf::behavior node_fun(node_actor* self, NodeContextPtr ctx, NodeOptions opts) {
+  self->state.ctx = std::move(ctx);
+  self->state.opts = opts;
+  self->set_down_handler([=](caf::down_msg& dm) {
+    auto& st = self->state;
+    if (st.locator && dm.source == st.locator.address()) {
+      st.locator = caf::actor{};  // modules run on; register again when it returns
+      if (st.opts.own_locator)
+        self->delayed_send(self,
+                           std::chrono::duration_cast<caf::actor_clock::duration_type>(
+                               std::chrono::duration<double>(st.opts.locator_restart_s)),
+                           locator_atom::value);
+      return;
+    }
+    for (auto it = st.modules.begin(); it != st.modules.end(); ++it)
+      if (it->second.shell.address() == dm.source) {
+        if (st.locator) self->send(st.locator, unreg_atom::value, it->first);
+        st.modules.erase(it);
+        return;
+      }
+  });
+  if (opts.own_locator) spawn_own_locator(self);
+  // Modules and the locator leave with the node.
+  self->set_exit_handler([=](caf::exit_msg& em) { quit_node(self, em.reason); });
+  return {
+      [=](control_atom, const std::string& bytes) -> caf::result<std::string> {
+        msg::ControlRequest req;
+        if (!req.ParseFromString(bytes)) return reply_error("malformed control request");
+        auto rp = self->make_response_promise();
+        handle_control(self, req, rp);
+        return caf::delegated<std::string>{};
+      },
+      [=](tap_atom, const std::string& module, const std::string& port, caf::actor who) -> caf::result<std::string> {
+        auto it = self->state.modules.find(module);
+        if (it == self->state.modules.end()) return reply_error("unknown module '" + module + "'");
+        auto rp = self->make_response_promise();
+        self->request(it->second.shell, std::chrono::seconds(10), tap_atom::value, port, who)
+            .then([=]() mutable { rp.deliver(reply_ok("tapped " + module + ":" + port)); },
+                  [=](const caf::error& e) mutable { rp.deliver(reply_error(err_text(e))); });
+        return caf::delegated<std::string>{};
+      },
+      [=](locator_atom) {
+        if (!self->state.locator) spawn_own_locator(self);
+      },
+      [=](locator_atom, caf::actor loc) { attach_locator(self, std::move(loc)); },
+      [=](locator_atom, query_atom) { return self->state.locator; },
+  };
+}
+
+}  // namespace
+
+caf::actor spawn_node(caf::actor_system& sys, NodeContextPtr ctx, NodeOptions opts) {
+  return sys.spawn(node_fun, std::move(ctx), opts);
+}
+
+}  // namespace cog::actors

@@ -1,0 +1,47 @@
+#pragma once
+// What every module shell on a node shares: the node's name, the run's seed, the kind
+// registry, the robot-time epoch and (in deterministic mode) the delivery digest.
+#include <caf/all.hpp>
+
+#include <cstdint>
+#include <mutex>
+#include <string>
+
+#include "actors/module_kind.hpp"
+#include "actors/payload.hpp"
+
+namespace cog::actors {
+
+/// A running hash over every message delivered to an inport: (receiver, port,
+/// virtual time in ns, payload type and bytes). Same run, same digest.
+class DeliveryDigest {
+ public:
+  void add(const std::string& receiver, const std::string& port, std::int64_t time_ns, const Payload& p);
+  std::uint64_t value() const;
+  std::uint64_t count() const;
+
+ private:
+  mutable std::mutex m_;
+  std::uint64_t h_ = 0xcbf29ce484222325ull;
+  std::uint64_t n_ = 0;
+};
+
+struct NodeContext {
+  std::string node_name = "node";
+  std::uint64_t seed = 1;
+  const KindRegistry* kinds = nullptr;
+  caf::actor_clock::time_point epoch{};
+  DeliveryDigest* digest = nullptr;  // set in deterministic runs that want one
+  double restart_window_s = 10.0;    // body restart intensity: at most
+  int restart_max = 20;              // restart_max restarts in restart_window_s
+
+  /// Robot seconds at actor-clock time t.
+  double robot_time(caf::actor_clock::time_point t) const {
+    return std::chrono::duration<double>(t - epoch).count();
+  }
+};
+using NodeContextPtr = std::shared_ptr<const NodeContext>;
+
+}  // namespace cog::actors
+
+CAF_ALLOW_UNSAFE_MESSAGE_TYPE(cog::actors::NodeContextPtr)

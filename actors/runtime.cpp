@@ -1,0 +1,149 @@
+#include "actors/runtime.hpp"
+
+#include "actors/atoms.hpp"
+#include "actors/payload_inspect.hpp"
+#include "common/check.hpp"
+#include "common/hash.hpp"
+
+namespace cog::actors {
+
+void DeliveryDigest::add(const std::string& receiver, const std::string& port, std::int64_t time_ns,
+                         const Payload& p) {
+  auto [type, bytes] = payload_to_bytes(p);
+  std::lock_guard<std::mutex> g(m_);
+  h_ = fnv1a64(receiver, h_);
+  h_ = fnv1a64("\x1f", h_);
+  h_ = fnv1a64(port, h_);
+  h_ = fnv1a64(std::string_view(reinterpret_cast<const char*>(&time_ns), sizeof time_ns), h_);
+  h_ = fnv1a64(type, h_);
+  h_ = fnv1a64(bytes, h_);
+  ++n_;
+}
+std::uint64_t DeliveryDigest::value() const {
+  std::lock_guard<std::mutex> g(m_);
+  return h_;
+}
+std::uint64_t DeliveryDigest::count() const {
+  std::lock_guard<std::mutex> g(m_);
+  return n_;
+}
+
+void add_cog_types(caf::actor_system_config& cfg) { cfg.add_message_type<Payload>("cog::Payload"); }
+
+Runtime::Runtime(RuntimeOptions opts, const KindRegistry& kinds) : opts_(std::move(opts)) {
+  cfg_ = std::make_unique<caf::actor_system_config>();
+  add_cog_types(*cfg_);
+  if (opts_.deterministic) cfg_->set("scheduler.policy", caf::atom("testing"));
+  if (opts_.threads > 0) cfg_->set("scheduler.max-threads", opts_.threads);
+  cfg_->set("logger.verbosity", caf::atom("quiet"));
+  if (opts_.network) cfg_->load<caf::io::middleman>();
+  sys_ = std::make_unique<caf::actor_system>(*cfg_);
+  auto ctx = std::make_shared<NodeContext>();
+  ctx->node_name = opts_.node_name;
+  ctx->seed = opts_.seed;
+  ctx->kinds = &kinds;
+  ctx->epoch = sys_->clock().now();
+  if (opts_.digest) {
+    digest_ = std::make_unique<DeliveryDigest>();
+    ctx->digest = digest_.get();
+  }
+  ctx_ = ctx;
+  node_ = spawn_node(*sys_, ctx_, opts_.node);
+  if (opts_.deterministic) run();
+}
+
+Runtime::~Runtime() {
+  if (node_) caf::anon_send_exit(node_, caf::exit_reason::user_shutdown);
+  if (opts_.deterministic) {
+    run();
+  }
+  node_ = caf::actor{};
+}
+
+caf::scheduler::test_coordinator& Runtime::scheduler() {
+  COG_CHECK(opts_.deterministic, "scheduler() is for deterministic runtimes");
+  return dynamic_cast<caf::scheduler::test_coordinator&>(sys_->scheduler());
+}
+
+void Runtime::run() { scheduler().run(); }
+
+void Runtime::advance(double seconds, double tick_s) {
+  COG_CHECK(tick_s > 0 && seconds >= 0, "advance(" << seconds << ", " << tick_s << ")");
+  auto& sched = scheduler();
+  const auto tick = std::chrono::duration_cast<caf::timespan>(std::chrono::duration<double>(tick_s));
+  const auto steps = static_cast<long long>(std::llround(seconds / tick_s));
+  sched.run();
+  for (long long i = 0; i < steps; ++i) {
+    sched.advance_time(tick);
+    sched.run();
+  }
+}
+
+double Runtime::now() const { return ctx_->robot_time(sys_->clock().now()); }
+
+msg::ControlReply Runtime::control(const msg::ControlRequest& req) {
+  const auto bytes = req.SerializeAsString();
+  msg::ControlReply reply;
+  if (opts_.deterministic) {
+    auto out = std::make_shared<std::optional<std::string>>();
+    auto n = node_;
+    sys_->spawn([=](caf::event_based_actor* self) {
+      self->request(n, caf::infinite, control_atom::value, bytes)
+          .then([=](const std::string& r) { *out = r; }, [=](const caf::error& e) {
+            msg::ControlReply er;
+            er.set_error(caf::to_string(e));
+            *out = er.SerializeAsString();
+          });
+    });
+    // Only messages run here: no virtual time passes during a control request.
+    auto& sched = scheduler();
+    while (!*out && sched.try_run_once()) {
+    }
+    COG_CHECK(out->has_value(), "the node did not answer a control request");
+    reply.ParseFromString(**out);
+    return reply;
+  }
+  caf::scoped_actor self{*sys_};
+  self->request(node_, std::chrono::seconds(30), control_atom::value, bytes)
+      .receive([&](const std::string& r) { reply.ParseFromString(r); },
+               [&](const caf::error& e) { reply.set_error(caf::to_string(e)); });
+  return reply;
+}
+
+msg::ControlReply Runtime::spawn(const std::string& kind, const std::string& name,
+                                 const std::map<std::string, std::string>& params) {
+  msg::ControlRequest req;
+  req.set_op(msg::ControlRequest::SPAWN);
+  req.mutable_spec()->set_kind(kind);
+  req.mutable_spec()->set_name(name);
+  for (auto& [k, v] : params) (*req.mutable_spec()->mutable_params())[k] = v;
+  return control(req);
+}
+
+std::pair<std::string, std::string> split_port_ref(const std::string& ref) {
+  const auto pos = ref.rfind(':');
+  COG_REQUIRE(pos != std::string::npos && pos > 0 && pos + 1 < ref.size(),
+              "expected MODULE:PORT, got '" << ref << "'");
+  return {ref.substr(0, pos), ref.substr(pos + 1)};
+}
+
+msg::ControlReply Runtime::connect(const std::string& src, const std::string& dst) {
+  msg::ControlRequest req;
+  req.set_op(msg::ControlRequest::CONNECT);
+  auto [sm, sp] = split_port_ref(src);
+  auto [dm, dp] = split_port_ref(dst);
+  auto* c = req.mutable_connection();
+  c->set_src_module(sm);
+  c->set_src_port(sp);
+  c->set_dst_module(dm);
+  c->set_dst_port(dp);
+  return control(req);
+}
+
+msg::ControlReply Runtime::ls() {
+  msg::ControlRequest req;
+  req.set_op(msg::ControlRequest::LS);
+  return control(req);
+}
+
+}  // namespace cog::actors

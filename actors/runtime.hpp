@@ -1,0 +1,74 @@
+#pragma once
+// A node's runtime: the actor system (real-time threaded, or deterministic on CAF's
+// test_coordinator in virtual time), the node actor, and synchronous helpers for the
+// command line and tests.
+#include <caf/all.hpp>
+#include <caf/io/all.hpp>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "actors/node.hpp"
+#include "messages/control.pb.h"
+
+namespace cog::actors {
+
+struct RuntimeOptions {
+  std::string node_name = "node";
+  std::uint64_t seed = 1;
+  bool deterministic = false;  // test_coordinator + virtual time
+  bool network = false;        // load CAF's middleman (TCP)
+  bool digest = false;         // hash every delivered message
+  NodeOptions node;
+  int threads = 0;             // real mode: scheduler threads (0 = CAF default)
+};
+
+/// Registers cog's message types with a CAF config (Payload travels between nodes).
+void add_cog_types(caf::actor_system_config& cfg);
+
+class Runtime {
+ public:
+  Runtime(RuntimeOptions opts, const KindRegistry& kinds);
+  ~Runtime();
+  Runtime(const Runtime&) = delete;
+  Runtime& operator=(const Runtime&) = delete;
+
+  caf::actor_system& system() { return *sys_; }
+  const caf::actor& node() const { return node_; }
+  NodeContextPtr context() const { return ctx_; }
+  const RuntimeOptions& options() const { return opts_; }
+
+  /// Sends a control request to this node and waits for the reply (in deterministic
+  /// mode by running the scheduler until it arrives).
+  msg::ControlReply control(const msg::ControlRequest& req);
+  /// Convenience wrappers; each returns the reply (ok or error).
+  msg::ControlReply spawn(const std::string& kind, const std::string& name,
+                          const std::map<std::string, std::string>& params = {});
+  msg::ControlReply connect(const std::string& src, const std::string& dst);  // "mod:PORT"
+  msg::ControlReply ls();
+
+  // -- deterministic mode ---------------------------------------------------
+  /// Runs every pending job (no time passes).
+  void run();
+  /// Advances virtual time by `seconds` in steps of `tick_s`, running all jobs at each step.
+  void advance(double seconds, double tick_s = 0.001);
+  /// Robot time now (s).
+  double now() const;
+  caf::scheduler::test_coordinator& scheduler();
+  /// The delivery digest (deterministic runs with digest=true).
+  const DeliveryDigest& digest() const { return *digest_; }
+
+ private:
+  RuntimeOptions opts_;
+  std::unique_ptr<caf::actor_system_config> cfg_;
+  std::unique_ptr<caf::actor_system> sys_;
+  std::unique_ptr<DeliveryDigest> digest_;
+  NodeContextPtr ctx_;
+  caf::actor node_;
+};
+
+/// Parses "module:PORT" into its two halves; throws cog::InputError when malformed.
+std::pair<std::string, std::string> split_port_ref(const std::string& ref);
+
+}  // namespace cog::actors

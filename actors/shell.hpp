@@ -1,0 +1,36 @@
+#pragma once
+// The module shell: owns the module's name, declared ports, connections, inport
+// arbitrators and parameter memory, and spawns the body that computes. Killing or
+// crashing the body loses none of these; the shell respawns it (at most
+// NodeContext::restart_max times in restart_window_s, then the module is "failed").
+//
+// Protocol (requests answered with the value shown, or an error):
+//   (data, port, conn, Payload)                 a message for inport `port`
+//   (info)                      → string        ModuleInfo bytes
+//   (add_in, Connection bytes)  → uint32        record an incoming connection; inport index
+//   (add_out, Connection bytes, actor, uint32) → ok   route an outport to a shell's inport
+//   (del_in | del_out, Connection bytes) → ok
+//   (tap, port name, actor)     → ok            copy a port's traffic to `actor` as data messages
+//   (kill, hold, hold_for_s)    → ok            kill the body; respawn unless held
+//   (suspend) | (resume) | (exit) → ok
+#include <caf/all.hpp>
+
+#include <string>
+
+#include "actors/node_context.hpp"
+
+namespace cog::actors {
+
+/// Spawns a module shell (which spawns its body). `params` seeds parameter memory
+/// (from a checkpoint; empty for a new module). The kind must already be validated.
+caf::actor spawn_shell(caf::local_actor* parent, NodeContextPtr ctx, const msg::ModuleSpec& spec,
+                       const std::string& params = {}, std::uint32_t restarts = 0);
+caf::actor spawn_shell(caf::actor_system& sys, NodeContextPtr ctx, const msg::ModuleSpec& spec,
+                       const std::string& params = {}, std::uint32_t restarts = 0);
+
+/// Stable id of a connection (both ends by name).
+std::uint64_t connection_id(const msg::Connection& c);
+/// "src:port -> dst:port".
+std::string describe(const msg::Connection& c);
+
+}  // namespace cog::actors
