@@ -58,6 +58,12 @@ void release_display() {
 
 }  // namespace
 
+long frame_index(double t, double fps) {
+  COG_REQUIRE(std::isfinite(t) && t >= 0, "frame_index: time must be >= 0 s, got " << t);
+  COG_REQUIRE(std::isfinite(fps) && fps > 0, "frame_index: fps must be > 0, got " << fps);
+  return static_cast<long>(std::floor(t * fps + 1e-9));
+}
+
 PixelProjection project_point(const CogSim& sim, std::string_view camera, const std::array<double, 3>& p) {
   camera_index(camera);  // validates the name against the vocabulary
   const int cid = require_id(sim, mjOBJ_CAMERA, camera);

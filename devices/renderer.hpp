@@ -22,6 +22,14 @@ class RenderError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Camera frame rate of the simulated framegrabbers (frames per robot-second).
+inline constexpr double kFramesPerSecond = 30.0;
+
+/// Number of the camera frame due at robot time t (s) at fps frames per robot-second:
+/// floor(t * fps) (with 1e-9 slack for summed timesteps). The caller renders each camera
+/// when this number changes. t must be >= 0 and fps > 0 (else cog::InputError).
+long frame_index(double t, double fps = kFramesPerSecond);
+
 /// Pinhole projection of a world point into a camera of the sim at its current pose.
 struct PixelProjection {
   double x = 0;        ///< column (pixels from the left; pixel i's centre is at i)

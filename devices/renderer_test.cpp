@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "common/check.hpp"
+#include "devices/trainer.hpp"
 
 namespace cog::devices {
 namespace {
@@ -61,6 +62,20 @@ CogSim* RendererTest::sim_ = nullptr;
 Renderer* RendererTest::renderer_ = nullptr;
 
 }  // namespace
+
+TEST(FrameIndex, ThirtyFramesPerRobotSecond) {
+  EXPECT_EQ(frame_index(0.0), 0);
+  EXPECT_EQ(frame_index(0.0333), 0);
+  EXPECT_EQ(frame_index(0.0334), 1);  // 1/30 = 0.03333 s
+  EXPECT_EQ(frame_index(1.0), 30);
+  double t = 0;
+  for (int i = 0; i < 1000; ++i) t += 0.001;  // summed 1 ms steps land just under 1.0
+  EXPECT_EQ(frame_index(t), 30);
+  EXPECT_EQ(frame_index(1.0, 50.0), 50);
+  EXPECT_THROW(frame_index(-1.0), InputError);
+  EXPECT_THROW(frame_index(1.0, 0.0), InputError);
+  EXPECT_THROW(frame_index(std::nan("")), InputError);
+}
 
 TEST_F(RendererTest, ProjectionByHand) {
   const Axes a = camera_axes(*sim_, "right_wide");
@@ -125,6 +140,30 @@ TEST_F(RendererTest, RedBallAppearsWhereItIsProjected) {
   EXPECT_GT(c[2], 300);
   EXPECT_NEAR(c[0], p.x, 1.5);
   EXPECT_NEAR(c[1], p.y, 1.5);
+}
+
+TEST(RendererWithTrainer, PresentedBallIsSeenWhereThePersonHoldsIt) {
+  auto sim = make_cog_sim(CogSimParams{});
+  Renderer renderer(*sim);
+  Trainer tr = make_trainer(*sim);
+  // Ball 0.5 m away, 0.3 rad to the left, 0.15 rad down from the head.
+  present_object(tr, *sim, "red_ball", 0.0, 0.3, -0.15, 0.5, 0.5, 1.0);
+  for (int i = 0; i < 900; ++i) {
+    for (const char* j : {"hip_a", "hip_b", "yoke"})
+      set_torque(*sim, j, -800.0 * joint_angle(*sim, j) - 80.0 * joint_velocity(*sim, j));
+    trainer_step(tr, *sim, 1);
+  }
+  const double* ball = sim->data->xpos + 3 * require_id(*sim, mjOBJ_BODY, "red_ball");
+  for (const char* cam : {"left_wide", "right_wide"}) {
+    const PixelProjection p = project_point(*sim, cam, {ball[0], ball[1], ball[2]});
+    ASSERT_TRUE(p.in_view) << cam;
+    EXPECT_LT(p.x, 63.5) << cam;  // to the robot's left is the image's left
+    EXPECT_GT(p.y, 63.5) << cam;  // below the eyes is the image's lower half
+    const auto c = red_centroid(renderer.render(*sim, cam));
+    EXPECT_GT(c[2], 10) << cam;
+    EXPECT_NEAR(c[0], p.x, 1.5) << cam;
+    EXPECT_NEAR(c[1], p.y, 1.5) << cam;
+  }
 }
 
 TEST_F(RendererTest, RenderingIsRepeatable) {
