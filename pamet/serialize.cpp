@@ -133,7 +133,7 @@ std::string_view open(std::string_view bytes, ModelTag* tag_out) {
   Reader c(bytes.substr(bytes.size() - 8));
   COG_REQUIRE(c.u64() == fnv1a64(bytes.substr(0, bytes.size() - 8)), "model bytes: checksum mismatch");
   const auto tag = static_cast<std::uint8_t>(bytes[4]);
-  COG_REQUIRE(tag >= 1 && tag <= 8, "model bytes: unknown type tag " << int{tag});
+  COG_REQUIRE(tag >= 1 && tag <= 9, "model bytes: unknown type tag " << int{tag});
   *tag_out = static_cast<ModelTag>(tag);
   return bytes.substr(10, len);
 }
@@ -268,6 +268,14 @@ std::string to_bytes(const MoverGroupState& s) {
   return w.finish(ModelTag::kMoverGroupState);
 }
 
+std::string to_bytes(const TransformModel& m) {
+  validate(m);
+  Writer w;
+  w.u32(static_cast<std::uint32_t>(m.f.joints)); w.u32(static_cast<std::uint32_t>(m.f.outputs)); w.vec(m.f.w);
+  w.f64(m.noise_var); w.gauss(m.x_t); w.gauss(m.x_f); w.gauss(m.y_f); w.f64(m.p_t);
+  return w.finish(ModelTag::kTransformModel);
+}
+
 MoverModel mover_model_from_bytes(std::string_view bytes) {
   return decode<MoverModel>(bytes, ModelTag::kMoverModel, "mover model", [](Reader& r) {
     MoverModel m = get_mover(r);
@@ -332,6 +340,16 @@ MoverGroupState mover_group_state_from_bytes(std::string_view bytes) {
     COG_REQUIRE(std::isfinite(s.rate_scale) && s.rate_scale >= 0 && s.rate_scale <= 1, "model bytes: bad rate_scale");
     for (double e : s.external_s) COG_REQUIRE(std::isfinite(e) && e >= 0, "model bytes: bad external time");
     return s;
+  });
+}
+
+TransformModel transform_model_from_bytes(std::string_view bytes) {
+  return decode<TransformModel>(bytes, ModelTag::kTransformModel, "transform model", [](Reader& r) {
+    TransformModel m;
+    m.f.joints = r.u32(); m.f.outputs = r.u32(); m.f.w = r.vec();
+    m.noise_var = r.f64(); m.x_t = r.gauss(); m.x_f = r.gauss(); m.y_f = r.gauss(); m.p_t = r.f64();
+    validate(m);
+    return m;
   });
 }
 

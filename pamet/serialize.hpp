@@ -10,6 +10,7 @@
 #include "pamet/mover.hpp"
 #include "pamet/mover_modeller.hpp"
 #include "pamet/transform.hpp"
+#include "pamet/transform_model.hpp"
 #include "pamet/trigger_model.hpp"
 
 namespace cog::pamet {
@@ -24,6 +25,7 @@ enum class ModelTag : std::uint8_t {
   kActionModellerState = 6,
   kTriggerModellerState = 7,
   kMoverGroupState = 8,
+  kTransformModel = 9,
 };
 
 /// The tag of an encoding (validates header and checksum; throws InputError otherwise).
@@ -37,6 +39,7 @@ std::string to_bytes(const MemoryTransform& t);
 std::string to_bytes(const ActionModellerState& s);
 std::string to_bytes(const TriggerModellerState& s);
 std::string to_bytes(const MoverGroupState& s);
+std::string to_bytes(const TransformModel& m);
 
 MoverModel mover_model_from_bytes(std::string_view bytes);
 ActionModel action_model_from_bytes(std::string_view bytes);
@@ -46,6 +49,7 @@ MemoryTransform memory_transform_from_bytes(std::string_view bytes);
 ActionModellerState action_modeller_state_from_bytes(std::string_view bytes);
 TriggerModellerState trigger_modeller_state_from_bytes(std::string_view bytes);
 MoverGroupState mover_group_state_from_bytes(std::string_view bytes);
+TransformModel transform_model_from_bytes(std::string_view bytes);
 
 /// Decodes bytes into `out` only if they are valid; on error `out` is untouched.
 template <typename T, typename Decode>

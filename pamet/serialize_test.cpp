@@ -92,6 +92,18 @@ TEST(Serialize, RoundTrips) {
   EXPECT_TRUE(ms2.spontaneous);
   EXPECT_DOUBLE_EQ(ms2.rate_scale, 0.25);
   EXPECT_EQ(peek_tag(to_bytes(a_trigger())), ModelTag::kTriggerModel);
+  TransformModel tm;
+  tm.f = lt;
+  tm.noise_var = 0.01;
+  tm.x_t = tm.x_f = {{0.1, 0.2}, {1.0, 2.0}};
+  tm.y_f = {{0, 0, 0}, {1, 1, 1}};
+  tm.p_t = 0.65;
+  const auto tm2 = transform_model_from_bytes(to_bytes(tm));
+  EXPECT_EQ(tm2.f.w, tm.f.w);
+  EXPECT_DOUBLE_EQ(tm2.p_t, 0.65);
+  EXPECT_EQ(tm2.x_f.var, tm.x_f.var);
+  tm.p_t = 0;
+  EXPECT_THROW(to_bytes(tm), InputError);
 }
 
 TEST(Serialize, EncodingIsDeterministic) {
