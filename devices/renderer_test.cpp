@@ -166,6 +166,41 @@ TEST(RendererWithTrainer, PresentedBallIsSeenWhereThePersonHoldsIt) {
   }
 }
 
+// The skin-tone test of DESIGN.md (R', G', B' in 0-255).
+bool is_skin(const std::uint8_t* px) {
+  const double r = px[0], g = px[1], b = px[2];
+  return 1.05 * g < r && r < 2.0 * g && 0.9 * b < r && r < 2.0 * b && 20 < r && r < 250;
+}
+
+TEST(RendererWithTrainer, OnlyThePersonIsSkinToned) {
+  auto sim = make_cog_sim(CogSimParams{});
+  Renderer renderer(*sim);
+  Trainer tr = make_trainer(*sim);
+  walk_person(tr, {{0.0, 1.6, -0.3}});
+  trainer_step(tr, *sim, 1);
+  const double* head = sim->data->geom_xpos + 3 * require_id(*sim, mjOBJ_GEOM, "person_head");
+  const PixelProjection p = project_point(*sim, "right_wide", {head[0], head[1], head[2]});
+  ASSERT_TRUE(p.in_view);
+  const Image im = renderer.render(*sim, "right_wide");
+  double sx = 0, sy = 0, n = 0;
+  for (int y = 0; y < 128; ++y)
+    for (int x = 0; x < 128; ++x)
+      if (std::fabs(x - p.x) <= 8 && std::fabs(y - p.y) <= 8 && is_skin(im.at(x, y))) sx += x, sy += y, n += 1;
+  EXPECT_GT(n, 10);
+  EXPECT_NEAR(sx / n, p.x, 2.0);
+  EXPECT_NEAR(sy / n, p.y, 2.0);
+  // With the person gone behind the robot, nothing in view is skin-toned.
+  walk_person(tr, {{0.0, -2.5, 0.0}});
+  trainer_step(tr, *sim, 1);
+  int skin = 0;
+  for (auto cam : kCameras) {
+    const Image e = renderer.render(*sim, cam);
+    for (int y = 0; y < 128; ++y)
+      for (int x = 0; x < 128; ++x) skin += is_skin(e.at(x, y));
+  }
+  EXPECT_EQ(skin, 0);
+}
+
 TEST_F(RendererTest, RenderingIsRepeatable) {
   const Image a = renderer_->render(*sim_, "left_narrow");
   const Image b = renderer_->render(*sim_, "left_narrow");
