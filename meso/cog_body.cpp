@@ -13,8 +13,8 @@ namespace {
 constexpr double kShoulderY = 0.20;   // half the shoulder width
 constexpr double kYokeZ = 0.30;       // yoke pivot above the hip
 constexpr double kShoulderZ = 0.55;   // shoulder joints above the hip
-constexpr double kUpperArm = 0.28;    // shoulder to elbow
-constexpr double kForearm = 0.26;     // elbow to wrist
+constexpr double kUpperArm = kCogUpperArmM;
+constexpr double kForearm = kCogForearmM;
 
 struct MonoSpec {
   int muscle, joint;

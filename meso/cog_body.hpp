@@ -31,6 +31,10 @@ namespace cog::meso {
 
 inline constexpr int kCogJoints = 17;
 inline constexpr int kCogMuscles = 18;
+/// Segment lengths of the arm model (m): shoulder to elbow, elbow to wrist, wrist to palm.
+inline constexpr double kCogUpperArmM = 0.28;
+inline constexpr double kCogForearmM = 0.26;
+inline constexpr double kCogHandM = 0.08;
 
 /// Joint names in θ order.
 const std::array<std::string, kCogJoints>& cog_joint_names();

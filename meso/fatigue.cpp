@@ -7,11 +7,13 @@
 
 namespace cog::meso {
 
-// Tuning. Holding the simulated forearm (experiments.cpp: 1.6 kg, centre of mass
-// 0.17 m, so 2.7 N·m of gravity torque) at 90° with K = 10 N·m/rad needs about
-// P = β|F| + γK ≈ 2.7 + 2 W; the stores hold S_S0 + S_L0 = 505 J, so the drain
-// (P − P_avail) exhausts the muscle in roughly two minutes, and refilling 505 J
-// at P_avail = 0.55 W when relaxed takes about 900 s = fifteen minutes.
+// Tuning (checked by experiments_test). Holding the simulated forearm (forearm.hpp:
+// 1.6 kg, centre of mass 0.17 m, 2.7 N·m of gravity torque) at 90° with K = 10 N·m/rad
+// costs P = β|F| + γK ≈ 2.7 + 2 W at first and more as the weakening arm sags and the
+// spring stretches (about 6 W on average). Recovery refills S_S0 + S_L0 at P_avail when
+// the muscle is limp (P ≈ 0), so S_S0 + S_L0 = 900 s · P_avail gives fifteen minutes;
+// and S/(P̄ − P_avail) = 120 s gives the two minutes: P_avail ≈ 0.72 W, S ≈ 646 J.
+// Light exertion (K = 2 N·m/rad, no load) costs γK = 0.4 W < P_avail: no fatigue.
 FatigueParams thesis_fatigue_params() {
   FatigueParams p;
   p.s_l0 = 100.0 * p.s_s0;

@@ -13,15 +13,15 @@ struct FatigueParams {
   double alpha = 1.0;     // W per W of mechanical power |F·v| (F in N·m-units, v in units/s)
   double beta = 1.0;      // W per N·m-unit of static force |F|
   double gamma = 0.2;     // W per N·m-unit/unit of stiffness K
-  double p_avail = 0.55;  // W, influx from extramuscular metabolism
-  double s_s0 = 5.0;      // J, capacity of the short-term store
-  double s_l0 = 500.0;    // J, capacity of the long-term store (thesis: 100·S_S0)
+  double p_avail = 0.72;  // W, influx from extramuscular metabolism
+  double s_s0 = 6.4;      // J, capacity of the short-term store
+  double s_l0 = 640.0;    // J, capacity of the long-term store (thesis: 100·S_S0)
 };
 
 /// The two energy stores of one muscle (J); both start full.
 struct FatigueState {
-  double s_s = 5.0;
-  double s_l = 500.0;
+  double s_s = 6.4;
+  double s_l = 640.0;
 };
 
 /// What one fatigue step reports for a muscle.

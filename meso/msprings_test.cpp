@@ -155,7 +155,7 @@ TEST(Msprings, FatigueWeakensForce) {
   f0[kEl] = 2.0;
   msprings_set_bias(p, s, f0);
   const Eigen::VectorXd tau = msprings_step(p, s, zeros(), zeros(), kDt, kDt);
-  // P = β·2 = 2 W > P_avail: S_L drains by (2 - 0.55)·dt before φ is taken.
+  // P = β·2 = 2 W > P_avail: S_L drains by (2 - P_avail)·dt before φ is taken.
   const double sl = p.fatigue.s_l0 / 4 - (2.0 - p.fatigue.p_avail) * kDt;
   EXPECT_NEAR(tau[kElbow], 2.0 * std::sqrt(sl / p.fatigue.s_l0), 1e-12);
   EXPECT_NEAR(s.discomfort[kEl], 1 - sl / p.fatigue.s_l0, 1e-12);
