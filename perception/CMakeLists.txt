@@ -10,3 +10,7 @@ cog_test(perception_test
           gaze_test.cpp head_control_test.cpp vergence_test.cpp features_test.cpp log_polar_test.cpp
           vision_pipeline_test.cpp
   DEPS cog_perception)
+
+cog_bench(perception_bench
+  SOURCES vision_bench.cpp
+  DEPS cog_perception nlohmann_json::nlohmann_json)

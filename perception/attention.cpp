@@ -73,13 +73,16 @@ AttentionOutput attention_step(const AttentionParams& p, AttentionState& s, cons
   cv::Point loc;
   cv::minMaxLoc(s.map, nullptr, &max_v, nullptr, &loc);
   if (max_v > 0) {
-    // Plateau: pixels within a relative 1e-6 of the maximum (float accumulation).
+    // Plateau: pixels within a relative 1e-6 of the maximum (float accumulation); the
+    // 8-connected part holding the first maximum is found by flood fill.
     cv::compare(s.map, max_v * (1.0 - 1e-6), s.plateau, cv::CMP_GE);
-    cv::connectedComponentsWithStats(s.plateau, s.labels, s.stats, s.centroids, 8, CV_32S);
-    const int label = s.labels.at<int>(loc);
-    out.centre = cv::Point(cvRound(s.centroids.at<double>(label, 0)), cvRound(s.centroids.at<double>(label, 1)));
+    cv::Rect rect;
+    cv::floodFill(s.plateau, loc, cv::Scalar(128), &rect, cv::Scalar(0), cv::Scalar(0), 8);
+    cv::compare(s.plateau(rect), 128, s.disc_mask, cv::CMP_EQ);
+    const cv::Moments m = cv::moments(s.disc_mask, true);
+    out.centre = cv::Point(rect.x + cvRound(m.m10 / m.m00), rect.y + cvRound(m.m01 / m.m00));
     // A non-convex plateau's centroid may fall outside it; then use the first maximum.
-    if (s.labels.at<int>(out.centre) != label) out.centre = loc;
+    if (s.plateau.at<unsigned char>(out.centre) != 128) out.centre = loc;
     out.first_max = loc;
     out.value = max_v;
     out.valid = true;

@@ -40,7 +40,7 @@ struct AttentionState {
   std::array<double, kFilterCount> weights{};  ///< current weights; set from params at the first step
   bool weights_set = false;
   long frames = 0;
-  cv::Mat disc_mask, plateau, labels, stats, centroids;  ///< scratch
+  cv::Mat disc_mask, plateau;  ///< scratch
 };
 
 /// Output of one attention step.

@@ -79,7 +79,7 @@ const std::vector<Region>& motion_step(const MotionParams& p, MotionState& s, co
       s.suppressed = true;  // the camera (or everything) moved: say nothing
     } else {
       auto& sc = s.scratch;
-      const int n = cv::connectedComponentsWithStats(s.dilated, sc.labels, sc.stats, sc.centroids, 8, CV_32S);
+      const int n = label_components(s.dilated, sc);
       std::vector<int> keep;
       for (int i = 1; i < n; ++i)
         if (sc.stats.at<int>(i, cv::CC_STAT_AREA) >= p.min_area_px) keep.push_back(i);
@@ -90,7 +90,7 @@ const std::vector<Region>& motion_step(const MotionParams& p, MotionState& s, co
       for (int i : keep) {
         const cv::Rect box(sc.stats.at<int>(i, cv::CC_STAT_LEFT), sc.stats.at<int>(i, cv::CC_STAT_TOP),
                            sc.stats.at<int>(i, cv::CC_STAT_WIDTH), sc.stats.at<int>(i, cv::CC_STAT_HEIGHT));
-        cv::compare(sc.labels(box), i, sc.component, cv::CMP_EQ);
+        cv::compare(sc.labels(box - sc.offset), i, sc.component, cv::CMP_EQ);
         const MotionBlob b = describe_blob(sc.component, box.tl(), s.points, s.points_f, s.proj);
         Region r;
         r.shape = Region::Shape::kDisc;

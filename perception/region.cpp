@@ -15,17 +15,31 @@ void require_rgb_frame(const cv::Mat& frame, int width, int height, const std::s
               what << " must be " << width << "x" << height << ", got " << frame.cols << "x" << frame.rows);
 }
 
+int label_components(const cv::Mat& mask, ComponentScratch& sc) {
+  const cv::Rect roi = cv::boundingRect(mask);
+  sc.offset = roi.tl();
+  if (roi.empty()) return 1;
+  const int n = cv::connectedComponentsWithStats(mask(roi), sc.labels, sc.stats, sc.centroids, 8, CV_32S);
+  for (int i = 0; i < n; ++i) {
+    sc.stats.at<int>(i, cv::CC_STAT_LEFT) += roi.x;
+    sc.stats.at<int>(i, cv::CC_STAT_TOP) += roi.y;
+    sc.centroids.at<double>(i, 0) += roi.x;
+    sc.centroids.at<double>(i, 1) += roi.y;
+  }
+  return n;
+}
+
 std::vector<Region> regions_from_mask(const cv::Mat& mask, const cv::Mat& response, int min_area,
                                       double seed_threshold, std::size_t max_regions, ComponentScratch& sc) {
   COG_CHECK(mask.type() == CV_8UC1 && mask.size() == response.size(), "mask/response mismatch");
-  const int n = cv::connectedComponentsWithStats(mask, sc.labels, sc.stats, sc.centroids, 8, CV_32S);
+  const int n = label_components(mask, sc);
   std::vector<Region> out;
   for (int i = 1; i < n; ++i) {
     const int area = sc.stats.at<int>(i, cv::CC_STAT_AREA);
     if (area < min_area) continue;
     const cv::Rect box(sc.stats.at<int>(i, cv::CC_STAT_LEFT), sc.stats.at<int>(i, cv::CC_STAT_TOP),
                        sc.stats.at<int>(i, cv::CC_STAT_WIDTH), sc.stats.at<int>(i, cv::CC_STAT_HEIGHT));
-    cv::compare(sc.labels(box), i, sc.component, cv::CMP_EQ);
+    cv::compare(sc.labels(box - sc.offset), i, sc.component, cv::CMP_EQ);
     double peak = 0;
     cv::minMaxLoc(response(box), nullptr, &peak, nullptr, nullptr, sc.component);
     if (peak < seed_threshold) continue;  // region growing: a component needs a seed pixel

@@ -34,7 +34,14 @@ void require_rgb_frame(const cv::Mat& frame, int width, int height, const std::s
 /// Scratch images for regions_from_mask, kept in filter states to avoid reallocation.
 struct ComponentScratch {
   cv::Mat labels, stats, centroids, component;
+  cv::Point offset;  ///< frame position of labels(0, 0) (labels cover only the mask's bounding box)
 };
+
+/// 8-connected labelling of `mask` (CV_8U) restricted to its nonzero bounding box (for
+/// speed: labelling costs the same per pixel whatever the content). Fills sc.labels,
+/// sc.stats (boxes in frame coordinates), sc.centroids (frame coordinates) and
+/// sc.offset; returns the number of labels including background (1 if the mask is empty).
+int label_components(const cv::Mat& mask, ComponentScratch& sc);
 
 /// Labels the 8-connected components of `mask` (CV_8U, nonzero = in), keeps those with at
 /// least `min_area` pixels whose peak `response` (CV_8U or CV_32F, 0..255) reaches

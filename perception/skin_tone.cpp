@@ -9,44 +9,66 @@
 namespace cog::perception {
 
 double skin_tone_value(double r, double g, double b) {
-  const bool in = 1.05 * g < r && r < 2.0 * g && 0.9 * b < r && r < 2.0 * b && 20 < r && r < 250;
+  // The constraints in exact integer form: 1.05G < R <=> 21G < 20R, 0.9B < R <=> 9B < 10R.
+  const bool in = 21 * g < 20 * r && r < 2 * g && 9 * b < 10 * r && r < 2 * b && 20 < r && r < 250;
   if (!in) return 0.0;
   const double s = 2.5 * (0.000968 * r * r + 0.217 * r - 0.000501 * g * g - 0.364 * g - 0.00287 * b * b +
                           0.906 * b - 50.1);
   return std::clamp(s, 0.0, 255.0);
 }
 
+namespace {
+// S is a sum of one polynomial per channel, so three 256-entry tables give it exactly:
+// S = clip(L_R(R) + L_G(G) + L_B(B)), L_R(r) = 2.5(0.000968r^2 + 0.217r - 50.1), etc.
+struct SkinTables {
+  cv::Mat r, g, b;  // 1x256 CV_32F
+  SkinTables() : r(1, 256, CV_32F), g(1, 256, CV_32F), b(1, 256, CV_32F) {
+    for (int v = 0; v < 256; ++v) {
+      r.at<float>(v) = static_cast<float>(2.5 * (0.000968 * v * v + 0.217 * v - 50.1));
+      g.at<float>(v) = static_cast<float>(2.5 * (-0.000501 * v * v - 0.364 * v));
+      b.at<float>(v) = static_cast<float>(2.5 * (-0.00287 * v * v + 0.906 * v));
+    }
+  }
+};
+const SkinTables& tables() {
+  static const SkinTables t;
+  return t;
+}
+}  // namespace
+
 void compute_skin_tone(const cv::Mat& rgb, cv::Mat& skin, SkinState& t) {
-  rgb.convertTo(t.f, CV_32F);
-  cv::split(t.f, t.planes);
+  const SkinTables& lut = tables();
+  cv::split(rgb, t.planes);  // 8-bit R, G, B
   const cv::Mat& R = t.planes[0];
   const cv::Mat& G = t.planes[1];
   const cv::Mat& B = t.planes[2];
-  // Constraint mask: each comparison gives 0/255; AND them together.
-  cv::compare(R, G * 1.05, t.cond, cv::CMP_GT);
-  cv::compare(R, G * 2.0, t.tmp, cv::CMP_LT);
-  cv::bitwise_and(t.cond, t.tmp, t.cond);
-  cv::compare(R, B * 0.9, t.tmp, cv::CMP_GT);
-  cv::bitwise_and(t.cond, t.tmp, t.cond);
-  cv::compare(R, B * 2.0, t.tmp, cv::CMP_LT);
-  cv::bitwise_and(t.cond, t.tmp, t.cond);
-  cv::compare(R, 20.0, t.tmp, cv::CMP_GT);
-  cv::bitwise_and(t.cond, t.tmp, t.cond);
-  cv::compare(R, 250.0, t.tmp, cv::CMP_LT);
-  cv::bitwise_and(t.cond, t.tmp, t.cond);
-  // Polynomial: 2.5 * (aR^2 + bR + cG^2 + dG + eB^2 + fB - 50.1), computed per plane.
-  for (int c = 0; c < 3; ++c) cv::multiply(t.planes[c], t.planes[c], t.sq[c]);
-  cv::scaleAdd(t.sq[0], 0.000968, R * 0.217, skin);
-  cv::scaleAdd(t.sq[1], -0.000501, skin, skin);
-  cv::scaleAdd(G, -0.364, skin, skin);
-  cv::scaleAdd(t.sq[2], -0.00287, skin, skin);
-  cv::scaleAdd(B, 0.906, skin, skin);
-  skin.convertTo(skin, CV_32F, 2.5, -2.5 * 50.1);
-  cv::threshold(skin, skin, 0.0, 0.0, cv::THRESH_TOZERO);
+  cv::LUT(R, lut.r, skin);
+  cv::LUT(G, lut.g, t.sq[1]);
+  cv::LUT(B, lut.b, t.sq[2]);
+  cv::add(skin, t.sq[1], skin);
+  cv::add(skin, t.sq[2], skin);
   cv::threshold(skin, skin, 255.0, 255.0, cv::THRESH_TRUNC);
-  t.tmp2 = cv::Mat::zeros(skin.size(), CV_32F);
-  skin.copyTo(t.tmp2, t.cond);
-  std::swap(skin, t.tmp2);
+  // Constraint mask on 16-bit integers (exact): 21G < 20R, R < 2G, 9B < 10R, R < 2B, 20 < R < 250.
+  cv::inRange(R, 21, 249, t.cond);
+  R.convertTo(t.f, CV_16U, 20);
+  G.convertTo(t.tmp2, CV_16U, 21);
+  cv::compare(t.tmp2, t.f, t.tmp, cv::CMP_LT);
+  cv::bitwise_and(t.cond, t.tmp, t.cond);
+  R.convertTo(t.f, CV_16U, 10);
+  B.convertTo(t.tmp2, CV_16U, 9);
+  cv::compare(t.tmp2, t.f, t.tmp, cv::CMP_LT);
+  cv::bitwise_and(t.cond, t.tmp, t.cond);
+  R.convertTo(t.f, CV_16U);
+  G.convertTo(t.tmp2, CV_16U, 2);
+  cv::compare(t.f, t.tmp2, t.tmp, cv::CMP_LT);
+  cv::bitwise_and(t.cond, t.tmp, t.cond);
+  B.convertTo(t.tmp2, CV_16U, 2);
+  cv::compare(t.f, t.tmp2, t.tmp, cv::CMP_LT);
+  cv::bitwise_and(t.cond, t.tmp, t.cond);
+  // Outside the constraint, or negative: 0.
+  cv::bitwise_not(t.cond, t.cond);
+  skin.setTo(0.0f, t.cond);
+  cv::threshold(skin, skin, 0.0, 0.0, cv::THRESH_TOZERO);
 }
 
 void validate(const SkinParams& p) {

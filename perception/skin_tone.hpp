@@ -33,8 +33,10 @@ struct SkinState {
   ComponentScratch scratch;
 };
 
-/// Computes S for every pixel of an RGB frame into `skin` (CV_32F, 0..255), with OpenCV
-/// arithmetic on float planes. `scratch` holds the intermediate planes.
+/// Computes S for every pixel of an RGB frame into `skin` (CV_32F, 0..255) with OpenCV
+/// operations: three per-channel lookup tables for the polynomial (S is a sum of one
+/// quadratic per channel) and exact 16-bit comparisons for the constraint. `scratch`
+/// holds the intermediate planes.
 void compute_skin_tone(const cv::Mat& rgb, cv::Mat& skin, SkinState& scratch);
 
 /// Checks the parameters; throws cog::InputError naming the bad field.
