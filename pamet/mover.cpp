@@ -60,6 +60,10 @@ MoverGroupParams make_mover_group(std::string group, std::vector<std::string> mu
   return p;
 }
 
+MoverGroupParams right_arm_group() { return make_mover_group("right_arm", right_arm_muscles(), right_arm_movers()); }
+
+MoverGroupParams hand_group() { return make_mover_group("hand", hand_muscles(), hand_movers()); }
+
 MoverGroupState init_mover_group(const MoverGroupParams& p) {
   MoverGroupState s;
   s.external_s.assign(p.movers.size(), 0.0);

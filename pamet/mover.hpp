@@ -41,6 +41,11 @@ struct MoverGroupParams {
   double min_level = 0.2;
 };
 
+/// The right-arm group of Table 7.1 (six muscles, thirteen movers), default constants.
+MoverGroupParams right_arm_group();
+/// The hand group of Table 7.1 (Paddle, Thumb; pinch and point), default constants.
+MoverGroupParams hand_group();
+
 /// Builds and validates the params of a group (throws cog::InputError on a malformed
 /// table: empty, ragged, non-finite, or more than 64 muscles).
 MoverGroupParams make_mover_group(std::string group, std::vector<std::string> muscles,

@@ -28,7 +28,8 @@ TEST(Mover, Table71AsData) {
   EXPECT_EQ(hand_movers()[1].velocity, (std::vector<double>{-1, -1}));
   EXPECT_EQ(right_arm_muscles().size(), 6u);
   EXPECT_EQ(hand_muscles()[0], "Paddle");
-  EXPECT_NO_THROW(make_mover_group("right_arm", right_arm_muscles(), right_arm_movers()));
+  EXPECT_EQ(right_arm_group().movers.size(), 13u);
+  EXPECT_EQ(hand_group().muscles, hand_muscles());
 }
 
 TEST(Mover, CommandIsMaskedAndScaled) {

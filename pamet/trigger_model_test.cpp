@@ -205,6 +205,14 @@ TEST(TriggerModel, RefineSimilarModels) {
   c.actor = "other";
   EXPECT_FALSE(incorporate(p, st, c).merged);
   EXPECT_EQ(st.models.size(), 2u);
+  auto bad = a;
+  bad.stimulus_g.var = {0.0};
+  EXPECT_THROW(incorporate(p, st, bad), InputError);
+  bad = a;
+  bad.p_t = 1.5;
+  EXPECT_THROW(incorporate(p, st, bad), InputError);
+  EXPECT_EQ(st.models.size(), 2u);
+  EXPECT_NEAR(st.models[0].stimulus_g.mean[0], 0.85, 1e-12);
 }
 
 TEST(TriggerModel, BadBatchesRefused) {
