@@ -190,3 +190,44 @@ TEST(Trainer, SameScheduleSameSeedIsBitForBitIdentical) {
 }
 
 }  // namespace cog::devices
+
+namespace cog::devices {
+
+TEST(Trainer, ClosingThePaddleOnAHeldToyReadsOnPaddleInner) {
+  // Not the trainer's finger this time: the pads also feel the world. The trainer holds
+  // the green tube beside the paddle's inner face; the robot closes the paddle on it.
+  auto sim = make_cog_sim(CogSimParams{});
+  Trainer tr = make_trainer(*sim);
+  mjModel* m = sim->model.get();
+  mjData* d = sim->data.get();
+  const int pad = require_id(*sim, mjOBJ_SITE, "pad_paddle_inner_2");
+  const double* P = d->site_xpos + 3 * pad;
+  const double* R = d->site_xmat + 9 * pad;
+  double where[3];
+  for (int k = 0; k < 3; ++k) where[k] = P[k] + 0.03 * R[3 * k + 1];  // 3 cm off the face, along its normal
+  const int tube = require_id(*sim, mjOBJ_JOINT, "green_tube");
+  double* q = d->qpos + m->jnt_qposadr[tube];
+  for (int k = 0; k < 3; ++k) q[k] = where[k];
+  const int mocap = tr.present_mocap;
+  for (int k = 0; k < 3; ++k) d->mocap_pos[3 * mocap + k] = where[k];
+  for (int k = 0; k < 4; ++k) d->mocap_quat[4 * mocap + k] = q[3 + k];
+  m->eq_active[require_id(*sim, mjOBJ_EQUALITY, "present_green_tube")] = 1;
+  mj_forward(m, d);
+  double mean[6] = {};
+  for (int i = 0; i < 800; ++i) {
+    for (std::size_t j = 0; j < kTorqueJoints.size(); ++j) {
+      const auto name = kTorqueJoints[j];
+      const double kp = j >= kFirstEncoderJoint ? 800.0 : 60.0, kd = j >= kFirstEncoderJoint ? 80.0 : 3.0;
+      set_torque(*sim, name, name == "r_paddle" ? 0.3 : (name == "r_thumb" ? 0.0 : -kp * joint_angle(*sim, name) - kd * joint_velocity(*sim, name)));
+    }
+    trainer_step(tr, *sim, 1);
+    if (i >= 600)
+      for (std::size_t c = 0; c < 6; ++c) mean[c] += tactile_force(*sim, c) / 200;
+  }
+  EXPECT_GT(mean[4], 1.0);  // paddle_inner presses the tube
+  for (std::size_t c : {0u, 1u, 2u, 3u, 5u}) EXPECT_LT(mean[c], 0.05) << kTactileChannels[c];
+  EXPECT_GT(joint_angle(*sim, "r_paddle"), 0.1);  // it closed until the tube stopped it
+  EXPECT_LT(joint_angle(*sim, "r_paddle"), joint_range(*sim, "r_paddle")[1] - 0.1);
+}
+
+}  // namespace cog::devices
