@@ -222,7 +222,7 @@ class AgeBody : public Body {
     if (port != adjust_ || !payload_values(ctx.take(port), t, v) || v.size() != 1 || !std::isfinite(v[0])) return;
     advance(ctx);
     age_days_ = std::max(0.0, age_days_ + v[0]);
-    ctx.save_params(write_double_param(age_days_));
+    remember(ctx);
   }
 
  private:
@@ -230,6 +230,9 @@ class AgeBody : public Body {
     const double t = ctx.now();
     age_days_ += rate_ * (t - last_t_) / 86400.0;
     last_t_ = t;
+    remember(ctx);
+  }
+  void remember(BodyContext& ctx) {
     ctx.save_params(write_double_param(age_days_));
     char buf[48];
     std::snprintf(buf, sizeof buf, "age=%.6f days", age_days_);

@@ -1,19 +1,433 @@
+// Actor tests of the module runtime, in virtual time on CAF's test_coordinator.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
+
+#include "actors/atoms.hpp"
 #include "actors/generic_kinds.hpp"
+#include "actors/payload_inspect.hpp"
 #include "actors/runtime.hpp"
+#include "messages/payloads.pb.h"
 
 namespace cog::actors {
 namespace {
 
-TEST(Runtime, SpawnsAndLists) {
-  KindRegistry kinds;
-  register_generic_kinds(kinds);
-  Runtime rt({.node_name = "n", .seed = 1, .deterministic = true}, kinds);
-  auto r = rt.spawn("signal", "src", {{"dim", "2"}});
-  ASSERT_TRUE(r.ok()) << r.error();
+// A body that throws when it receives a negative value (a "crash").
+class FragileBody : public Body {
+ public:
+  void on_input(BodyContext& ctx, std::size_t port) override {
+    double t;
+    std::vector<double> v;
+    payload_values(ctx.take(port), t, v);
+    if (!v.empty() && v[0] < 0) throw std::runtime_error("fragile: negative input");
+    ++count_;
+    ctx.set_status("count=" + std::to_string(count_));
+  }
+  int count_ = 0;
+};
+
+// A body that records every inport delivery as status "n=<count> last=<value>".
+class ProbeBody : public Body {
+ public:
+  void on_input(BodyContext& ctx, std::size_t port) override {
+    double t;
+    std::vector<double> v;
+    const Payload& p = ctx.take(port);
+    if (auto m = p.as<msg::MaskedCommand>()) {
+      v.assign(m->velocity().begin(), m->velocity().end());
+      v.push_back(static_cast<double>(m->mask()));
+    } else {
+      payload_values(p, t, v);
+    }
+    ++n_;
+    std::string s = "n=" + std::to_string(n_) + " last=";
+    for (double x : v) s += std::to_string(x) + ";";
+    ctx.set_status(s);
+  }
+  int n_ = 0;
+};
+
+KindRegistry& kinds() {
+  static KindRegistry reg = [] {
+    KindRegistry r;
+    register_generic_kinds(r);
+    r.add(ModuleKind{"test/fragile", "throws on negative input",
+                     [](const msg::ModuleSpec&) {
+                       ModuleDecl d;
+                       d.ports.push_back(inport("STATE.in", vector_type(0)));
+                       return d;
+                     },
+                     [](const msg::ModuleSpec&) { return std::make_unique<FragileBody>(); }});
+    r.add(ModuleKind{"test/probe", "reports what arrives",
+                     [](const msg::ModuleSpec& s) {
+                       ModuleDecl d;
+                       const auto arb = param_string(s, "arb", "");
+                       const auto type = param_string(s, "type", "cog.msg.Vector");
+                       std::vector<std::pair<std::string, std::string>> ap;
+                       for (auto& [k, v] : s.params())
+                         if (k.rfind("arb.", 0) == 0) ap.emplace_back(k.substr(4), v);
+                       d.ports.push_back(inport("STATE.in", type_of(type, 0), arb, ap));
+                       return d;
+                     },
+                     [](const msg::ModuleSpec&) { return std::make_unique<ProbeBody>(); }});
+    return r;
+  }();
+  return reg;
+}
+
+RuntimeOptions det(std::uint64_t seed = 1, bool digest = false) {
+  RuntimeOptions o;
+  o.node_name = "test";
+  o.seed = seed;
+  o.deterministic = true;
+  o.digest = digest;
+  return o;
+}
+
+const msg::ModuleInfo* find(const msg::ControlReply& ls, const std::string& name) {
+  for (const auto& m : ls.modules())
+    if (m.spec().name() == name) return &m;
+  return nullptr;
+}
+
+// A copy of one module's record from `cog sok ls` (empty record if absent).
+msg::ModuleInfo info(Runtime& rt, const std::string& name) {
   auto ls = rt.ls();
-  ASSERT_EQ(ls.modules_size(), 1);
+  auto m = find(ls, name);
+  EXPECT_NE(m, nullptr) << name;
+  return m ? *m : msg::ModuleInfo{};
+}
+
+double sum_of(const msg::ControlReply& ls, const std::string& name) {
+  auto m = find(ls, name);
+  EXPECT_NE(m, nullptr);
+  if (!m) return NAN;
+  return std::stod(m->status().substr(m->status().find('=') + 1));
+}
+
+msg::ControlRequest op(msg::ControlRequest::Op o, const std::string& module) {
+  msg::ControlRequest r;
+  r.set_op(o);
+  r.set_module(module);
+  return r;
+}
+
+TEST(Runtime, DataFlowsThroughAConnection) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("signal", "src", {{"shape", "constant"}, {"amp", "2"}, {"rate", "10"}}).ok());
+  ASSERT_TRUE(rt.spawn("accumulator", "acc").ok());
+  auto c = rt.connect("src:STATE.out", "acc:STATE.in");
+  ASSERT_TRUE(c.ok()) << c.error();
+  rt.advance(1.0);
+  // 10 Hz for 1 s: ten ticks of 2.0 each.
+  EXPECT_DOUBLE_EQ(sum_of(rt.ls(), "acc"), 20.0);
+}
+
+TEST(Runtime, MismatchedTypesAreRefusedNamingBoth) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("signal", "src", {{"dim", "3"}}).ok());
+  ASSERT_TRUE(rt.spawn("age", "age").ok());
+  auto r = rt.connect("src:STATE.out", "age:CTL.adjust");
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error().find("cog.msg.Vector[3]"), std::string::npos) << r.error();
+  EXPECT_NE(r.error().find("cog.msg.Vector[1]"), std::string::npos) << r.error();
+  ASSERT_TRUE(rt.spawn("test/probe", "mc", {{"type", "cog.msg.MaskedCommand"}}).ok());
+  r = rt.connect("src:STATE.out", "mc:STATE.in");
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error().find("cog.msg.MaskedCommand"), std::string::npos) << r.error();
+  // Nothing was connected.
+  auto all = rt.ls();
+  for (const auto& m : all.modules()) EXPECT_EQ(m.connections_size(), 0) << m.spec().name();
+  // Unknown ports, modules and kinds are refused with their names.
+  EXPECT_NE(rt.connect("src:STATE.nope", "age:CTL.adjust").error().find("no outport 'STATE.nope'"),
+            std::string::npos);
+  EXPECT_NE(rt.connect("ghost:STATE.out", "age:CTL.adjust").error().find("unknown module 'ghost'"),
+            std::string::npos);
+  auto k = rt.spawn("no-such-kind", "x");
+  EXPECT_FALSE(k.ok());
+  EXPECT_NE(k.error().find("unknown module kind 'no-such-kind'"), std::string::npos);
+  EXPECT_FALSE(rt.spawn("signal", "src").ok());  // duplicate name
+  EXPECT_FALSE(rt.spawn("signal", "bad", {{"rate", "NaN"}}).ok());
+  EXPECT_THROW(rt.connect("nocolon", "age:CTL.adjust"), InputError);
+  EXPECT_EQ(rt.ls().modules_size(), 3);
+}
+
+TEST(Runtime, OutportFansOutToEveryConnection) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("signal", "src", {{"shape", "constant"}, {"rate", "20"}}).ok());
+  for (auto n : {"a", "b", "c"}) {
+    ASSERT_TRUE(rt.spawn("accumulator", n).ok());
+    ASSERT_TRUE(rt.connect("src:STATE.out", std::string(n) + ":STATE.in").ok());
+  }
+  rt.advance(0.5);
+  auto ls = rt.ls();
+  for (auto n : {"a", "b", "c"}) EXPECT_DOUBLE_EQ(sum_of(ls, n), 10.0) << n;
+}
+
+TEST(Runtime, BodyKillKeepsConnectionsAndParameterMemory) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("signal", "src", {{"shape", "constant"}, {"rate", "10"}}).ok());
+  ASSERT_TRUE(rt.spawn("accumulator", "acc").ok());
+  ASSERT_TRUE(rt.spawn("accumulator", "down").ok());
+  ASSERT_TRUE(rt.connect("src:STATE.out", "acc:STATE.in").ok());
+  ASSERT_TRUE(rt.connect("acc:STATE.sum", "down:STATE.in").ok());
+  rt.advance(1.0);
+  auto before = rt.ls();
+  const auto* acc0 = find(before, "acc");
+  ASSERT_EQ(acc0->restarts(), 0u);
+  EXPECT_DOUBLE_EQ(sum_of(before, "acc"), 10.0);
+  auto k = rt.control(op(msg::ControlRequest::KILL, "acc"));
+  ASSERT_TRUE(k.ok()) << k.error();
+  rt.run();
+  auto after = rt.ls();
+  const auto* acc1 = find(after, "acc");
+  EXPECT_EQ(acc1->restarts(), 1u);
+  EXPECT_EQ(acc1->state(), "running");
+  ASSERT_EQ(acc1->connections_size(), acc0->connections_size());
+  for (int i = 0; i < acc0->connections_size(); ++i)
+    EXPECT_EQ(acc1->connections(i).SerializeAsString(), acc0->connections(i).SerializeAsString());
+  rt.advance(1.0);
+  // The sum carried on from parameter memory: 10 + 10, and the downstream still hears it.
+  EXPECT_DOUBLE_EQ(sum_of(rt.ls(), "acc"), 20.0);
+  EXPECT_GT(sum_of(rt.ls(), "down"), sum_of(before, "down"));
+}
+
+TEST(Runtime, CrashingBodyIsRespawnedAndIntensityLimitsRestarts) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("signal", "src", {{"shape", "square"}, {"freq", "1"}, {"rate", "10"}}).ok());
+  ASSERT_TRUE(rt.spawn("test/fragile", "frag").ok());
+  ASSERT_TRUE(rt.connect("src:STATE.out", "frag:STATE.in").ok());
+  rt.advance(0.45);  // square is +1 for the first half second: no crash
+  EXPECT_EQ(info(rt, "frag").restarts(), 0u);
+  rt.advance(0.5);  // negative half: a crash on every message, each respawned
+  auto m = info(rt, "frag");
+  EXPECT_GE(m.restarts(), 4u);
+  EXPECT_NE(m.last_exit().find("body crashed: fragile: negative input"), std::string::npos) << m.last_exit();
+  rt.advance(5.0);  // at most restart_max (20) restarts in 10 s, then "failed"
+  m = info(rt, "frag");
+  EXPECT_EQ(m.state(), "failed");
+  EXPECT_EQ(m.restarts(), 20u);
+}
+
+TEST(Runtime, SuspendStopsTheLoopAndResumeRestartsIt) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("signal", "src", {{"shape", "constant"}, {"rate", "10"}}).ok());
+  ASSERT_TRUE(rt.spawn("accumulator", "acc").ok());
+  ASSERT_TRUE(rt.connect("src:STATE.out", "acc:STATE.in").ok());
+  rt.advance(1.0);
+  ASSERT_TRUE(rt.control(op(msg::ControlRequest::SUSPEND, "src")).ok());
+  EXPECT_EQ(info(rt, "src").state(), "suspended");
+  rt.advance(1.0);
+  EXPECT_DOUBLE_EQ(sum_of(rt.ls(), "acc"), 10.0);
+  ASSERT_TRUE(rt.control(op(msg::ControlRequest::RESUME, "src")).ok());
+  rt.advance(1.0);
+  EXPECT_DOUBLE_EQ(sum_of(rt.ls(), "acc"), 20.0);
+  EXPECT_EQ(info(rt, "src").state(), "running");
+}
+
+TEST(Runtime, HeldBodyStaysDownUntilResumedOrTimeRunsOut) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("signal", "src", {{"shape", "constant"}, {"rate", "10"}}).ok());
+  ASSERT_TRUE(rt.spawn("accumulator", "acc").ok());
+  ASSERT_TRUE(rt.connect("src:STATE.out", "acc:STATE.in").ok());
+  auto kill = op(msg::ControlRequest::KILL, "src");
+  kill.set_hold(true);
+  kill.set_hold_for_s(2.0);
+  ASSERT_TRUE(rt.control(kill).ok());
+  rt.advance(1.0);
+  EXPECT_EQ(info(rt, "src").state(), "held");
+  EXPECT_EQ(info(rt, "acc").status(), "sum=");  // outport silent
+  rt.advance(2.0);                                    // hold ran out at 2 s
+  EXPECT_EQ(info(rt, "src").state(), "running");
+  EXPECT_DOUBLE_EQ(sum_of(rt.ls(), "acc"), 10.0);
+  EXPECT_EQ(info(rt, "src").connections_size(), 1);
+}
+
+TEST(Runtime, ExitRemovesTheModuleAndItsRoutes) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("signal", "src", {{"rate", "10"}}).ok());
+  ASSERT_TRUE(rt.spawn("accumulator", "acc").ok());
+  ASSERT_TRUE(rt.connect("src:STATE.out", "acc:STATE.in").ok());
+  ASSERT_TRUE(rt.control(op(msg::ControlRequest::EXIT, "acc")).ok());
+  rt.advance(0.5);
+  EXPECT_EQ(rt.ls().modules_size(), 1);
+  msg::ControlRequest d;
+  d.set_op(msg::ControlRequest::DISCONNECT);
+  d.mutable_connection()->set_src_module("src");
+  d.mutable_connection()->set_src_port("STATE.out");
+  d.mutable_connection()->set_dst_module("acc");
+  d.mutable_connection()->set_dst_port("STATE.in");
+  EXPECT_FALSE(rt.control(d).ok());
+}
+
+TEST(Runtime, DisconnectStopsTheStream) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("signal", "src", {{"shape", "constant"}, {"rate", "10"}}).ok());
+  ASSERT_TRUE(rt.spawn("accumulator", "acc").ok());
+  ASSERT_TRUE(rt.connect("src:STATE.out", "acc:STATE.in").ok());
+  EXPECT_FALSE(rt.connect("src:STATE.out", "acc:STATE.in").ok());  // already connected
+  rt.advance(1.0);
+  msg::ControlRequest d;
+  d.set_op(msg::ControlRequest::DISCONNECT);
+  *d.mutable_connection() = info(rt, "src").connections(0);
+  ASSERT_TRUE(rt.control(d).ok());
+  rt.advance(1.0);
+  EXPECT_DOUBLE_EQ(sum_of(rt.ls(), "acc"), 10.0);
+  EXPECT_EQ(info(rt, "acc").connections_size(), 0);
+}
+
+TEST(Runtime, ArbitratorRunsInTheShellOnTheRealPath) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("signal", "a", {{"shape", "constant"}, {"amp", "1"}, {"rate", "50"}}).ok());
+  ASSERT_TRUE(rt.spawn("signal", "b", {{"shape", "constant"}, {"amp", "5"}, {"rate", "50"}}).ok());
+  ASSERT_TRUE(rt.spawn("test/probe", "p", {{"arb", "grab"}}).ok());
+  ASSERT_TRUE(rt.connect("a:STATE.out", "p:STATE.in").ok());
+  ASSERT_TRUE(rt.connect("b:STATE.out", "p:STATE.in").ok());
+  rt.advance(1.0);
+  // One source grabbed the port and held it: every delivery carries the same value.
+  const auto st = info(rt, "p").status();
+  EXPECT_TRUE(st.find("last=1.000000;") != std::string::npos || st.find("last=5.000000;") != std::string::npos)
+      << st;
+  const int n = std::stoi(st.substr(2));
+  EXPECT_EQ(n, 50);  // only the holder's 50 messages got through
+  // Lesion the holder: after 60 ms of silence the other grabs the port.
+  ASSERT_TRUE(rt.control(op(msg::ControlRequest::SUSPEND, st.find("last=1.0") != std::string::npos ? "a" : "b")).ok());
+  rt.advance(0.5);
+  const auto st2 = info(rt, "p").status();
+  EXPECT_NE(st2.substr(st2.find("last=")), st.substr(st.find("last="))) << st2;
+}
+
+TEST(Runtime, LocatorDownModulesRunOnAndRegisterAgain) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("signal", "src", {{"shape", "constant"}, {"rate", "10"}}).ok());
+  ASSERT_TRUE(rt.spawn("accumulator", "acc").ok());
+  ASSERT_TRUE(rt.connect("src:STATE.out", "acc:STATE.in").ok());
+  rt.run();
+  auto query_locator = [&]() {
+    auto out = std::make_shared<caf::actor>();
+    auto n = rt.node();
+    rt.system().spawn([=](caf::event_based_actor* self) {
+      self->request(n, caf::infinite, locator_atom::value, query_atom::value).then([=](caf::actor a) { *out = a; });
+    });
+    rt.run();
+    return *out;
+  };
+  auto list = [&](caf::actor loc) {
+    auto out = std::make_shared<std::vector<std::string>>();
+    rt.system().spawn([=](caf::event_based_actor* self) {
+      self->request(loc, caf::infinite, list_atom::value).then([=](std::vector<std::string> v) { *out = v; });
+    });
+    rt.run();
+    return *out;
+  };
+  auto loc = query_locator();
+  ASSERT_TRUE(loc);
+  EXPECT_EQ(list(loc).size(), 2u);
+  caf::anon_send_exit(loc, caf::exit_reason::kill);
+  rt.run();
+  EXPECT_FALSE(query_locator());  // down
+  rt.advance(0.5);                // modules run on without it
+  EXPECT_DOUBLE_EQ(sum_of(rt.ls(), "acc"), 5.0);
+  rt.advance(1.0);  // the node restarts its locator after 1 s; modules register again
+  auto loc2 = query_locator();
+  ASSERT_TRUE(loc2);
+  EXPECT_NE(loc2, loc);
+  auto records = list(loc2);
+  ASSERT_EQ(records.size(), 2u);
+  msg::ModuleInfo info;
+  ASSERT_TRUE(info.ParseFromString(records[0]));
+  EXPECT_EQ(info.spec().name(), "acc");
+  EXPECT_EQ(info.connections_size(), 1);
+}
+
+TEST(Runtime, LocatorFindsCompatiblePorts) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("signal", "src3", {{"dim", "3"}}).ok());
+  ASSERT_TRUE(rt.spawn("accumulator", "acc").ok());
+  ASSERT_TRUE(rt.spawn("age", "age").ok());
+  rt.run();
+  auto out = std::make_shared<std::vector<std::string>>();
+  auto n = rt.node();
+  const auto type = vector_type(3).SerializeAsString();
+  rt.system().spawn([=](caf::event_based_actor* self) {
+    self->request(n, caf::infinite, locator_atom::value, query_atom::value).then([=](caf::actor loc) {
+      self->request(loc, caf::infinite, compat_atom::value, type, true).then([=](std::vector<std::string> v) {
+        *out = v;
+      });
+    });
+  });
+  rt.run();
+  // Vector[3] can feed accumulator (any dim) but not age's CTL.adjust (Vector[1]).
+  EXPECT_EQ(*out, std::vector<std::string>{"acc:STATE.in"});
+}
+
+TEST(Runtime, AgeAdvancesWithRateAndAdjustments) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("age", "age", {{"rate", "86400"}}).ok());  // a day of age per robot-second
+  ASSERT_TRUE(rt.spawn("signal", "adj", {{"shape", "constant"}, {"amp", "-0.5"}, {"rate", "1"}}).ok());
+  rt.advance(3.0);
+  auto st = info(rt, "age").status();
+  EXPECT_NEAR(std::stod(st.substr(4)), 3.0, 1e-9) << st;
+  ASSERT_TRUE(rt.connect("adj:STATE.out", "age:CTL.adjust").ok());
+  rt.advance(2.0);  // +2 days, two adjustments of -0.5 day
+  st = info(rt, "age").status();
+  EXPECT_NEAR(std::stod(st.substr(4)), 4.0, 1e-9) << st;
+  // Age survives a body kill (parameter memory).
+  ASSERT_TRUE(rt.control(op(msg::ControlRequest::KILL, "age")).ok());
+  rt.run();
+  st = info(rt, "age").status();
+  EXPECT_NEAR(std::stod(st.substr(4)), 4.0, 1e-9) << st;
+}
+
+std::uint64_t sim_digest(std::uint64_t seed) {
+  Runtime rt(det(seed, true), kinds());
+  for (const auto& s : example_network_modules()) {
+    msg::ControlRequest r;
+    r.set_op(msg::ControlRequest::SPAWN);
+    *r.mutable_spec() = s;
+    EXPECT_TRUE(rt.control(r).ok());
+  }
+  for (const auto& c : example_network_connections()) {
+    msg::ControlRequest r;
+    r.set_op(msg::ControlRequest::CONNECT);
+    *r.mutable_connection() = c;
+    EXPECT_TRUE(rt.control(r).ok());
+  }
+  rt.advance(3.0);
+  EXPECT_GT(rt.digest().count(), 200u);
+  return rt.digest().value();
+}
+
+TEST(Runtime, DigestIsDeterministicPerSeed) {
+  const auto a = sim_digest(7);
+  EXPECT_EQ(a, sim_digest(7));
+  EXPECT_NE(a, sim_digest(8));
+}
+
+TEST(Runtime, PayloadSurvivesCafSerialization) {
+  caf::actor_system_config cfg;
+  add_cog_types(cfg);
+  caf::actor_system sys{cfg};
+  msg::Vector v;
+  v.set_t(1);
+  v.add_v(42);
+  Payload p = make_payload(v);
+  std::vector<char> buf;
+  caf::binary_serializer sink{sys, buf};
+  ASSERT_FALSE(sink(p));
+  Payload q;
+  caf::binary_deserializer source{sys, buf};
+  ASSERT_FALSE(source(q));
+  EXPECT_EQ(p, q);
+  // A foreign type name gives an error, not a crash.
+  std::vector<char> bad;
+  caf::binary_serializer sink2{sys, bad};
+  std::string name = "cog.msg.Unknown", bytes = "x";
+  ASSERT_FALSE(sink2(name, bytes));
+  caf::binary_deserializer source2{sys, bad};
+  Payload r;
+  EXPECT_TRUE(static_cast<bool>(source2(r)));
 }
 
 }  // namespace

@@ -110,6 +110,17 @@ class BodyRuntime final : public BodyContext {
 caf::behavior body_fun(caf::event_based_actor* self, caf::actor shell, NodeContextPtr ctx, msg::ModuleSpec spec,
                        std::shared_ptr<const ModuleDecl> decl, std::string params, RouteTablePtr routes,
                        std::vector<Payload> last_in, bool suspended) {
+  // An exception in the user's code ends the body with the exception's message as the
+  // exit reason; the shell sees it in its down message and respawns the body.
+  self->set_exception_handler([](caf::scheduled_actor*, std::exception_ptr& eptr) -> caf::error {
+    try {
+      std::rethrow_exception(eptr);
+    } catch (const std::exception& e) {
+      return caf::make_error(caf::sec::runtime_error, std::string("body crashed: ") + e.what());
+    } catch (...) {
+      return caf::make_error(caf::sec::runtime_error, "body crashed: unknown exception");
+    }
+  });
   const ModuleKind& kind = ctx->kinds->get(spec.kind());
   auto rt = std::make_shared<BodyRuntime>(self, ctx, spec, *decl, std::move(params));
   rt->set_routes(std::move(routes));
