@@ -10,5 +10,6 @@ cog_test(pamet_test SOURCES
   serialize_test.cpp transform_model_test.cpp names_test.cpp
   DEPS cog_pamet)
 cog_test(pamet_finger_robot_test SOURCES finger_robot_test.cpp DEPS cog_pamet)
+cog_test(pamet_arm_movers_test SOURCES arm_movers_test.cpp DEPS cog_pamet)
 
 cog_bench(pamet_bench SOURCES pamet_bench.cpp DEPS cog_pamet)
