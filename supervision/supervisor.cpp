@@ -235,6 +235,7 @@ class Supervisor : public caf::event_based_actor {
   void adopt(uint64_t seq, Slot& slot, caf::actor child) {
     live_->emplace(child.address(), seq);
     monitor(child);
+    unlink_from(child);  // in case the start function linked it: a link would turn its death into a shutdown order
     slot.actor = std::move(child);
     slot.generation++;
     slot.restarting = false;
@@ -459,6 +460,20 @@ class Supervisor : public caf::event_based_actor {
   }
 
   void handle_death(uint64_t seq, ExitKind kind) {
+    if (flags_.strategy == Strategy::one_for_one || flags_.strategy == Strategy::simple_one_for_one) {
+      // Fast path, the same decision as plan_restart without building views.
+      auto& slot = slots_.at(seq);
+      if (!should_restart(slot.spec.restart, kind)) {
+        if (slot.dynamic || slot.spec.restart == RestartType::temporary) remove(seq);
+        return;
+      }
+      if (!intensity_.record(now_s())) {
+        give_up();
+        return;
+      }
+      start_one(seq);
+      return;
+    }
     std::vector<uint64_t> seqs;
     auto v = views(seqs);
     std::size_t idx = 0;
@@ -504,18 +519,23 @@ class Supervisor : public caf::event_based_actor {
   // Starts the given children in order; the first failure is retried later (OTP's
   // try_again_restart) and the rest wait for that retry.
   void start_in_order(const std::vector<uint64_t>& seqs) {
-    for (auto seq : seqs) {
-      auto* slot = find(seq);
-      if (slot == nullptr || slot->actor) continue;
-      auto started = invoke_start(*slot);
-      if (!started) {
-        slot->restarting = true;
-        send(me(), try_again_atom::value, seq);
-        return;
-      }
-      adopt(seq, *slot, std::move(*started));
-      slot->restarts++;
+    for (auto seq : seqs)
+      if (!start_one(seq)) return;
+  }
+
+  // (Re)starts one child if it is not running; false if its start failed (retry scheduled).
+  bool start_one(uint64_t seq) {
+    auto* slot = find(seq);
+    if (slot == nullptr || slot->actor) return true;
+    auto started = invoke_start(*slot);
+    if (!started) {
+      slot->restarting = true;
+      send(me(), try_again_atom::value, seq);
+      return false;
     }
+    adopt(seq, *slot, std::move(*started));
+    slot->restarts++;
+    return true;
   }
 
   void on_try_again(uint64_t seq) {

@@ -3,10 +3,14 @@
 //
 // ## Design
 //
-// A supervisor is an event-based actor that starts children from child specs, links to
-// each child and traps exits (its exit handler sees every child exit, normal or not).
-// The decisions are pure code (strategy.hpp, restart_intensity.hpp); this actor only
-// carries them out.
+// A supervisor is an event-based actor that starts children from child specs and
+// monitors each one: a down message reports every child exit, normal or not, exactly
+// once. (Not links: CAF drops a link when one side sends the other an exit message, which
+// is how children are stopped.) Whatever ends a supervisor, even an untrappable kill, its
+// cleanup sends each child still running an exit message with the supervisor's own exit
+// reason, so no child outlives its supervisor. The decisions are pure code
+// (strategy.hpp, restart_intensity.hpp); this actor only carries them out. The one_for_one
+// restart path is one down message: decide, record, call the start function, monitor.
 //
 // Strategies (SupervisorFlags::strategy), when a child dies and is to be restarted:
 // - one_for_one: restart that child, in place (same position in start order).
@@ -46,7 +50,8 @@
 // Shutdown: an exit message with a non-normal reason from an actor that is not one of its
 // children (its parent supervisor, a link, `send_exit`) makes the supervisor stop all
 // children in reverse start order and then exit with that same reason. exit_reason::kill
-// cannot be trapped (CAF): the supervisor dies at once and its links kill its children.
+// cannot be trapped (CAF): the supervisor dies at once and its cleanup kills its children.
+// Exit messages with reason normal are ignored.
 //
 // ## Protocol (request -> reply; errors are caf::error of category "cogsup", SupError)
 //
@@ -62,8 +67,9 @@
 // Refusals change nothing: duplicate_id, unknown_id, already_running, restarting,
 // invalid_spec, not_supported (operation not valid for this strategy), start_failed.
 //
-// Integration: a module shell's ChildSpec::start spawns the shell (unlinked; the
-// supervisor links it) and returns its handle. A node or subsystem supervisor is a child
+// Integration: a module shell's ChildSpec::start spawns the shell and returns its handle.
+// Spawn it unlinked (plain `parent->spawn(...)`): the supervisor monitors it, and a link
+// would make the child's death look like an order to shut down once that child is gone. A node or subsystem supervisor is a child
 // made with supervisor_child(). Call add_supervision_types() on the actor_system_config
 // so errors render and replies can cross nodes.
 #include <chrono>

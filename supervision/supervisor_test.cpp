@@ -2,6 +2,7 @@
 // virtual time only.
 #include "supervision/supervisor.hpp"
 
+#include <algorithm>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -454,6 +455,62 @@ TEST_F(SupervisorTest, ChildDeathDuringAStopIsHandledAfterwards) {
   EXPECT_EQ(v[0].restarts, 1u);
 }
 
+TEST_F(SupervisorTest, NestedShutdownIsDepthFirstInReverseStartOrder) {
+  auto sub = supervisor_child("sub", flags(Strategy::one_for_one),
+                              {worker("x", starter("x", log, ctl)), worker("y", starter("y", log, ctl))});
+  auto sup = spawn_sup(flags(Strategy::one_for_one),
+                       {worker("a", starter("a", log, ctl)), sub, worker("b", starter("b", log, ctl))});
+  auto down = watch(sup);
+  log->clear();
+  caf::anon_send_exit(sup, caf::exit_reason::user_shutdown);
+  sched.run();
+  ASSERT_TRUE(down->first);
+  EXPECT_EQ(*log, (std::vector<std::string>{"down:b:shutdown", "down:y:shutdown", "down:x:shutdown",
+                                            "down:a:shutdown"}));
+}
+
+TEST_F(SupervisorTest, KilledSupervisorTakesItsChildrenAlong) {
+  auto sub = supervisor_child("sub", flags(Strategy::one_for_one), {worker("x", starter("x", log, ctl))});
+  auto sup = spawn_sup(flags(Strategy::one_for_one), {worker("a", starter("a", log, ctl)), sub});
+  log->clear();
+  caf::anon_send_exit(sup, caf::exit_reason::kill);  // untrappable: no orderly shutdown
+  sched.run();
+  ASSERT_EQ(log->size(), 2u);
+  EXPECT_EQ(std::count(log->begin(), log->end(), "down:a:kill"), 1);
+  EXPECT_EQ(std::count(log->begin(), log->end(), "down:x:kill"), 1);
+}
+
+TEST_F(SupervisorTest, ExitFromOutsideEndsWithThatReasonButNormalIsIgnored) {
+  auto sup = spawn_sup(flags(Strategy::one_for_one), {worker("a", starter("a", log, ctl))});
+  auto down = watch(sup);
+  caf::anon_send_exit(sup, caf::exit_reason::normal);
+  sched.run();
+  EXPECT_FALSE(down->first);
+  EXPECT_EQ(children_of(sup).size(), 1u);
+  log->clear();
+  caf::anon_send_exit(sup, caf::exit_reason::unreachable);
+  sched.run();
+  ASSERT_TRUE(down->first);
+  EXPECT_EQ(down->second, caf::exit_reason::unreachable);
+  EXPECT_EQ(*log, (std::vector<std::string>{"down:a:shutdown"}));
+}
+
+TEST_F(SupervisorTest, LinkedChildIsStillJustAChild) {
+  // A start function that links the child by mistake: its crash must not read as an order
+  // to shut down.
+  auto spec = worker("l", [this](caf::local_actor* p) {
+    log->push_back("start:l");
+    return p->spawn<caf::linked>(test_worker, std::string("l"), log, false, false, 0);
+  });
+  auto sup = spawn_sup(flags(Strategy::one_for_one), {spec});
+  auto down = watch(sup);
+  log->clear();
+  caf::anon_send(actor_of(sup, "l"), exit_with_atom::value, 2);
+  sched.run();
+  EXPECT_FALSE(down->first);
+  EXPECT_EQ(*log, (std::vector<std::string>{"down:l:crash", "start:l"}));
+}
+
 // -- requests -----------------------------------------------------------------------------
 
 TEST_F(SupervisorTest, StartTerminateRestartDeleteChild) {
@@ -541,6 +598,50 @@ TEST_F(SupervisorTest, TreeDescribesNestedSupervisors) {
             "      arm_shell worker permanent restarts=0\n"
             "      hand_shell worker transient restarts=1\n"
             "  locator worker permanent restarts=0\n");
+}
+
+TEST_F(SupervisorTest, TreeNotesAChildSupervisorThatDoesNotAnswer) {
+  ChildSpec fake = worker("fake", starter("fake", log, ctl));
+  fake.type = ChildType::supervisor;  // a worker posing as a supervisor: it cannot answer tree
+  auto sup = spawn_sup(flags(Strategy::one_for_one), {fake});
+  auto r = ask<TreeNode>(sup, tree_atom::value);
+  sched.run();
+  sched.advance_time(2s);  // past the tree timeout in case the request is never answered
+  sched.run();
+  ASSERT_TRUE(r->done);
+  ASSERT_FALSE(r->err);
+  auto& root = std::get<0>(r->value);
+  ASSERT_EQ(root.children.size(), 1u);
+  EXPECT_EQ(root.children[0].note.rfind("no tree: ", 0), 0u) << root.children[0].note;
+}
+
+TEST_F(SupervisorTest, RepliesSurviveSerialization) {
+  auto sub = supervisor_child("sub", flags(Strategy::rest_for_one), {worker("x", starter("x", log, ctl))});
+  auto sup = spawn_sup(flags(Strategy::one_for_all), {sub, worker("a", starter("a", log, ctl), RestartType::transient)});
+  auto r = ask<TreeNode>(sup, tree_atom::value);
+  sched.run();
+  ASSERT_TRUE(r->done);
+  TreeNode in = std::get<0>(r->value);
+  std::vector<char> buf;
+  caf::binary_serializer sink{sys, buf};
+  ASSERT_FALSE(sink(in));
+  TreeNode out;
+  caf::binary_deserializer source{sys, buf};
+  ASSERT_FALSE(source(out));
+  EXPECT_EQ(render_tree(out), render_tree(in));
+  EXPECT_EQ(out.children.at(0).children.at(0).id, "x");
+  auto rows = children_of(sup);
+  std::vector<char> buf2;
+  caf::binary_serializer sink2{sys, buf2};
+  ASSERT_FALSE(sink2(rows));
+  std::vector<ChildInfo> back;
+  caf::binary_deserializer source2{sys, buf2};
+  ASSERT_FALSE(source2(back));
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[1].id, "a");
+  EXPECT_EQ(back[1].restart, RestartType::transient);
+  EXPECT_EQ(back[0].type, ChildType::supervisor);
+  EXPECT_EQ(back[1].actor, rows[1].actor);
 }
 
 // -- simple_one_for_one -------------------------------------------------------------------
@@ -684,6 +785,24 @@ TEST_F(SupervisorTest, InvalidSpecsAndFailingStartsAreRefused) {
   EXPECT_TRUE(is_error(r6->err, SupError::not_supported));
   EXPECT_TRUE(children_of(sup).empty());
   EXPECT_EQ(sys.render(r1->err).rfind("cogsup: invalid_spec", 0), 0u) << sys.render(r1->err);
+}
+
+TEST_F(SupervisorTest, FailingRestartChildChangesNothing) {
+  auto sup = spawn_sup(flags(Strategy::one_for_one), {worker("x", starter("x", log, ctl), RestartType::transient)});
+  caf::anon_send(actor_of(sup, "x"), exit_with_atom::value, 0);  // transient, normal: stays down
+  sched.run();
+  ctl->fail_starts = 1;
+  auto r = ask<caf::actor>(sup, restart_child_atom::value, std::string("x"));
+  sched.run();
+  EXPECT_TRUE(is_error(r->err, SupError::start_failed));
+  auto rows = children_of(sup);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_FALSE(rows[0].actor);
+  EXPECT_EQ(rows[0].restarts, 0u);
+  r = ask<caf::actor>(sup, restart_child_atom::value, std::string("x"));  // works once the start does
+  sched.run();
+  EXPECT_FALSE(r->err);
+  EXPECT_EQ(children_of(sup)[0].restarts, 1u);
 }
 
 TEST_F(SupervisorTest, InvalidFlagsAndSpecsAtSpawnAreRefusedBeforeSpawning) {
