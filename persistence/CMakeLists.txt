@@ -1,6 +1,6 @@
 # persistence: RocksDB checkpoints of sok space (no CAF; the actor side is the integrator's).
 cog_library(cog_persistence
-  SOURCES store_keys.cpp checkpoint.cpp checkpoint_store.cpp checkpoint_schedule.cpp
+  SOURCES store_keys.cpp store_inspect.cpp checkpoint.cpp checkpoint_store.cpp checkpoint_schedule.cpp
   DEPS cog_messages cog_common RocksDB::rocksdb)
 
 # Deterministic synthetic checkpoints for the tests, the crash child and the benchmark.
@@ -8,7 +8,7 @@ cog_library(cog_persistence_testkit SOURCES synthetic.cpp DEPS cog_persistence)
 
 cog_test(persistence_test
   SOURCES store_keys_test.cpp checkpoint_test.cpp checkpoint_schedule_test.cpp checkpoint_store_test.cpp
-          damaged_store_test.cpp
+          store_inspect_test.cpp
   DEPS cog_persistence_testkit)
 
 # The crash test forks and execs this child, which writes checkpoints until killed.

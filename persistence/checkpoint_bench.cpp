@@ -34,13 +34,19 @@ std::size_t payload_bytes(const Checkpoint& cp) {
   return b;
 }
 
+/// Throughput and the size of one checkpoint's payload (MB).
+void report(benchmark::State& st, const Checkpoint& cp) {
+  st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations() * payload_bytes(cp)));
+  st.counters["payload_MB"] = static_cast<double>(payload_bytes(cp)) / 1e6;
+}
+
 void BM_Stage(benchmark::State& st) {
   const Checkpoint cp = make_synthetic(1, shape(st.range(0)));
   for (auto _ : st) {
     auto b = CheckpointBuilder::from(cp);
     benchmark::DoNotOptimize(b.staged_bytes());
   }
-  st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations() * payload_bytes(cp)));
+  report(st, cp);
 }
 
 void BM_Commit(benchmark::State& st) {
@@ -56,7 +62,7 @@ void BM_Commit(benchmark::State& st) {
       st.ResumeTiming();
     }
   }
-  st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations() * payload_bytes(cp)));
+  report(st, cp);
   fs::remove_all(dir);
 }
 
@@ -72,7 +78,7 @@ void BM_Write(benchmark::State& st) {
       st.ResumeTiming();
     }
   }
-  st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations() * payload_bytes(cp)));
+  report(st, cp);
   fs::remove_all(dir);
 }
 
@@ -88,7 +94,7 @@ void BM_Load(benchmark::State& st) {
       benchmark::DoNotOptimize(back.modules.data());
     }
   }
-  st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations() * payload_bytes(cp)));
+  report(st, cp);
   fs::remove_all(dir);
 }
 
@@ -106,7 +112,7 @@ void BM_OpenVerifyAll(benchmark::State& st) {
     auto store = CheckpointStore::open(dir, o);
     benchmark::DoNotOptimize(store.next_id());
   }
-  st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations() * payload_bytes(cp)));
+  report(st, cp);
   fs::remove_all(dir);
 }
 

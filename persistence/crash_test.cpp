@@ -18,7 +18,7 @@
 namespace cog::persistence {
 namespace {
 
-constexpr std::size_t kModules = 150;  // ~330 KB per checkpoint
+constexpr std::size_t kModules = 100;  // ~230 KB per checkpoint
 constexpr int kKills = 30;
 
 /// Starts the child writing into dir; returns its pid and the read end of its pipe.
@@ -72,6 +72,7 @@ TEST(Crash, KilledWriterLeavesOnlyWholeCheckpoints) {
   shape.modules = kModules;
   Rng rng(20260313);
   std::uint64_t next = 1;  // next id before the round
+  std::size_t count = 0;   // checkpoints in the store before the round
   int torn = 0;            // kills that landed after a write was begun and before it committed
   for (int round = 0; round < kKills; ++round) {
     const int k = 1 + static_cast<int>(rng.below(4));       // writes begun before the kill
@@ -97,7 +98,13 @@ TEST(Crash, KilledWriterLeavesOnlyWholeCheckpoints) {
     if (committed + 1 == static_cast<std::uint64_t>(begun)) ++torn;
     const auto metas = store.list();
     ASSERT_FALSE(metas.empty()) << "round " << round;
-    EXPECT_LE(metas.size(), 4u);
+    // The child prunes to the newest 3 after each write, so what is left is a run of
+    // consecutive ids ending at the newest; a kill between write and prune leaves one more.
+    if (committed >= 2) EXPECT_LE(metas.size(), 4u) << "round " << round;
+    else EXPECT_LE(metas.size(), count + committed) << "round " << round;
+    for (std::size_t i = 0; i < metas.size(); ++i)
+      EXPECT_EQ(metas[i].id(), store.next_id() - metas.size() + i) << "round " << round;
+    count = metas.size();
     for (const auto& m : metas) {
       EXPECT_EQ(difference(store.load(m.id()), make_synthetic(m.id(), shape)), "") << "checkpoint " << m.id();
     }
