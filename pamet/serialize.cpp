@@ -133,7 +133,7 @@ std::string_view open(std::string_view bytes, ModelTag* tag_out) {
   Reader c(bytes.substr(bytes.size() - 8));
   COG_REQUIRE(c.u64() == fnv1a64(bytes.substr(0, bytes.size() - 8)), "model bytes: checksum mismatch");
   const auto tag = static_cast<std::uint8_t>(bytes[4]);
-  COG_REQUIRE(tag >= 1 && tag <= 9, "model bytes: unknown type tag " << int{tag});
+  COG_REQUIRE(tag >= 1 && tag <= 11, "model bytes: unknown type tag " << int{tag});
   *tag_out = static_cast<ModelTag>(tag);
   return bytes.substr(10, len);
 }
@@ -276,6 +276,19 @@ std::string to_bytes(const TransformModel& m) {
   return w.finish(ModelTag::kTransformModel);
 }
 
+std::string to_bytes(const ActorState& s) {
+  Writer w;
+  w.f64(s.created_t); w.u8(s.proven); w.u8(s.pursuing); w.f64(s.pursuit_start_t); w.u8(s.external_prev);
+  w.u8(s.expired);
+  return w.finish(ModelTag::kActorState);
+}
+std::string to_bytes(const TriggerState& s) {
+  validate(s.background, "trigger state background");
+  Writer w;
+  w.gauss(s.background);
+  return w.finish(ModelTag::kTriggerState);
+}
+
 MoverModel mover_model_from_bytes(std::string_view bytes) {
   return decode<MoverModel>(bytes, ModelTag::kMoverModel, "mover model", [](Reader& r) {
     MoverModel m = get_mover(r);
@@ -350,6 +363,29 @@ TransformModel transform_model_from_bytes(std::string_view bytes) {
     m.noise_var = r.f64(); m.x_t = r.gauss(); m.x_f = r.gauss(); m.y_f = r.gauss(); m.p_t = r.f64();
     validate(m);
     return m;
+  });
+}
+
+ActorState actor_state_from_bytes(std::string_view bytes) {
+  return decode<ActorState>(bytes, ModelTag::kActorState, "actor state", [](Reader& r) {
+    auto flag = [&r] {
+      const std::uint8_t v = r.u8();
+      COG_REQUIRE(v <= 1, "model bytes: bad flag value");
+      return v == 1;
+    };
+    ActorState s;
+    s.created_t = r.f64(); s.proven = flag(); s.pursuing = flag(); s.pursuit_start_t = r.f64();
+    s.external_prev = flag(); s.expired = flag();
+    COG_REQUIRE(std::isfinite(s.created_t) && std::isfinite(s.pursuit_start_t), "model bytes: non-finite actor times");
+    return s;
+  });
+}
+
+TriggerState trigger_state_from_bytes(std::string_view bytes) {
+  return decode<TriggerState>(bytes, ModelTag::kTriggerState, "trigger state", [](Reader& r) {
+    TriggerState s{r.gauss()};
+    validate(s.background, "trigger state background");
+    return s;
   });
 }
 

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "pamet/action_model.hpp"
+#include "pamet/actor.hpp"
 #include "pamet/mover.hpp"
 #include "pamet/mover_modeller.hpp"
 #include "pamet/transform.hpp"
@@ -26,6 +27,8 @@ enum class ModelTag : std::uint8_t {
   kTriggerModellerState = 7,
   kMoverGroupState = 8,
   kTransformModel = 9,
+  kActorState = 10,
+  kTriggerState = 11,
 };
 
 /// The tag of an encoding (validates header and checksum; throws InputError otherwise).
@@ -40,6 +43,8 @@ std::string to_bytes(const ActionModellerState& s);
 std::string to_bytes(const TriggerModellerState& s);
 std::string to_bytes(const MoverGroupState& s);
 std::string to_bytes(const TransformModel& m);
+std::string to_bytes(const ActorState& s);
+std::string to_bytes(const TriggerState& s);
 
 MoverModel mover_model_from_bytes(std::string_view bytes);
 ActionModel action_model_from_bytes(std::string_view bytes);
@@ -50,6 +55,8 @@ ActionModellerState action_modeller_state_from_bytes(std::string_view bytes);
 TriggerModellerState trigger_modeller_state_from_bytes(std::string_view bytes);
 MoverGroupState mover_group_state_from_bytes(std::string_view bytes);
 TransformModel transform_model_from_bytes(std::string_view bytes);
+ActorState actor_state_from_bytes(std::string_view bytes);
+TriggerState trigger_state_from_bytes(std::string_view bytes);
 
 /// Decodes bytes into `out` only if they are valid; on error `out` is untouched.
 template <typename T, typename Decode>

@@ -104,6 +104,17 @@ TEST(Serialize, RoundTrips) {
   EXPECT_EQ(tm2.x_f.var, tm.x_f.var);
   tm.p_t = 0;
   EXPECT_THROW(to_bytes(tm), InputError);
+  ActorState ac_s = init_actor(12.5);
+  ac_s.proven = true;
+  ac_s.pursuit_start_t = 20.0;
+  const auto ac_s2 = actor_state_from_bytes(to_bytes(ac_s));
+  EXPECT_DOUBLE_EQ(ac_s2.created_t, 12.5);
+  EXPECT_TRUE(ac_s2.proven);
+  EXPECT_FALSE(ac_s2.expired);
+  EXPECT_DOUBLE_EQ(ac_s2.pursuit_start_t, 20.0);
+  const TriggerState tr_s{{{0.2}, {0.03}}};
+  EXPECT_EQ(trigger_state_from_bytes(to_bytes(tr_s)).background.var, tr_s.background.var);
+  EXPECT_THROW(actor_state_from_bytes(to_bytes(tr_s)), InputError);
 }
 
 TEST(Serialize, EncodingIsDeterministic) {
