@@ -2,13 +2,13 @@
 cog_library(cog_perception
   SOURCES touch.cpp region.cpp vividness.cpp skin_tone.cpp motion.cpp attention.cpp tracker.cpp
           gaze.cpp head_control.cpp vergence.cpp features.cpp log_polar.cpp
-          vision_pipeline.cpp experiments.cpp
+          vision_pipeline.cpp experiments.cpp head_controller.cpp
   DEPS cog_common ${OpenCV_LIBS} Eigen3::Eigen)
 
 cog_test(perception_test
   SOURCES touch_test.cpp vividness_test.cpp skin_tone_test.cpp motion_test.cpp attention_test.cpp tracker_test.cpp
           gaze_test.cpp head_control_test.cpp vergence_test.cpp features_test.cpp log_polar_test.cpp
-          vision_pipeline_test.cpp experiments_test.cpp
+          vision_pipeline_test.cpp experiments_test.cpp head_controller_test.cpp
   DEPS cog_perception)
 
 cog_bench(perception_bench

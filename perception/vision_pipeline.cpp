@@ -8,8 +8,10 @@ namespace cog::perception {
 
 VisionParams make_vision_params(int width, int height) {
   VisionParams p;
-  p.width = p.vividness.width = p.skin.width = p.motion.width = p.attention.width = p.tracker.width = width;
-  p.height = p.vividness.height = p.skin.height = p.motion.height = p.attention.height = p.tracker.height = height;
+  p.width = p.vividness.width = p.skin.width = p.motion.width = p.attention.width = p.tracker.width =
+      p.vergence.width = width;
+  p.height = p.vividness.height = p.skin.height = p.motion.height = p.attention.height = p.tracker.height =
+      p.vergence.height = height;
   p.camera.width = width;
   p.camera.height = height;
   return p;
@@ -23,6 +25,7 @@ void validate(const VisionParams& p) {
   validate(p.tracker);
   validate(p.features);
   validate(p.camera);
+  validate(p.vergence);
   if (p.log_polar_fovea) validate(p.log_polar);
   COG_REQUIRE(std::isfinite(p.switch_saliency_ratio) && p.switch_saliency_ratio >= 0 && p.switch_saliency_ratio <= 1,
               "VisionParams.switch_saliency_ratio must be in [0, 1], got " << p.switch_saliency_ratio);
@@ -36,12 +39,15 @@ void validate(const VisionParams& p) {
   same(p.attention.width, p.attention.height, "attention");
   same(p.tracker.width, p.tracker.height, "tracker");
   same(p.camera.width, p.camera.height, "camera");
+  same(p.vergence.width, p.vergence.height, "vergence");
 }
 
-VisionOutput vision_step(const VisionParams& p, VisionState& s, const cv::Mat& rgb, const HeadPose& pose) {
+VisionOutput vision_step(const VisionParams& p, VisionState& s, const cv::Mat& rgb, const HeadPose& pose,
+                         const cv::Mat& left) {
   // Validate everything first, so no stage is left half-updated by bad input.
   validate(p);
   require_rgb_frame(rgb, p.width, p.height, "vision frame");
+  if (!left.empty()) require_rgb_frame(left, p.width, p.height, "vision left frame");
   for (std::size_t i = 0; i < kHeadJoints; ++i)
     COG_REQUIRE(std::isfinite(pose[i]), "vision: head joint " << kHeadJointNames[i] << " is not finite");
 
@@ -72,6 +78,18 @@ VisionOutput vision_step(const VisionParams& p, VisionState& s, const cv::Mat& r
     out.features = target_features(p.features, rgb, s.vividness.chroma, s.skin.skin, s.motion.moving,
                                    out.tracker.position);
     if (p.log_polar_fovea) to_log_polar(p.log_polar, rgb, out.tracker.position, out.fovea);
+    if (!left.empty()) {
+      out.disparity = measure_disparity(p.vergence, rgb, left, out.tracker.position);
+      if (out.disparity.valid) {
+        const cv::Point2d right_px(out.tracker.position.x, out.tracker.position.y);
+        out.left_eye_vergence_velocity = vergence_velocity(p.vergence, p.camera, out.disparity, right_px);
+        const double right_pan = pose[static_cast<std::size_t>(HeadJoint::kEyeRightPan)] +
+                                 pixel_to_camera_angles(p.camera, right_px).pan;
+        const double left_pan = pose[static_cast<std::size_t>(HeadJoint::kEyeLeftPan)] +
+                                pixel_to_camera_angles(p.camera, out.disparity.left_pixel).pan;
+        out.target_distance_m = target_distance(p.vergence.baseline_m, left_pan, right_pan);
+      }
+    }
   }
   ++s.frames;
   return out;

@@ -16,6 +16,7 @@
 #include "perception/motion.hpp"
 #include "perception/skin_tone.hpp"
 #include "perception/tracker.hpp"
+#include "perception/vergence.hpp"
 #include "perception/vividness.hpp"
 
 namespace cog::perception {
@@ -29,7 +30,8 @@ struct VisionParams {
   AttentionParams attention;
   TrackerParams tracker;
   FeatureParams features;
-  CameraModel camera;             ///< the right wide camera
+  VergenceParams vergence;        ///< used when a left wide frame is given
+  CameraModel camera;             ///< the right (and left) wide camera
   /// A held target whose saliency has fallen below this fraction of the attention maximum
   /// is dropped and a new one taken (0 = never). Our addition: without it the tracker can
   /// hold a blank patch where an object used to be (a blank patch always matches itself).
@@ -66,13 +68,18 @@ struct VisionOutput {
   GazeAngles target_gaze;                               ///< target as shoulder-frame gaze (rad), if valid
   FeatureVector features{};                             ///< features of the target window (0..1), if valid
   cv::Mat fovea;                                        ///< log-polar view around the target, if enabled and valid
+  Disparity disparity;                                  ///< target disparity, if a left frame was given and a target is held
+  double left_eye_vergence_velocity = 0;                ///< left-eye correction (rad/s), 0 without a valid disparity
+  double target_distance_m = 0;                         ///< from the eyes' lines of sight (m); +inf if not converging; 0 if unknown
 };
 
 /// Checks every stage's parameters and that their frame sizes agree; throws cog::InputError.
 void validate(const VisionParams& p);
 
-/// Processes one RGB frame seen at head pose `pose` (rad). Bad frame, bad pose or bad
-/// params -> cog::InputError before any state changes.
-VisionOutput vision_step(const VisionParams& p, VisionState& s, const cv::Mat& rgb, const HeadPose& pose);
+/// Processes one right wide RGB frame seen at head pose `pose` (rad); with a left wide
+/// frame (same size) also the target's disparity, the left eye's vergence velocity and
+/// the target distance. Bad frames, pose or params -> cog::InputError before any state changes.
+VisionOutput vision_step(const VisionParams& p, VisionState& s, const cv::Mat& rgb, const HeadPose& pose,
+                         const cv::Mat& left = cv::Mat());
 
 }  // namespace cog::perception

@@ -122,6 +122,37 @@ TEST(VisionPipeline, AnticipatesImageMotionFromHeadMotion) {
   }
 }
 
+TEST(VisionPipeline, LeftFrameGivesDisparityVergenceAndDistance) {
+  const VisionParams p = make_vision_params();
+  VisionState s;
+  HeadPose q = still();
+  // Eyes converged symmetrically on a point 1 m ahead (baseline 0.1 m); the target sits
+  // at the centre of the right image and 6 px right of the left image's centre.
+  const double a = std::atan(0.05);
+  q[static_cast<std::size_t>(HeadJoint::kEyeRightPan)] = a;
+  q[static_cast<std::size_t>(HeadJoint::kEyeLeftPan)] = -a;
+  const cv::Mat right = disc_frame({64, 64}, 8, {30, 200, 40});
+  cv::Mat right_tex = right.clone();
+  cv::rectangle(right_tex, cv::Rect(60, 60, 4, 8), cv::Scalar(250, 250, 0), cv::FILLED);  // some texture
+  cv::Mat left = testing::flat_frame({128, 128, 128});
+  right_tex(cv::Rect(40, 40, 48, 48)).copyTo(left(cv::Rect(46, 40, 48, 48)));
+  VisionOutput o;
+  for (int i = 0; i < 2; ++i) o = vision_step(p, s, right_tex, q, left);
+  ASSERT_TRUE(o.target_valid);
+  ASSERT_TRUE(o.disparity.valid);
+  EXPECT_EQ(o.disparity.disparity_px, 6);
+  EXPECT_LT(o.left_eye_vergence_velocity, 0.0);  // turn the left eye right, toward the target
+  // Lines of sight: right = a + pan(target px), left = -a + pan(target px + 6).
+  const cv::Point2d rp(o.tracker.position.x, o.tracker.position.y);
+  const double want = target_distance(0.1, -a + pixel_to_camera_angles(p.camera, rp + cv::Point2d(6, 0)).pan,
+                                      a + pixel_to_camera_angles(p.camera, rp).pan);
+  EXPECT_NEAR(o.target_distance_m, want, 1e-12);
+  // The target lies further right for the left eye than its fixation point: it is nearer than 1 m.
+  EXPECT_LT(o.target_distance_m, 1.0);
+  EXPECT_GT(o.target_distance_m, 0.1);
+  EXPECT_THROW(vision_step(p, s, right_tex, q, cv::Mat(64, 64, CV_8UC3)), InputError);
+}
+
 struct Trace {
   std::vector<cv::Point> positions, centres;
   std::vector<double> numbers;
