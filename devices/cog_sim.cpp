@@ -251,6 +251,34 @@ void set_head_velocity(CogSim& sim, std::string_view joint, double velocity_rad_
   sim.head_velocity_rad_s[i] = velocity_rad_s;
 }
 
+CogSimSnapshot snapshot(const CogSim& sim) {
+  const mjModel* m = sim.model.get();
+  CogSimSnapshot s;
+  s.data.reset(mj_makeData(m));
+  COG_CHECK(s.data != nullptr, "mj_makeData failed");
+  mj_copyData(s.data.get(), m, sim.data.get());
+  s.eq_active.assign(m->eq_active, m->eq_active + m->neq);
+  s.commanded_nm = sim.commanded_nm;
+  s.delivered_nm = sim.delivered_nm;
+  s.head_target_rad = sim.head_target_rad;
+  s.head_velocity_rad_s = sim.head_velocity_rad_s;
+  s.rng = sim.rng;
+  return s;
+}
+
+void restore(CogSim& sim, const CogSimSnapshot& s) {
+  mjModel* m = sim.model.get();
+  COG_REQUIRE(s.data && s.data->nbuffer == sim.data->nbuffer && static_cast<int>(s.eq_active.size()) == m->neq,
+              "snapshot is not of this sim's model");
+  mj_copyData(sim.data.get(), m, s.data.get());
+  std::copy(s.eq_active.begin(), s.eq_active.end(), m->eq_active);
+  sim.commanded_nm = s.commanded_nm;
+  sim.delivered_nm = s.delivered_nm;
+  sim.head_target_rad = s.head_target_rad;
+  sim.head_velocity_rad_s = s.head_velocity_rad_s;
+  sim.rng = s.rng;
+}
+
 int require_id(const CogSim& sim, int mjobj_type, std::string_view name) {
   const int id = find_id(sim.model.get(), mjobj_type, name);
   COG_REQUIRE(id >= 0, "model has no object '" << std::string(name) << "' of that type");

@@ -123,6 +123,25 @@ void set_head_position(CogSim& sim, std::string_view joint, double angle_rad);
 /// Move a head joint's target at a rate (rad/s); it stops at the range ends.
 void set_head_velocity(CogSim& sim, std::string_view joint, double velocity_rad_s);
 
+// ---- In-memory snapshots (for experiments that branch from one moment) ----
+
+/// Everything that determines a sim's future: a full copy of its mjData, eq_active, the
+/// SEA and head-servo states and the noise generator. In memory only.
+struct CogSimSnapshot {
+  std::unique_ptr<mjData, MjDataDeleter> data;
+  std::vector<mjtByte> eq_active;
+  std::array<double, kTorqueJoints.size()> commanded_nm{}, delivered_nm{};
+  std::array<double, kHeadJoints.size()> head_target_rad{}, head_velocity_rad_s{};
+  Rng rng{1};
+};
+
+/// Take a snapshot of the sim.
+CogSimSnapshot snapshot(const CogSim& sim);
+/// Put the sim back to a snapshot taken from it (or from a sim of the same model);
+/// stepping on from there repeats the original bit for bit. A snapshot of another
+/// model throws cog::InputError and changes nothing.
+void restore(CogSim& sim, const CogSimSnapshot& snap);
+
 // ---- Lookups for the renderer and trainer ----
 
 /// MuJoCo id of a named object of the given mjtObj type; throws cog::InputError if absent.

@@ -282,4 +282,27 @@ TEST(CogSim, SameSeedIsBitForBitIdentical) {
   EXPECT_NE(pa, pc);
 }
 
+TEST(CogSim, RestoringASnapshotRepeatsTheFutureBitForBit) {
+  auto sim = make_sim(5);
+  auto drive = [](CogSim& s) {
+    hold_torso(s);
+    set_torque(s, "r_sh_a", 5.0 * std::sin(10.0 * s.data->time));
+    set_torque(s, "r_elbow", 2.0);
+  };
+  run(*sim, 0.2, drive);
+  const CogSimSnapshot snap = snapshot(*sim);
+  run(*sim, 0.3, drive);
+  const std::vector<double> q1(sim->data->qpos, sim->data->qpos + sim->model->nq);
+  const double pot1 = pot_angle(*sim, "r_sh_a");
+  restore(*sim, snap);
+  EXPECT_DOUBLE_EQ(sim_time(*sim), snap.data->time);
+  run(*sim, 0.3, drive);
+  const std::vector<double> q2(sim->data->qpos, sim->data->qpos + sim->model->nq);
+  EXPECT_EQ(q1, q2);
+  EXPECT_EQ(pot1, pot_angle(*sim, "r_sh_a"));  // the noise stream was restored too
+  CogSimSnapshot empty;
+  EXPECT_THROW(restore(*sim, empty), InputError);
+  EXPECT_EQ(q2, std::vector<double>(sim->data->qpos, sim->data->qpos + sim->model->nq));
+}
+
 }  // namespace cog::devices
