@@ -448,4 +448,15 @@ StiffnessResult stiffness_experiment(const std::string& svg_path, double shoulde
   return r;
 }
 
+std::vector<std::string> experiment_names() { return {"fatigue", "joint-pain", "coupling", "stiffness"}; }
+
+nlohmann::json run_experiment(const std::string& name, const std::string& svg_path) {
+  if (name == "fatigue") return fatigue_experiment(svg_path).to_json();
+  if (name == "joint-pain") return joint_pain_experiment(svg_path).to_json();
+  if (name == "coupling") return coupling_experiment(svg_path).to_json();
+  if (name == "stiffness") return stiffness_experiment(svg_path).to_json();
+  COG_REQUIRE(false, "unknown meso experiment '" << name << "' (known: fatigue, joint-pain, coupling, stiffness)");
+  return {};
+}
+
 }  // namespace cog::meso

@@ -114,4 +114,12 @@ struct StiffnessResult {
 /// coupling; hand at the palm) at the given posture, with and without the Biceps.
 StiffnessResult stiffness_experiment(const std::string& svg_path, double shoulder = 0.5, double elbow = 1.5);
 
+// ---- by name -------------------------------------------------------------------------
+
+/// Names of the experiments above: "fatigue", "joint-pain", "coupling", "stiffness".
+std::vector<std::string> experiment_names();
+/// Runs one experiment by name with its defaults, writes its figure to svg_path and
+/// returns its to_json(). Throws cog::InputError for an unknown name.
+nlohmann::json run_experiment(const std::string& name, const std::string& svg_path);
+
 }  // namespace cog::meso

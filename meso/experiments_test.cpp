@@ -169,3 +169,11 @@ TEST(Experiments, StiffnessMonoHandComputed) {
   EXPECT_LE(r.anisotropy_mono, equal_k + 1e-9);
   EXPECT_GT(r.anisotropy_mono, 1.2);
 }
+
+TEST(Experiments, ByName) {
+  EXPECT_EQ(experiment_names().size(), 4u);
+  const auto j = run_experiment("coupling", "");
+  EXPECT_EQ(j.at("complex_reverses"), true);
+  EXPECT_EQ(run_experiment("stiffness", "").count("anisotropy_poly"), 1u);
+  EXPECT_THROW(run_experiment("nonsense", ""), cog::InputError);
+}

@@ -104,10 +104,11 @@ bool msprings_command(const MspringsParams& p, MspringsState& s, const MaskedCom
   }
   for (int i = 0; i < p.skeleton->num_muscles(); ++i) {
     if (!((cmd.mask >> i) & 1u)) continue;
+    if (cmd.t < s.last_cmd_t[i]) continue;  // older than what this muscle already has
     if (!muscle_active(p.timing, s.last_cmd_t[i], cmd.t)) s.l0[i] = s.length[i];  // waking up
     s.v_cmd[i] = cmd.velocity[i];
     s.k_cmd[i] = cmd.stiffness[i];
-    s.last_cmd_t[i] = std::max(s.last_cmd_t[i], cmd.t);
+    s.last_cmd_t[i] = cmd.t;
   }
   ++s.commands_accepted;
   return true;

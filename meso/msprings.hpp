@@ -28,7 +28,7 @@ struct MspringsParams {
   Eigen::VectorXd torque_limit;   // per joint, |τ| clamp (N·m)
   FatigueParams fatigue;          // shared by all muscles, as in the thesis
   MuscleTiming timing;            // silence (5 Hz) and stiffness ramp time constants
-  double rate_hz = 500;           // Hz, the control loop rate of the thesis
+  double rate_hz = 500;           // Hz, the thesis' loop rate (for the module; step takes dt)
 };
 
 /// A masked velocity/stiffness command (messages/payloads.proto MaskedCommand).
@@ -78,7 +78,8 @@ void validate_command(const MspringsParams& p, const MaskedCommand& cmd);
 
 /// Applies a masked command: for each set bit, the muscle's velocity and stiffness are
 /// replaced and its stream is marked alive at cmd.t (a limp muscle waking up restarts
-/// its set point from its current length). A bad command is ignored entirely, counted in
+/// its set point from its current length). Entries older than a muscle's last command
+/// are skipped (out-of-order delivery). A bad command is ignored entirely, counted in
 /// commands_rejected with its reason in last_rejection, and false is returned.
 bool msprings_command(const MspringsParams& p, MspringsState& s, const MaskedCommand& cmd);
 

@@ -250,6 +250,42 @@ TEST(Msprings, SwitchSkeletonAtRunTime) {
   EXPECT_EQ(s.l0, l0);
 }
 
+TEST(Msprings, StaleEntriesSkipped) {
+  const auto p = cog_msprings_params();
+  auto s = msprings_init(p, zeros());
+  ASSERT_TRUE(msprings_command(p, s, cmd(1.0, 1u << kEl, 0.3, 4.0)));
+  ASSERT_TRUE(msprings_command(p, s, cmd(0.9, (1u << kEl) | (1u << kShA), 0.1, 7.0)));
+  EXPECT_DOUBLE_EQ(s.v_cmd[kEl], 0.3);  // the older entry does not overwrite
+  EXPECT_DOUBLE_EQ(s.k_cmd[kEl], 4.0);
+  EXPECT_DOUBLE_EQ(s.last_cmd_t[kEl], 1.0);
+  EXPECT_DOUBLE_EQ(s.k_cmd[kShA], 7.0);  // but it is news for ShA
+}
+
+TEST(Msprings, Table71MoversAddressMusclesByIndex) {
+  const auto p = cog_msprings_params();
+  auto s = msprings_init(p, zeros());
+  // Mover Sa+E+ (ShA 3, El 2) at activation 0.1, and the hand's pinch (Paddle -1, Thumb 1).
+  MaskedCommand c = cmd(0.0, 0, 0.0, 5.0);
+  c.velocity.setZero();
+  c.velocity[cog_muscle("ShA")] = 0.3;
+  c.velocity[cog_muscle("El")] = 0.2;
+  c.velocity[cog_muscle("Paddle")] = -0.1;
+  c.velocity[cog_muscle("Thumb")] = 0.1;
+  c.stiffness[cog_muscle("Paddle")] = c.stiffness[cog_muscle("Thumb")] = 2.0;
+  c.mask = (1u << 0) | (1u << 3) | (1u << 7) | (1u << 8);
+  ASSERT_TRUE(msprings_command(p, s, c));
+  run(p, s, zeros(), 0.0, 0.5, &c);
+  EXPECT_NEAR(s.l0[0], 0.15, 1e-9);
+  EXPECT_NEAR(s.l0[3], 0.10, 1e-9);
+  EXPECT_NEAR(s.l0[7], -0.05, 1e-9);
+  EXPECT_NEAR(s.l0[8], 0.05, 1e-9);
+  EXPECT_GT(s.torque[cog_joint("r_sh_a")], 0);
+  EXPECT_GT(s.torque[cog_joint("r_elbow")], 0);
+  EXPECT_LT(s.torque[cog_joint("r_paddle")], 0);
+  EXPECT_GT(s.torque[cog_joint("r_thumb")], 0);
+  EXPECT_EQ(s.torque[cog_joint("l_elbow")], 0);
+}
+
 TEST(Msprings, ParamsValidated) {
   auto p = cog_msprings_params();
   EXPECT_NO_THROW(validate(p));
