@@ -196,7 +196,7 @@
     </body>
 
     <!-- The person who walks about (moved along a path by the trainer). -->
-    <body name="person" mocap="true" pos="2.2 0.8 0">
+    <body name="person" mocap="true" pos="2.2 0.8 0" quat="0 0 0 1">
       <geom name="person_legs_l" class="visual" type="capsule" fromto="0 0.09 0.05 0 0.09 0.85" size="0.06" rgba="0.2 0.2 0.25 1"/>
       <geom name="person_legs_r" class="visual" type="capsule" fromto="0 -0.09 0.05 0 -0.09 0.85" size="0.06" rgba="0.2 0.2 0.25 1"/>
       <geom name="person_torso" class="visual" type="capsule" fromto="0 0 0.95 0 0 1.4" size="0.17" rgba="0.35 0.4 0.45 1"/>
