@@ -71,3 +71,22 @@ TEST(CogBody, FastPathMatchesDirectOnCog) {
   EXPECT_LT((lf - ld).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_LT((Rf - Rd).cwiseAbs().maxCoeff(), 1e-9);
 }
+
+TEST(CogBody, ComplexMonoMusclesKeepTheirSignOverTheRange) {
+  // The anchors are placed so a mono muscle's line of force never crosses its joint's
+  // axis inside the joint's range (only the two-joint Biceps shows Figure 3-7's flaw).
+  auto complex = cog_complex_coupling();
+  const auto& ranges = cog_joint_ranges();
+  const int own[kCogMuscles] = {0, 1, 2, 3, 4, 5, -1, 13, 12, 14, 15, 16, 6, 7, 8, 9, 10, 11};
+  Eigen::VectorXd l;
+  Eigen::MatrixXd R;
+  for (int m = 0; m < kCogMuscles; ++m) {
+    if (own[m] < 0) continue;
+    for (int i = 0; i <= 50; ++i) {
+      Eigen::VectorXd th = Eigen::VectorXd::Zero(kCogJoints);
+      th[own[m]] = ranges[own[m]][0] + (ranges[own[m]][1] - ranges[own[m]][0]) * i / 50.0;
+      complex->evaluate(th, l, R);
+      EXPECT_GT(R(m, own[m]), 0.0) << cog_muscle_names()[m] << " at " << th[own[m]];
+    }
+  }
+}
