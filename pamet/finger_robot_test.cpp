@@ -6,12 +6,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <optional>
+#include <string>
 
 #include "pamet/action_model.hpp"
 #include "pamet/actor.hpp"
 #include "pamet/controller.hpp"
 #include "pamet/emotion.hpp"
+#include "pamet/figures.hpp"
 #include "pamet/mover.hpp"
 #include "pamet/mover_modeller.hpp"
 #include "pamet/serialize.hpp"
@@ -112,6 +115,7 @@ TEST(FingerRobot, LearnsToMoveToPointAndWhenToPoint) {
   ActionModellerParams ap;
   ActionModellerState action_models;
   std::optional<ActionModel> pointing;
+  std::vector<double> t_theta, f_theta;  // for the CDF figure
   for (int batch = 0; batch < 8 && !pointing; ++batch) {
     std::vector<std::vector<double>> s;
     std::vector<double> r;
@@ -124,6 +128,7 @@ TEST(FingerRobot, LearnsToMoveToPointAndWhenToPoint) {
     }
     const auto an = analyse_position_constant(ap, s, r, "STATE.finger");
     if (an.model) {
+      for (std::size_t i = 0; i < s.size(); ++i) (an.rewarded[i] ? t_theta : f_theta).push_back(s[i][0]);
       const auto d = incorporate(ap, action_models, *an.model);
       EXPECT_FALSE(d.merged);
       pointing = action_models.models[d.index];
@@ -197,6 +202,14 @@ TEST(FingerRobot, LearnsToMoveToPointAndWhenToPoint) {
   }
   EXPECT_TRUE(reached) << "the tap did not make the finger point; theta = " << w.finger.theta;
   EXPECT_TRUE(actor.proven);
+
+  // Figures of the run (Figs. 7-4, 7-6, 7-11 for the toy robot) when a build dir is given.
+  if (const char* dir = std::getenv("COG_BINARY_DIR")) {
+    const std::string out = std::string(dir) + "/figures/pamet/";
+    mover_fit_figure(mp, on_theta[0].episodes, models[0], {0}, {"finger"}).write(out + "finger_mover_fit.svg");
+    cdf_figure("finger posture: rewarded vs unrewarded", t_theta, f_theta).write(out + "finger_action_cdf.svg");
+    trigger_figure(*trigger, kFingerOuter, 0.0, 1.0, "outer finger").write(out + "finger_trigger.svg");
+  }
 }
 
 }  // namespace
