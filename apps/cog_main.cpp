@@ -1,0 +1,43 @@
+// cog — the command line of the rebuilt Cog software.
+#include <cstring>
+#include <iostream>
+
+#include "apps/commands.hpp"
+#include "common/check.hpp"
+
+namespace {
+void usage() {
+  std::cerr << "usage: cog <command> [options]\n"
+               "  node [--name N] [--listen HOST:PORT] [--example]    run a node in real time\n"
+               "  sok ls|connect|disconnect|spawn|kill|suspend|resume|exit|echo|shutdown ... [--node HOST:PORT]\n"
+               "  sim --seed S --duration D [--digest]                the example network in virtual time\n"
+               "  kinds                                               list module kinds\n"
+               "  experiment NAME [--seed S] [--json]                 run a reproduction of the thesis\n"
+               "  demo                                                the main job\n";
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "help")) {
+    usage();
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string cmd = argv[1];
+  try {
+    if (cmd == "node") return cog::apps::cmd_node(argc, argv);
+    if (cmd == "sok") return cog::apps::cmd_sok(argc, argv);
+    if (cmd == "sim") return cog::apps::cmd_sim(argc, argv);
+    if (cmd == "kinds") return cog::apps::cmd_kinds(argc, argv);
+    if (cmd == "experiment") return cog::apps::cmd_experiment(argc, argv);
+    if (cmd == "demo") return cog::apps::cmd_demo(argc, argv);
+    std::cerr << "cog: unknown command '" << cmd << "'\n";
+    usage();
+    return 2;
+  } catch (const cog::InputError& e) {
+    std::cerr << "cog: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "cog: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}

@@ -1,0 +1,9 @@
+#include <iostream>
+
+#include "apps/commands.hpp"
+
+namespace cog::apps {
+
+int cmd_demo(int argc, char** argv) { return 0; }
+
+}  // namespace cog::apps

@@ -1,0 +1,69 @@
+// `cog node`: runs a node in real time until SIGINT/SIGTERM or `cog sok` asks it to stop.
+#include <csignal>
+#include <iostream>
+#include <thread>
+
+#include "actors/atoms.hpp"
+#include "actors/generic_kinds.hpp"
+#include "actors/runtime.hpp"
+#include "apps/cli_args.hpp"
+#include "apps/commands.hpp"
+#include "common/check.hpp"
+
+namespace cog::apps {
+
+int cmd_node(int argc, char** argv) {
+  Args args(argc, argv, 2, {"example"}, {"name", "listen", "seed", "threads"});
+  const auto [host, port] = parse_host_port(args.get("listen", "127.0.0.1:4242"));
+  // Signals are taken by one thread with sigwait, so no handler runs inside CAF's threads.
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+
+  actors::KindRegistry kinds;
+  register_all_kinds(kinds);
+  actors::RuntimeOptions opts;
+  opts.node_name = args.get("name", "node");
+  opts.seed = static_cast<std::uint64_t>(args.get_int("seed", 1));
+  opts.network = true;
+  opts.threads = static_cast<int>(args.get_int("threads", 0));
+  actors::Runtime rt(opts, kinds);
+  auto bound = rt.system().middleman().publish(rt.node(), port, host.c_str(), true);
+  COG_REQUIRE(bound, "cannot listen on " << host << ":" << port << ": " << rt.system().render(bound.error()));
+  if (args.flag("example")) {
+    for (const auto& s : actors::example_network_modules()) {
+      msg::ControlRequest r;
+      r.set_op(msg::ControlRequest::SPAWN);
+      *r.mutable_spec() = s;
+      auto rep = rt.control(r);
+      COG_REQUIRE(rep.ok(), rep.error());
+    }
+    for (const auto& c : actors::example_network_connections()) {
+      msg::ControlRequest r;
+      r.set_op(msg::ControlRequest::CONNECT);
+      *r.mutable_connection() = c;
+      auto rep = rt.control(r);
+      COG_REQUIRE(rep.ok(), rep.error());
+    }
+  }
+  std::cout << "node " << opts.node_name << " listening on " << host << ":" << *bound << std::endl;
+  std::thread waiter([&] {
+    int sig = 0;
+    sigwait(&set, &sig);
+    caf::anon_send_exit(rt.node(), caf::exit_reason::user_shutdown);
+  });
+  {
+    caf::scoped_actor self{rt.system()};
+    self->monitor(rt.node());
+    self->receive([](const caf::down_msg&) {});
+  }
+  // Wake the waiter if the node stopped by request rather than by a signal.
+  pthread_kill(waiter.native_handle(), SIGTERM);
+  waiter.join();
+  std::cout << "node " << opts.node_name << " stopped" << std::endl;
+  return 0;
+}
+
+}  // namespace cog::apps

@@ -1,0 +1,192 @@
+// `cog sok ...`: the sok utility — talks to a running node over CAF's middleman.
+#include <caf/io/all.hpp>
+
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "actors/atoms.hpp"
+#include "actors/body.hpp"
+#include "actors/payload_inspect.hpp"
+#include "actors/runtime.hpp"
+#include "apps/cli_args.hpp"
+#include "apps/commands.hpp"
+#include "common/check.hpp"
+
+namespace cog::apps {
+namespace {
+
+using actors::control_atom;
+
+struct Client {
+  caf::actor_system_config cfg;
+  std::unique_ptr<caf::actor_system> sys;
+  caf::actor node;
+
+  explicit Client(const std::string& where) {
+    actors::add_cog_types(cfg);
+    cfg.load<caf::io::middleman>();
+    cfg.set("logger.verbosity", caf::atom("quiet"));
+    sys = std::make_unique<caf::actor_system>(cfg);
+    const auto [host, port] = parse_host_port(where);
+    auto n = sys->middleman().remote_actor(host, port);
+    COG_REQUIRE(n, "cannot reach a node at " << where << ": " << sys->render(n.error()));
+    node = *n;
+  }
+
+  msg::ControlReply call(const msg::ControlRequest& req) {
+    msg::ControlReply reply;
+    caf::scoped_actor self{*sys};
+    self->request(node, std::chrono::seconds(30), control_atom::value, req.SerializeAsString())
+        .receive([&](const std::string& r) { reply.ParseFromString(r); },
+                 [&](const caf::error& e) { reply.set_error("node did not answer: " + sys->render(e)); });
+    return reply;
+  }
+};
+
+msg::Connection parse_connection(const std::vector<std::string>& pos) {
+  COG_REQUIRE(pos.size() == 3, "usage: cog sok connect|disconnect SRC:OUTPORT DST:INPORT");
+  auto [sm, sp] = actors::split_port_ref(pos[1]);
+  auto [dm, dp] = actors::split_port_ref(pos[2]);
+  msg::Connection c;
+  c.set_src_module(sm);
+  c.set_src_port(sp);
+  c.set_dst_module(dm);
+  c.set_dst_port(dp);
+  return c;
+}
+
+nlohmann::json to_json(const msg::ModuleInfo& m) {
+  nlohmann::json j;
+  j["name"] = m.spec().name();
+  j["kind"] = m.spec().kind();
+  j["node"] = m.spec().node();
+  j["state"] = m.state();
+  j["restarts"] = m.restarts();
+  j["status"] = m.status();
+  j["param_bytes"] = m.param_bytes();
+  j["refused"] = m.refused();
+  j["params"] = nlohmann::json::object();
+  for (auto& [k, v] : m.spec().params()) j["params"][k] = v;
+  j["ports"] = nlohmann::json::array();
+  for (auto& p : m.ports())
+    j["ports"].push_back({{"name", p.name()},
+                          {"direction", p.inport() ? "in" : "out"},
+                          {"type", actors::describe_type(p.type())},
+                          {"arbitrator", p.arbitrator()}});
+  j["connections"] = nlohmann::json::array();
+  for (auto& c : m.connections())
+    j["connections"].push_back(
+        {{"src", c.src_module() + ":" + c.src_port()}, {"dst", c.dst_module() + ":" + c.dst_port()}});
+  return j;
+}
+
+void print_ls(const msg::ControlReply& r) {
+  for (const auto& m : r.modules()) {
+    std::cout << m.spec().name() << "  kind=" << m.spec().kind() << "  state=" << m.state()
+              << "  restarts=" << m.restarts();
+    if (!m.status().empty()) std::cout << "  " << m.status();
+    std::cout << "\n";
+    for (const auto& p : m.ports()) {
+      std::cout << "    " << (p.inport() ? "in  " : "out ") << p.name() << "  " << actors::describe_type(p.type());
+      if (!p.arbitrator().empty()) std::cout << "  [" << p.arbitrator() << "]";
+      for (const auto& c : m.connections()) {
+        if (p.inport() && c.dst_module() == m.spec().name() && c.dst_port() == p.name())
+          std::cout << "  <- " << c.src_module() << ":" << c.src_port();
+        if (!p.inport() && c.src_module() == m.spec().name() && c.src_port() == p.name())
+          std::cout << "  -> " << c.dst_module() << ":" << c.dst_port();
+      }
+      std::cout << "\n";
+    }
+  }
+}
+
+int echo(Client& client, const std::string& ref, long count) {
+  auto [module, port] = actors::split_port_ref(ref);
+  auto printer = client.sys->spawn([count](caf::event_based_actor* self) -> caf::behavior {
+    auto seen = std::make_shared<long>(0);
+    return {[=](actors::data_atom, std::uint32_t, std::uint64_t, const actors::Payload& p) {
+      std::cout << actors::payload_to_text(p) << std::endl;
+      if (count > 0 && ++*seen >= count) self->quit();
+    }};
+  });
+  caf::scoped_actor self{*client.sys};
+  self->monitor(printer);
+  msg::ControlReply reply;
+  self->request(client.node, std::chrono::seconds(30), actors::tap_atom::value, module, port, printer)
+      .receive([&](const std::string& r) { reply.ParseFromString(r); },
+               [&](const caf::error& e) { reply.set_error(client.sys->render(e)); });
+  if (!reply.ok()) {
+    caf::anon_send_exit(printer, caf::exit_reason::user_shutdown);
+    throw InputError(reply.error());
+  }
+  self->receive([](const caf::down_msg&) {});
+  return 0;
+}
+
+}  // namespace
+
+int cmd_sok(int argc, char** argv) {
+  Args args(argc, argv, 2, {"json", "hold", "shell"}, {"node", "count", "for"});
+  const auto& pos = args.positional();
+  COG_REQUIRE(!pos.empty(),
+              "usage: cog sok ls|connect|disconnect|spawn|kill|suspend|resume|exit|echo|shutdown ... [--node HOST:PORT]");
+  const std::string verb = pos[0];
+  Client client(args.get("node", "127.0.0.1:4242"));
+  msg::ControlRequest req;
+  using Op = msg::ControlRequest;
+  auto need_module = [&]() {
+    COG_REQUIRE(pos.size() == 2, "usage: cog sok " << verb << " MODULE");
+    req.set_module(pos[1]);
+  };
+  if (verb == "ls") {
+    req.set_op(Op::LS);
+  } else if (verb == "connect" || verb == "disconnect") {
+    req.set_op(verb == "connect" ? Op::CONNECT : Op::DISCONNECT);
+    *req.mutable_connection() = parse_connection(pos);
+  } else if (verb == "spawn") {
+    COG_REQUIRE(pos.size() >= 3, "usage: cog sok spawn KIND NAME [key=value ...]");
+    req.set_op(Op::SPAWN);
+    req.mutable_spec()->set_kind(pos[1]);
+    req.mutable_spec()->set_name(pos[2]);
+    for (size_t i = 3; i < pos.size(); ++i) {
+      const auto eq = pos[i].find('=');
+      COG_REQUIRE(eq != std::string::npos && eq > 0, "parameter '" << pos[i] << "' is not key=value");
+      (*req.mutable_spec()->mutable_params())[pos[i].substr(0, eq)] = pos[i].substr(eq + 1);
+    }
+  } else if (verb == "kill") {
+    need_module();
+    req.set_op(Op::KILL);
+    req.set_hold(args.flag("hold"));
+    req.set_shell(args.flag("shell"));
+    if (args.has("for")) {
+      COG_REQUIRE(args.flag("hold"), "--for needs --hold");
+      req.set_hold_for_s(parse_duration_s(args.get("for", "0")));
+    }
+  } else if (verb == "suspend" || verb == "resume" || verb == "exit") {
+    need_module();
+    req.set_op(verb == "suspend" ? Op::SUSPEND : verb == "resume" ? Op::RESUME : Op::EXIT);
+  } else if (verb == "shutdown") {
+    req.set_op(Op::SHUTDOWN);
+  } else if (verb == "echo") {
+    COG_REQUIRE(pos.size() == 2, "usage: cog sok echo MODULE:PORT [--count N]");
+    return echo(client, pos[1], args.get_int("count", 0));
+  } else {
+    throw InputError("unknown sok command '" + verb + "'");
+  }
+  const auto reply = client.call(req);
+  if (!reply.ok()) throw InputError(reply.error().empty() ? "the node refused the request" : reply.error());
+  if (verb == "ls") {
+    if (args.flag("json")) {
+      nlohmann::json j = nlohmann::json::array();
+      for (const auto& m : reply.modules()) j.push_back(to_json(m));
+      std::cout << j.dump(2) << std::endl;
+    } else {
+      print_ls(reply);
+    }
+  } else if (!reply.text().empty()) {
+    std::cout << reply.text() << std::endl;
+  }
+  return 0;
+}
+
+}  // namespace cog::apps
