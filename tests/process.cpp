@@ -1,0 +1,128 @@
+#include "tests/process.hpp"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <stdexcept>
+
+namespace cog::testing {
+namespace {
+
+std::vector<char*> argv_of(const std::string& bin, const std::vector<std::string>& args) {
+  std::vector<char*> v;
+  v.push_back(const_cast<char*>(bin.c_str()));
+  for (auto& a : args) v.push_back(const_cast<char*>(a.c_str()));
+  v.push_back(nullptr);
+  return v;
+}
+
+std::string read_all(int fd) {
+  std::string s;
+  char buf[4096];
+  ssize_t n;
+  while ((n = read(fd, buf, sizeof buf)) > 0) s.append(buf, n);
+  return s;
+}
+
+}  // namespace
+
+std::string cog_binary() {
+  const char* dir = std::getenv("COG_BINARY_DIR");
+  if (!dir) throw std::runtime_error("COG_BINARY_DIR is not set (run the test through ctest)");
+  return std::string(dir) + "/bin/cog";
+}
+
+Run run_cog(const std::vector<std::string>& args) {
+  const auto bin = cog_binary();
+  int out[2], err[2];
+  if (pipe(out) || pipe(err)) throw std::runtime_error("pipe failed");
+  const pid_t pid = fork();
+  if (pid == 0) {
+    dup2(out[1], 1);
+    dup2(err[1], 2);
+    close(out[0]);
+    close(err[0]);
+    auto v = argv_of(bin, args);
+    execv(bin.c_str(), v.data());
+    _exit(127);
+  }
+  close(out[1]);
+  close(err[1]);
+  Run r;
+  // Read both pipes without deadlocking on a full one.
+  pollfd fds[2] = {{out[0], POLLIN, 0}, {err[0], POLLIN, 0}};
+  int open_fds = 2;
+  char buf[4096];
+  while (open_fds > 0) {
+    if (poll(fds, 2, -1) < 0) break;
+    for (int i = 0; i < 2; ++i) {
+      if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP))) continue;
+      const ssize_t n = read(fds[i].fd, buf, sizeof buf);
+      if (n <= 0) {
+        close(fds[i].fd);
+        fds[i].fd = -1;
+        --open_fds;
+      } else {
+        (i == 0 ? r.out : r.err).append(buf, n);
+      }
+    }
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return r;
+}
+
+Daemon::Daemon(const std::vector<std::string>& args, const std::string& ready_marker) {
+  const auto bin = cog_binary();
+  int out[2];
+  if (pipe(out)) throw std::runtime_error("pipe failed");
+  pid_ = fork();
+  if (pid_ == 0) {
+    dup2(out[1], 1);
+    close(out[0]);
+    auto v = argv_of(bin, args);
+    execv(bin.c_str(), v.data());
+    _exit(127);
+  }
+  close(out[1]);
+  out_fd_ = out[0];
+  std::string line;
+  char c;
+  while (read(out_fd_, &c, 1) == 1) {  // blocks until the daemon speaks: no sleeps
+    if (c != '\n') {
+      line += c;
+      continue;
+    }
+    if (line.find(ready_marker) != std::string::npos) {
+      ready_line_ = line;
+      return;
+    }
+    line.clear();
+  }
+  throw std::runtime_error("daemon exited before printing '" + ready_marker + "'");
+}
+
+int Daemon::port() const {
+  const auto pos = ready_line_.rfind(':');
+  return pos == std::string::npos ? -1 : std::atoi(ready_line_.c_str() + pos + 1);
+}
+
+int Daemon::stop(int sig) {
+  if (pid_ <= 0) return -1;
+  kill(pid_, sig);
+  int status = 0;
+  waitpid(pid_, &status, 0);
+  pid_ = -1;
+  return status;
+}
+
+Daemon::~Daemon() {
+  if (pid_ > 0) stop(SIGKILL);
+  if (out_fd_ >= 0) close(out_fd_);
+}
+
+}  // namespace cog::testing

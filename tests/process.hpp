@@ -1,0 +1,42 @@
+#pragma once
+// Helpers for tests that run real `cog` processes on loopback.
+#include <string>
+#include <vector>
+
+namespace cog::testing {
+
+/// Path of the built `cog` binary (from COG_BINARY_DIR, set by ctest).
+std::string cog_binary();
+
+/// Result of running a command to completion.
+struct Run {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+/// Runs `cog ARGS...` and waits for it.
+Run run_cog(const std::vector<std::string>& args);
+
+/// A background `cog node` (or other long-running cog command). The constructor waits
+/// until the process prints a line containing `ready_marker`; the destructor kills it.
+class Daemon {
+ public:
+  Daemon(const std::vector<std::string>& args, const std::string& ready_marker);
+  ~Daemon();
+  Daemon(const Daemon&) = delete;
+  Daemon& operator=(const Daemon&) = delete;
+  /// The line that contained the marker.
+  const std::string& ready_line() const { return ready_line_; }
+  /// The port from a "listening on HOST:PORT" ready line.
+  int port() const;
+  int pid() const { return pid_; }
+  /// Sends a signal and waits for exit; returns the exit status (waitpid form).
+  int stop(int sig);
+
+ private:
+  int pid_ = -1;
+  int out_fd_ = -1;
+  std::string ready_line_;
+};
+
+}  // namespace cog::testing
