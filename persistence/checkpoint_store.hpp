@@ -20,6 +20,16 @@
 // marker), of a newer format, corrupt (RocksDB reports corruption, a record does not
 // parse, a checksum or count mismatches), or in use by another process.
 // One CheckpointStore per directory and process; not thread-safe.
+//
+// Use (the gathering actor stages, a detached worker commits: a 10,000-module commit
+// takes ~150 ms of CPU, see checkpoint_bench.cpp, so keep it off control loops):
+//   auto store = CheckpointStore::open(dir);
+//   CheckpointBuilder b(robot_time_s, wall_time_unix_ms, age_days, "periodic");
+//   b.expect(names_of_running_modules);
+//   ... b.add_module(record) as each module answers; b.add_model(name, bytes) ...
+//   if (b.complete()) store.commit(b);
+//   Checkpoint cp = store.load_latest();
+//   require_restorable(cp, is_known_kind);   // before spawning anything
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -53,7 +63,9 @@ class CheckpointStore {
  public:
   /// Opens (or creates) the store in directory dir; see the header comment for refusals.
   static CheckpointStore open(const std::string& dir, const OpenOptions& options = {});
+  /// Closes the database.
   ~CheckpointStore();
+  /// Movable, not copyable (it owns the open database).
   CheckpointStore(CheckpointStore&&) noexcept;
   CheckpointStore& operator=(CheckpointStore&&) noexcept;
   CheckpointStore(const CheckpointStore&) = delete;
