@@ -4,6 +4,9 @@
 //   - ping round trip to a live actor (the floor of "answers a ping"),
 //   - spawn a fresh actor and ping it (what a restart cannot avoid),
 //   - crash an unsupervised, monitored actor and receive its down message (detection).
+// BM_restart_cpu_test_scheduler measures the supervisor's own work per restart (down
+// message, decision, intensity record, spawn, monitor) with no thread wake-ups, on the
+// deterministic test coordinator.
 // A crash here is an exit with caf::sec::runtime_error (abnormal); a thrown exception
 // takes the same path in the supervisor but makes CAF print a line each time.
 #include <climits>
@@ -104,6 +107,34 @@ void BM_baseline_crash_detection(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_baseline_crash_detection)->UseRealTime();
+
+void BM_restart_cpu_test_scheduler(benchmark::State& state) {
+  caf::actor_system_config cfg;
+  cfg.set("scheduler.policy", caf::atom("testing"));
+  caf::actor_system sys{cfg};
+  auto& sched = dynamic_cast<caf::scheduler::test_coordinator&>(sys.scheduler());
+  SupervisorFlags flags;
+  flags.name = "bench";
+  flags.max_restarts = INT_MAX;
+  flags.period_s = 1.0;
+  auto current = std::make_shared<caf::actor>();
+  auto spec = worker("w", [current](caf::local_actor* parent) {
+    *current = parent->spawn(bench_worker);
+    return *current;
+  });
+  auto sup = spawn_supervisor(sys, flags, {spec});
+  sched.run();
+  for (auto _ : state) {
+    auto old = *current;
+    caf::anon_send(old, crash_atom::value);
+    sched.run();
+    if (*current == old) state.SkipWithError("child was not restarted");
+  }
+  caf::anon_send_exit(sup, caf::exit_reason::user_shutdown);
+  *current = nullptr;
+  sched.run();
+}
+BENCHMARK(BM_restart_cpu_test_scheduler);
 
 }  // namespace
 
