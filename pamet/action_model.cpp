@@ -171,6 +171,24 @@ MergeDecision incorporate(const ActionModellerParams& p, ActionModellerState& st
   return dec;
 }
 
+bool record_action_sample(const ActionModellerParams& p, ActionBatch& b, const std::vector<double>& s,
+                          const std::vector<double>& g, double r) {
+  validate(p);
+  COG_REQUIRE(!s.empty(), "action batch: empty state sample");
+  require_finite(s, "action batch state");
+  require_finite(g, "action batch goal");
+  COG_REQUIRE(std::isfinite(r), "action batch: non-finite reward");
+  COG_REQUIRE(g.empty() || g.size() == s.size(), "action batch: goal and state dimensions differ");
+  if (!b.s.empty()) {
+    COG_REQUIRE(s.size() == b.s.front().size(), "action batch: state dimension changed");
+    COG_REQUIRE(g.empty() == b.g.empty(), "action batch: goal present in some samples only");
+  }
+  b.s.push_back(s);
+  if (!g.empty()) b.g.push_back(g);
+  b.r.push_back(r);
+  return static_cast<double>(b.r.size()) * p.reward.dt >= p.batch_s;
+}
+
 std::vector<double> goal_offset(const ActionModel& m) {
   validate(m);
   std::vector<double> g(m.axes.size(), 0.0);

@@ -88,6 +88,17 @@ struct ActionModellerState {
 /// otherwise registered as new (spawn an actor). Validates m first (state unchanged on error).
 MergeDecision incorporate(const ActionModellerParams& p, ActionModellerState& st, const ActionModel& m);
 
+/// One batch of (s, R) samples being collected (the modeller analyses and clears it).
+struct ActionBatch {
+  std::vector<std::vector<double>> s;  // state (or s_c) rows
+  std::vector<std::vector<double>> g;  // goal rows s_g (position-parameter only)
+  std::vector<double> r;               // raw reward R
+};
+/// Appends one sample (g empty for position-constant). Returns true when the batch spans
+/// batch_s seconds. Throws InputError (batch unchanged) on NaN or a dimension change.
+bool record_action_sample(const ActionModellerParams& p, ActionBatch& b, const std::vector<double>& s,
+                          const std::vector<double>& g, double r);
+
 /// The goal of a model for the actor: a full-dimension vector with the T mean on the
 /// claimed axes (position-constant: the goal; position-parameter: the offset e to add to
 /// s_g) and 0 elsewhere.

@@ -131,6 +131,21 @@ TEST(ActionModel, IncorporateMergesOrRegisters) {
   EXPECT_DOUBLE_EQ(st.models[0].rewarded.mean[0], 0.6);
 }
 
+TEST(ActionModel, BatchRecorder) {
+  ActionModellerParams p;
+  p.batch_s = 0.06;  // three samples at 50 Hz
+  ActionBatch b;
+  EXPECT_FALSE(record_action_sample(p, b, {1.0}, {}, 0.0));
+  EXPECT_FALSE(record_action_sample(p, b, {2.0}, {}, 0.5));
+  EXPECT_THROW(record_action_sample(p, b, {1.0, 2.0}, {}, 0.0), InputError);
+  EXPECT_THROW(record_action_sample(p, b, {NAN}, {}, 0.0), InputError);
+  EXPECT_THROW(record_action_sample(p, b, {1.0}, {}, NAN), InputError);
+  EXPECT_THROW(record_action_sample(p, b, {1.0}, {2.0}, 0.0), InputError);  // goal appears mid-batch
+  EXPECT_EQ(b.s.size(), 2u);
+  EXPECT_TRUE(record_action_sample(p, b, {3.0}, {}, 1.0));
+  EXPECT_EQ(b.r, (std::vector<double>{0.0, 0.5, 1.0}));
+}
+
 TEST(ActionModel, BadBatchesRefused) {
   ActionModellerParams p;
   EXPECT_THROW(analyse_position_constant(p, {{1}, {2}}, {0}, "s"), InputError);

@@ -99,6 +99,7 @@ MoverGroupOutput step_mover_group(const MoverGroupParams& p, MoverGroupState& s,
   COG_REQUIRE(external.size() == p.movers.size(),
               "step_mover_group: " << external.size() << " external inputs for " << p.movers.size() << " movers");
   COG_REQUIRE(s.external_s.size() == p.movers.size(), "step_mover_group: state does not match params");
+  COG_REQUIRE(s.active >= -1 && s.active < static_cast<int>(p.movers.size()), "step_mover_group: active index out of range");
   COG_REQUIRE(std::isfinite(s.rate_scale) && s.rate_scale >= 0 && s.rate_scale <= 1,
               "step_mover_group: rate_scale must be in [0, 1]");
   for (const auto& e : external)

@@ -140,6 +140,8 @@ TEST(Mover, BadStepInputChangesNothing) {
   EXPECT_EQ(s.external_s, (std::vector<double>{1.0, 2.0}));
   EXPECT_EQ(s.active, -1);
   EXPECT_THROW(mover_command(p, 2, 1.0), InputError);
+  s.active = 5;  // a corrupt state is refused, not followed
+  EXPECT_THROW(step_mover_group(p, s, Ext(2), 0.02, rng), InputError);
 }
 
 }  // namespace

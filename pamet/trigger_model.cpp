@@ -45,6 +45,7 @@ void validate(const TriggerModellerParams& p) {
               "trigger modeller: area_threshold must be in [0, 1)");
   COG_REQUIRE(std::isfinite(p.var_floor) && p.var_floor > 0, "trigger modeller: var_floor must be > 0");
   COG_REQUIRE(std::isfinite(p.merge_sigma) && p.merge_sigma > 0, "trigger modeller: merge_sigma must be > 0");
+  COG_REQUIRE(std::isfinite(p.batch_s) && p.batch_s > 0, "trigger modeller: batch_s must be > 0");
 }
 
 std::vector<ActionInterval> action_intervals(const std::vector<bool>& active) {
@@ -187,6 +188,19 @@ TriggerAnalysis analyse_trigger(const TriggerModellerParams& p, const std::vecto
   m.lag_s = best_lag;
   a.model = std::move(m);
   return a;
+}
+
+bool record_trigger_sample(const TriggerModellerParams& p, TriggerBatch& b, const std::vector<double>& s, bool active,
+                           double r) {
+  validate(p);
+  COG_REQUIRE(!s.empty(), "trigger batch: empty stimulus sample");
+  require_finite(s, "trigger batch stimulus");
+  COG_REQUIRE(std::isfinite(r), "trigger batch: non-finite reward");
+  COG_REQUIRE(b.s.empty() || s.size() == b.s.front().size(), "trigger batch: stimulus dimension changed");
+  b.s.push_back(s);
+  b.active.push_back(active);
+  b.r.push_back(r);
+  return static_cast<double>(b.r.size()) * p.reward.dt >= p.batch_s;
 }
 
 double model_distance(const TriggerModel& a, const TriggerModel& b) {

@@ -51,6 +51,7 @@ struct TriggerModellerParams {
   std::size_t min_t_samples = 10;      // fewer stimulus samples: no model
   double var_floor = 1e-6;             // variance floor (stimulus units²)
   double merge_sigma = 1.5;            // refine when means are within this many σ
+  double batch_s = 200.0;              // batch length (s); Fig. 7-14's session is ~200 s
 };
 /// Defaults for a basis: action onset searches lags 0..3 s; reward-coincident −2..0.5 s.
 TriggerModellerParams default_trigger_params(TriggerBasis basis);
@@ -86,6 +87,17 @@ std::vector<bool> stimulus_mask(const TriggerModellerParams& p, std::size_t n, c
 TriggerAnalysis analyse_trigger(const TriggerModellerParams& p, const std::vector<std::vector<double>>& s,
                                 const std::vector<bool>& active, const std::vector<double>& r,
                                 const std::string& stimulus, const std::string& actor);
+
+/// One batch of (s, A, R) samples being collected.
+struct TriggerBatch {
+  std::vector<std::vector<double>> s;  // stimulus rows
+  std::vector<bool> active;            // actor activation status
+  std::vector<double> r;               // raw reward R
+};
+/// Appends one sample; true when the batch spans batch_s seconds. Throws InputError
+/// (batch unchanged) on NaN or a dimension change.
+bool record_trigger_sample(const TriggerModellerParams& p, TriggerBatch& b, const std::vector<double>& s, bool active,
+                           double r);
 
 /// Distance of stimulus means in units of σ from the mean of the variances; +inf when
 /// basis, names or claimed axes differ.

@@ -215,6 +215,22 @@ TEST(TriggerModel, RefineSimilarModels) {
   EXPECT_NEAR(st.models[0].stimulus_g.mean[0], 0.85, 1e-12);
 }
 
+TEST(TriggerModel, BatchRecorder) {
+  auto p = default_trigger_params(TriggerBasis::kActionOnset);
+  p.batch_s = 0.04;
+  TriggerBatch b;
+  EXPECT_FALSE(record_trigger_sample(p, b, {0.1, 0.2}, false, 0.0));
+  EXPECT_THROW(record_trigger_sample(p, b, {0.1}, true, 0.0), InputError);
+  EXPECT_THROW(record_trigger_sample(p, b, {0.1, NAN}, true, 0.0), InputError);
+  EXPECT_THROW(record_trigger_sample(p, b, {0.1, 0.2}, true, INFINITY), InputError);
+  auto bad = p;
+  bad.batch_s = 0;
+  EXPECT_THROW(record_trigger_sample(bad, b, {0.1, 0.2}, true, 0.0), InputError);
+  EXPECT_EQ(b.s.size(), 1u);
+  EXPECT_TRUE(record_trigger_sample(p, b, {0.3, 0.4}, true, 0.2));
+  EXPECT_EQ(b.active, (std::vector<bool>{false, true}));
+}
+
 TEST(TriggerModel, BadBatchesRefused) {
   const auto p = default_trigger_params(TriggerBasis::kActionOnset);
   EXPECT_THROW(analyse_trigger(p, {{1}, {2}}, {true}, {0, 0}, "s", "a"), InputError);
