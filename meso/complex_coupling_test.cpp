@@ -134,3 +134,11 @@ TEST(ComplexCoupling, BadInputRefused) {
   EXPECT_THROW(b.add_link("p", 3, 0, {0, 0, 0}, {0, 0, 1}), cog::InputError);
   EXPECT_THROW(b.link("nobody"), cog::InputError);
 }
+
+TEST(ComplexCoupling, MuscleSpanningTooManyJointsRefused) {
+  SkeletonBuilder b(6);
+  int l = -1;
+  for (int j = 0; j < 6; ++j) l = b.add_link("l" + std::to_string(j), l, j, {0.1 * j, 0, 0}, {0, 0, 1});
+  const ComplexMuscle m{"long", b.anchor(-1, {0, 0.05, 0}), b.anchor(l, {0.6, 0.05, 0}), 1.0};
+  EXPECT_THROW(ComplexCoupling(b.skeleton(), {m}), cog::InputError);
+}
