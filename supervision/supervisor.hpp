@@ -208,7 +208,7 @@ struct ChildInfo {
   caf::actor actor;   ///< invalid while the child is not running
   ChildType type = ChildType::worker;
   RestartType restart = RestartType::permanent;
-  uint32_t restarts = 0;  ///< times the supervisor restarted this child
+  uint32_t restarts = 0;  ///< times the supervisor restarted this child (restart_child included)
 };
 
 /// Serialization for CAF (field order is the wire format).

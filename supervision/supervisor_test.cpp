@@ -26,7 +26,8 @@ using Log = std::shared_ptr<std::vector<std::string>>;
 
 /// Knobs shared between a test and its start functions.
 struct Control {
-  int fail_starts = 0;         // the next n starts throw
+  int fail_starts = 0;         // the next n starts (of fail_id, if set) throw
+  std::string fail_id;
   bool die_on_start = false;   // started workers crash at once
   bool stubborn = false;       // started workers ignore user_shutdown (need a kill)
   int starts = 0;              // start function calls
@@ -57,7 +58,7 @@ caf::behavior test_worker(caf::event_based_actor* self, std::string id, Log log,
 StartFn starter(std::string id, Log log, Ctl ctl) {
   return [id, log, ctl](caf::local_actor* parent) -> caf::actor {
     ctl->starts++;
-    if (ctl->fail_starts > 0) {
+    if (ctl->fail_starts > 0 && (ctl->fail_id.empty() || ctl->fail_id == id)) {
       ctl->fail_starts--;
       throw std::runtime_error("refusing to start " + id);
     }
@@ -140,6 +141,20 @@ class SupervisorTest : public ::testing::Test {
     spawned.push_back(s);
     sched.run();
     return s;
+  }
+
+  /// A worker that ignores user_shutdown and must be killed.
+  ChildSpec stubborn(const std::string& id, ShutdownPolicy shutdown) {
+    auto spec = worker(id, starter(id, log, ctl), RestartType::permanent, shutdown);
+    auto inner = spec.start;
+    auto c = ctl;
+    spec.start = [inner, c](caf::local_actor* p) {
+      c->stubborn = true;
+      auto h = inner(p);
+      c->stubborn = false;
+      return h;
+    };
+    return spec;
   }
 
   caf::actor_system_config cfg;
@@ -358,6 +373,34 @@ TEST_F(SupervisorTest, InitialChildFailingStopsTheOthersAndTheSupervisor) {
   EXPECT_EQ(*log, (std::vector<std::string>{"start:a", "start:b", "down:b:shutdown", "down:a:shutdown"}));
 }
 
+TEST_F(SupervisorTest, OneForAllRetryAfterAFailedStartInTheMiddleRestartsEveryoneAgain) {
+  auto sup = spawn_sup(flags(Strategy::one_for_all),
+                       {worker("a", starter("a", log, ctl)), worker("b", starter("b", log, ctl)),
+                        worker("c", starter("c", log, ctl))});
+  ctl->fail_id = "b";
+  ctl->fail_starts = 1;
+  log->clear();
+  caf::anon_send(actor_of(sup, "c"), exit_with_atom::value, 2);
+  sched.run();
+  EXPECT_EQ(*log, (std::vector<std::string>{"down:c:crash", "down:b:shutdown", "down:a:shutdown", "start:a",
+                                            "down:a:shutdown", "start:a", "start:b", "start:c"}));
+  auto rows = children_of(sup);
+  ASSERT_EQ(rows.size(), 3u);
+  for (auto& r : rows) EXPECT_TRUE(r.actor) << r.id;
+  EXPECT_EQ(rows[0].restarts, 2u);  // a was started twice
+}
+
+TEST_F(SupervisorTest, KilledOrLostTransientChildIsRestarted) {
+  auto sup = spawn_sup(flags(Strategy::one_for_one),
+                       {worker("k", starter("k", log, ctl), RestartType::transient),
+                        worker("u", starter("u", log, ctl), RestartType::transient)});
+  log->clear();
+  caf::anon_send_exit(actor_of(sup, "k"), caf::exit_reason::kill);
+  caf::anon_send_exit(actor_of(sup, "u"), caf::exit_reason::unreachable);
+  sched.run();
+  EXPECT_EQ(*log, (std::vector<std::string>{"down:k:kill", "start:k", "down:u:crash", "start:u"}));
+}
+
 // -- orderly shutdown ---------------------------------------------------------------------
 
 TEST_F(SupervisorTest, ShutdownStopsChildrenInReverseStartOrder) {
@@ -375,16 +418,8 @@ TEST_F(SupervisorTest, ShutdownStopsChildrenInReverseStartOrder) {
 
 TEST_F(SupervisorTest, ShutdownWaitsForTheTimeoutThenKills) {
   auto a = worker("a", starter("a", log, ctl));
-  auto b = worker("b", starter("b", log, ctl), RestartType::permanent, ShutdownPolicy::after(100ms));
+  auto b = stubborn("b", ShutdownPolicy::after(100ms));
   auto c = worker("c", starter("c", log, ctl));
-  // Only b is stubborn: make its start function set the flag for that one start.
-  auto inner = b.start;
-  b.start = [inner, this](caf::local_actor* p) {
-    ctl->stubborn = true;
-    auto h = inner(p);
-    ctl->stubborn = false;
-    return h;
-  };
   auto sup = spawn_sup(flags(Strategy::one_for_one), {a, b, c});
   auto down = watch(sup);
   log->clear();
@@ -411,11 +446,8 @@ TEST_F(SupervisorTest, BrutalKillChildIsKilledAtOnce) {
 }
 
 TEST_F(SupervisorTest, RequestsWaitWhileAChildIsBeingStopped) {
-  ctl->stubborn = true;
   auto sup = spawn_sup(flags(Strategy::one_for_one),
-                       {worker("a", starter("a", log, ctl)),
-                        worker("b", starter("b", log, ctl), RestartType::permanent, ShutdownPolicy::after(1s))});
-  ctl->stubborn = false;
+                       {worker("a", starter("a", log, ctl)), stubborn("b", ShutdownPolicy::after(1s))});
   auto term = ask<caf::ok_atom>(sup, terminate_child_atom::value, std::string("b"));
   sched.run();
   auto rows = ask<std::vector<ChildInfo>>(sup, which_children_atom::value);
@@ -434,11 +466,8 @@ TEST_F(SupervisorTest, RequestsWaitWhileAChildIsBeingStopped) {
 }
 
 TEST_F(SupervisorTest, ChildDeathDuringAStopIsHandledAfterwards) {
-  ctl->stubborn = true;
   auto sup = spawn_sup(flags(Strategy::one_for_one),
-                       {worker("a", starter("a", log, ctl)),
-                        worker("b", starter("b", log, ctl), RestartType::permanent, ShutdownPolicy::after(1s))});
-  ctl->stubborn = false;
+                       {worker("a", starter("a", log, ctl)), stubborn("b", ShutdownPolicy::after(1s))});
   auto a0 = actor_of(sup, "a");
   auto term = ask<caf::ok_atom>(sup, terminate_child_atom::value, std::string("b"));
   sched.run();
@@ -509,6 +538,25 @@ TEST_F(SupervisorTest, LinkedChildIsStillJustAChild) {
   sched.run();
   EXPECT_FALSE(down->first);
   EXPECT_EQ(*log, (std::vector<std::string>{"down:l:crash", "start:l"}));
+}
+
+TEST_F(SupervisorTest, ShutdownOrderDuringAStopWaitsForItThenStopsTheRest) {
+  auto sup = spawn_sup(flags(Strategy::one_for_one),
+                       {worker("a", starter("a", log, ctl)), stubborn("b", ShutdownPolicy::after(1s))});
+  auto down = watch(sup);
+  auto term = ask<caf::ok_atom>(sup, terminate_child_atom::value, std::string("b"));
+  sched.run();
+  log->clear();
+  caf::anon_send_exit(sup, caf::exit_reason::user_shutdown);
+  sched.run();
+  EXPECT_FALSE(down->first);  // still waiting for b
+  sched.advance_time(1s);
+  sched.run();
+  ASSERT_TRUE(term->done);
+  EXPECT_FALSE(term->err);
+  ASSERT_TRUE(down->first);
+  EXPECT_EQ(down->second, caf::exit_reason::user_shutdown);
+  EXPECT_EQ(*log, (std::vector<std::string>{"down:b:kill", "down:a:shutdown"}));
 }
 
 // -- requests -----------------------------------------------------------------------------
