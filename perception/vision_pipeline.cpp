@@ -17,6 +17,21 @@ VisionParams make_vision_params(int width, int height) {
   return p;
 }
 
+GazeRegion region_to_gaze(const CameraModel& camera, const HeadPose& pose, const Region& r) {
+  GazeRegion g;
+  const cv::Point2d c(r.centre.x, r.centre.y);
+  g.centre = pixel_to_gaze(camera, pose, Eye::kRight, c);
+  // Edges at the pixel boundaries: box x .. x + width covers pixels x .. x + width - 1.
+  const double half_w = r.shape == Region::Shape::kDisc ? r.radius : 0.5 * r.box.width;
+  const double half_h = r.shape == Region::Shape::kDisc ? r.radius : 0.5 * r.box.height;
+  const double cx = r.shape == Region::Shape::kDisc ? c.x : r.box.x - 0.5 + half_w;
+  const double cy = r.shape == Region::Shape::kDisc ? c.y : r.box.y - 0.5 + half_h;
+  g.width_rad = pixel_to_camera_angles(camera, {cx - half_w, cy}).pan - pixel_to_camera_angles(camera, {cx + half_w, cy}).pan;
+  g.height_rad = pixel_to_camera_angles(camera, {cx, cy - half_h}).tilt - pixel_to_camera_angles(camera, {cx, cy + half_h}).tilt;
+  g.strength = r.strength;
+  return g;
+}
+
 void validate(const VisionParams& p) {
   validate(p.vividness);
   validate(p.skin);
@@ -71,7 +86,7 @@ VisionOutput vision_step(const VisionParams& p, VisionState& s, const cv::Mat& r
 
   for (std::size_t f = 0; f < kFilterCount; ++f)
     for (const Region& r : out.regions[f])
-      out.region_gaze[f].push_back(pixel_to_gaze(p.camera, pose, Eye::kRight, r.centre));
+      out.region_gaze[f].push_back(region_to_gaze(p.camera, pose, r));
   out.target_valid = out.tracker.tracking;
   if (out.target_valid) {
     out.target_gaze = pixel_to_gaze(p.camera, pose, Eye::kRight, out.tracker.position);

@@ -43,6 +43,17 @@ struct VisionParams {
 /// Default parameters for frames of the given size (every stage set to that size).
 VisionParams make_vision_params(int width = 128, int height = 128);
 
+/// A salient region as the eye/saliency module forwards it: gaze angles (shoulder frame).
+struct GazeRegion {
+  GazeAngles centre;      ///< gaze direction of the region's centre (rad)
+  double width_rad = 0;   ///< angular width: between the box's left and right edges (rad)
+  double height_rad = 0;  ///< angular height: between its top and bottom edges (rad)
+  double strength = 0;    ///< the filter's strength (see Region)
+};
+
+/// A region's gaze angles and angular size seen by the right camera at `pose`.
+GazeRegion region_to_gaze(const CameraModel& camera, const HeadPose& pose, const Region& r);
+
 /// All stage states, plus the head pose of the previous frame.
 struct VisionState {
   VividnessState vividness;
@@ -58,7 +69,7 @@ struct VisionState {
 /// Everything one frame yields.
 struct VisionOutput {
   FilterRegions regions;                                ///< per filter (Filter order), strongest first
-  std::array<std::vector<GazeAngles>, kFilterCount> region_gaze;  ///< each region centre as shoulder-frame gaze
+  std::array<std::vector<GazeRegion>, kFilterCount> region_gaze;  ///< regions as shoulder-frame gaze, same order
   bool motion_suppressed = false;                       ///< the motion filter saw too much motion
   AttentionOutput attention;                            ///< the centre of attention (pixels)
   TrackerOutput tracker;                                ///< the tracked target (pixels)

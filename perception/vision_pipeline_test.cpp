@@ -42,7 +42,27 @@ TEST(VisionPipeline, RedDiscIsAttendedTrackedAndDescribed) {
   const double fx = focal_x(p.camera), fy = focal_y(p.camera);
   EXPECT_NEAR(o.target_gaze.tilt, std::atan2(-26.5 / fy, std::hypot(1.0, 23.5 / fx)), 1e-9);
   ASSERT_EQ(o.region_gaze[0].size(), 1u);
-  EXPECT_GT(o.region_gaze[0][0].pan, 0);
+  EXPECT_GT(o.region_gaze[0][0].centre.pan, 0);
+}
+
+TEST(VisionPipeline, RegionGazeSizeMatchesHandValues) {
+  CameraModel cam;
+  const double f = focal_x(cam);
+  Region r;  // a box centred in the image, 20 px wide and 10 px high
+  r.box = cv::Rect(54, 59, 20, 10);
+  r.centre = {63.5f, 63.5f};
+  r.strength = 7;
+  HeadPose q = still();
+  q[0] = 0.2;  // neck pan shifts the centre, not the size
+  GazeRegion g = region_to_gaze(cam, q, r);
+  EXPECT_NEAR(g.centre.pan, 0.2, 1e-9);
+  EXPECT_NEAR(g.width_rad, 2 * std::atan(10.0 / f), 1e-9);
+  EXPECT_NEAR(g.height_rad, 2 * std::atan(5.0 / focal_y(cam)), 1e-9);
+  EXPECT_EQ(g.strength, 7);
+  r.shape = Region::Shape::kDisc;
+  r.radius = 4;
+  g = region_to_gaze(cam, still(), r);
+  EXPECT_NEAR(g.width_rad, 2 * std::atan(4.0 / f), 1e-9);
 }
 
 TEST(VisionPipeline, FollowsAMovingDiscAndReacquiresAfterAJump) {
