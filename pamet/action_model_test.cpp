@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/check.hpp"
@@ -129,6 +130,39 @@ TEST(ActionModel, IncorporateMergesOrRegisters) {
   EXPECT_THROW(incorporate(p, st, bad), InputError);
   EXPECT_EQ(st.models.size(), 2u);
   EXPECT_DOUBLE_EQ(st.models[0].rewarded.mean[0], 0.6);
+}
+
+// §7.3 "Shaping" (Fig. 7-20): each session the trainer holds the arm a little higher
+// before rewarding; the modeller refines the one model instead of making new ones.
+TEST(ActionModel, ShapingRefinesOneModel) {
+  ActionModellerParams p;
+  ActionModellerState st;
+  Rng rng(16);
+  std::vector<double> means;
+  for (int session = 0; session < 5; ++session) {
+    const double target = 0.8 + 0.02 * session;  // "stretched a little bit higher" (< ¾σ a step)
+    std::vector<std::vector<double>> s;
+    std::vector<double> r;
+    double rr = 0, x = 0;
+    for (int i = 0; i < 6000; ++i) {
+      const double ph = std::fmod(i * 0.02, 12.0);
+      const bool held = ph >= 8.0 && ph < 10.0;
+      x = held ? target + 0.03 * rng.normal() : std::clamp(x + 0.03 * rng.normal(), -0.5, 0.5);
+      rr = rr * std::exp(-0.02 / 2.0) + (ph >= 10.0 && ph < 10.5 ? 0.05 : 0.0);
+      s.push_back({x});
+      r.push_back(rr);
+    }
+    const auto a = analyse_position_constant(p, s, r, "STATE.arm");
+    ASSERT_TRUE(a.model) << "session " << session;
+    const auto d = incorporate(p, st, *a.model);
+    EXPECT_EQ(d.merged, session > 0) << "session " << session;
+    EXPECT_EQ(d.id, 1u);
+    means.push_back(st.models[0].rewarded.mean[0]);
+  }
+  EXPECT_EQ(st.models.size(), 1u);
+  EXPECT_EQ(st.models[0].merges, 4u);
+  for (std::size_t i = 1; i < means.size(); ++i) EXPECT_GT(means[i], means[i - 1]);
+  EXPECT_NEAR(means[0], 0.8, 0.03);
 }
 
 TEST(ActionModel, BatchRecorder) {
