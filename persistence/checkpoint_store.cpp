@@ -48,6 +48,9 @@ rocksdb::Options base_options() {
   o.create_if_missing = false;
   o.paranoid_checks = true;
   o.keep_log_file_num = 2;
+  // A torn last WAL record is what a crash mid-write leaves and is dropped (that write
+  // never committed); damage anywhere else in the WAL is reported, not silently cut.
+  o.wal_recovery_mode = rocksdb::WALRecoveryMode::kTolerateCorruptedTailRecords;
   return o;
 }
 

@@ -237,7 +237,7 @@ TEST(Store, ReadOnlyStoreLoadsButRefusesChanges) {
     EXPECT_THROW(store.remove(1), InputError);
     EXPECT_THROW(store.flush(), InputError);
   }
-  EXPECT_EQ(snapshot(dir), before);
+  EXPECT_EQ(testing::changed_files(before, snapshot(dir)), "");
 }
 
 TEST(Store, RefusesPathsThatAreNotCheckpointDirectories) {
@@ -251,7 +251,7 @@ TEST(Store, RefusesPathsThatAreNotCheckpointDirectories) {
   std::ofstream(full + "/notes.txt") << "mine";
   const auto before = snapshot(full);
   EXPECT_NE(expect_refusal([&] { CheckpointStore::open(full); }).find("no CURRENT file"), std::string::npos);
-  EXPECT_EQ(snapshot(full), before);
+  EXPECT_EQ(testing::changed_files(before, snapshot(full)), "");
   OpenOptions no_create;
   no_create.create_if_missing = false;
   EXPECT_THROW(CheckpointStore::open(base + "/absent", no_create), InputError);

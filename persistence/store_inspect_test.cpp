@@ -87,7 +87,7 @@ std::string refused(const std::string& dir, const std::string& want, const OpenO
   }
   EXPECT_NE(msg.find(want), std::string::npos) << "message: " << msg;
   EXPECT_EQ(msg.find('\n'), std::string::npos) << "not one line: " << msg;
-  EXPECT_EQ(snapshot(dir), before) << "refused open changed files in " << dir;
+  EXPECT_EQ(testing::changed_files(before, snapshot(dir)), "") << "refused open changed files in " << dir;
   return msg;
 }
 
@@ -165,6 +165,19 @@ TEST(Damaged, GarbageInCurrentIsRefused) {
   make_store(dir);
   garble(fs::path(dir) / "CURRENT", 0, 64, 14);
   refused(dir, "corrupt");
+}
+
+TEST(Damaged, GarbageInTheWalIsRefused) {
+  const auto dir = scratch_dir("wal");
+  {
+    auto store = CheckpointStore::open(dir);  // not flushed: the checkpoints live in the WAL
+    store.write(make_synthetic(1, shape()));
+    store.write(make_synthetic(2, shape()));
+  }
+  const auto wals = files(dir, "", ".log");
+  ASSERT_EQ(wals.size(), 1u);
+  garble(wals.front(), fs::file_size(wals.front()) / 4, 64, 15);
+  refused(dir, "corrupt database");
 }
 
 TEST(Damaged, ChangedModuleRecordFailsTheChecksum) {

@@ -36,4 +36,18 @@ inline std::map<std::string, std::string> snapshot(const std::string& dir) {
   return out;
 }
 
+/// Names of the files added, removed or changed between two snapshots ("" if none).
+inline std::string changed_files(const std::map<std::string, std::string>& before,
+                                 const std::map<std::string, std::string>& after) {
+  std::string out;
+  for (const auto& [name, bytes] : before) {
+    auto it = after.find(name);
+    if (it == after.end()) out += " -" + name;
+    else if (it->second != bytes) out += " ~" + name;
+  }
+  for (const auto& [name, bytes] : after)
+    if (!before.count(name)) out += " +" + name;
+  return out;
+}
+
 }  // namespace cog::persistence::testing
