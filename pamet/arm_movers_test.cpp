@@ -8,6 +8,7 @@
 #include <cmath>
 #include <optional>
 
+#include "pamet/actor.hpp"
 #include "pamet/controller.hpp"
 #include "pamet/mover.hpp"
 #include "pamet/mover_modeller.hpp"
@@ -22,12 +23,14 @@ constexpr std::size_t kJoints = 8;
 constexpr std::size_t kArmJoint[6] = {0, 1, 2, 3, 4, 5};
 constexpr std::size_t kHandJoint[2] = {7, 6};
 
-// Joint velocity = 0.1 × muscle velocity while commanded; limp joints relax toward 0
-// at 0.2/s; hard limits at ±1.2 rad.
-void move(std::vector<double>& th, const MaskedMuscleCommand& c, const std::size_t* joint_of, std::size_t n) {
+// Joint velocity = 0.1 × muscle velocity while commanded; uncommanded joints relax toward
+// 0 at `relax` (1/s; limp muscles, 0 for muscles that hold their set-point); hard limits
+// at ±1.2 rad.
+void move(std::vector<double>& th, const MaskedMuscleCommand& c, const std::size_t* joint_of, std::size_t n,
+          double relax) {
   for (std::size_t j = 0; j < n; ++j) {
     double& q = th[joint_of[j]];
-    q += (c.mask >> j & 1u) ? 0.1 * c.velocity[j] * kDt : -0.2 * q * kDt;
+    q += (c.mask >> j & 1u) ? 0.1 * c.velocity[j] * kDt : -relax * q * kDt;
     q = std::clamp(q, -1.2, 1.2);
   }
 }
@@ -49,8 +52,8 @@ TEST(ArmMovers, ModelsClaimTheirJointsAndFormTwoControllers) {
   while (!all_ready && t < 20000) {
     const auto ao = step_mover_group(arm, arm_s, no_arm, kDt, rng);
     const auto ho = step_mover_group(hand, hand_s, no_hand, kDt, rng);
-    move(th, ao.command, kArmJoint, 6);
-    move(th, ho.command, kHandJoint, 2);
+    move(th, ao.command, kArmJoint, 6, 0.2);
+    move(th, ho.command, kHandJoint, 2, 0.2);
     for (auto& q : th) q += 0.0005 * rng.normal();  // potentiometer noise
     all_ready = true;
     for (std::size_t i = 0; i < 15; ++i) {
@@ -98,6 +101,41 @@ TEST(ArmMovers, ModelsClaimTheirJointsAndFormTwoControllers) {
   EXPECT_EQ(ch.mover, 0);  // pinch: (Paddle −1, Thumb +1)
   EXPECT_GT(ch.activation, 0);
   EXPECT_GT(ch.cosine, 0.95);
+
+  // The arm controller under an actor: a six-joint posture ("forward", §7.3) is reached
+  // from rest by activating one mover at a time (muscles hold their set-points here; with
+  // limp relaxation at 0.2/s the arm settles ~0.06 rad short and the actor ends by timeout).
+  std::vector<MoverModel> arm_models(models.begin(), models.begin() + 13);
+  const auto ac = make_controller(arm_models);
+  ActionModel forward;
+  forward.state = "STATE.right_arm_hand";
+  forward.axes = {true, true, true, true, true, true, false, false};
+  forward.area.assign(kJoints, 0.3);
+  forward.rewarded = {{0.5, 0.3, -0.2, 0.8, 0.1, -0.3}, std::vector<double>(6, 0.01)};
+  forward.unrewarded = {std::vector<double>(6, 0.0), std::vector<double>(6, 0.3)};
+  ActorParams actp;
+  actp.initial_rate = 0;
+  actp.timeout_s = 20;
+  ActorState actor = init_actor(t);
+  std::fill(th.begin(), th.end(), 0.0);
+  arm.base_rate = 0;
+  bool done = false;
+  double t_done = 0;
+  for (int i = 0; i < 1000 && !done; ++i) {  // 20 s
+    const auto ao = step_actor(actp, forward, actor, t, kDt, th, {}, i == 0, rng);
+    std::vector<std::optional<double>> ext(13);
+    if (ao.active) {
+      const auto c = control(ac, ao.velocity);
+      if (c.mover >= 0) ext[static_cast<std::size_t>(c.mover)] = c.activation;
+    }
+    move(th, step_mover_group(arm, arm_s, ext, kDt, rng).command, kArmJoint, 6, 0.0);
+    done = !ao.active && i > 0;
+    t_done = i * kDt;
+    t += kDt;
+  }
+  EXPECT_TRUE(done) << "the actor timed out";
+  for (std::size_t q = 0; q < 6; ++q) EXPECT_NEAR(th[q], forward.rewarded.mean[q], 2 * actp.threshold) << "joint " << q;
+  EXPECT_LT(t_done, 15.0);
 }
 
 }  // namespace
