@@ -268,6 +268,19 @@ TEST(Store, SecondWriterIsRefused) {
   EXPECT_EQ(store.write(make_synthetic(2, small_shape())), 2u);
 }
 
+TEST(Store, ReadOnlyOpenWhileAWriterHoldsTheStore) {
+  const auto dir = scratch_dir("reader_beside_writer");
+  auto writer = CheckpointStore::open(dir);
+  writer.write(make_synthetic(1, small_shape()));
+  OpenOptions o;
+  o.read_only = true;
+  auto reader = CheckpointStore::open(dir, o);  // e.g. `cog checkpoint ls` while the robot runs
+  EXPECT_EQ(reader.latest_id(), 1u);
+  writer.write(make_synthetic(2, small_shape()));
+  EXPECT_EQ(reader.list().size(), 1u);  // the reader sees the store as it was when opened
+  EXPECT_EQ(difference(reader.load(1), make_synthetic(1, small_shape())), "");
+}
+
 TEST(Store, TenThousandModules) {
   const auto dir = scratch_dir("large");
   SyntheticShape shape;
