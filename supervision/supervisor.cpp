@@ -179,7 +179,10 @@ class Supervisor : public caf::event_based_actor {
         return start_static(std::move(spec));
       },
       [this](start_child_atom, caf::message& args) -> caf::result<std::string, caf::actor> {
-        return start_dynamic(std::move(args));
+        return start_dynamic(std::string{}, std::move(args));
+      },
+      [this](start_child_atom, std::string& id, caf::message& args) -> caf::result<std::string, caf::actor> {
+        return start_dynamic(std::move(id), std::move(args));
       },
       [this](terminate_child_atom, const std::string& id) -> caf::result<caf::ok_atom> {
         return terminate_child(id);
@@ -289,19 +292,24 @@ class Supervisor : public caf::event_based_actor {
     return {s.spec.id, s.actor};
   }
 
-  caf::result<std::string, caf::actor> start_dynamic(caf::message args) {
+  // `id` empty: "<template id>/<n>".
+  caf::result<std::string, caf::actor> start_dynamic(std::string id, caf::message args) {
     if (flags_.strategy != Strategy::simple_one_for_one)
       return make_error(SupError::not_supported, "supervisor '" + flags_.name + "' is " +
                                                      to_string(flags_.strategy) +
                                                      ": start_child takes a ChildSpec, not arguments");
+    const bool named = !id.empty();
+    if (!named) id = template_.id + "/" + std::to_string(dynamic_count_ + 1);
+    if (by_id_.count(id) != 0)
+      return make_error(SupError::duplicate_id, "supervisor '" + flags_.name + "' has a child '" + id + "' already");
     Slot slot;
     slot.spec = template_;
-    slot.spec.id = template_.id + "/" + std::to_string(dynamic_count_ + 1);
+    slot.spec.id = std::move(id);
     slot.args = std::move(args);
     slot.dynamic = true;
     auto started = invoke_start(slot);
     if (!started) return std::move(started.error());
-    ++dynamic_count_;
+    if (!named) ++dynamic_count_;
     auto seq = next_seq_++;
     auto& s = slots_.emplace(seq, std::move(slot)).first->second;
     by_id_.emplace(s.spec.id, seq);

@@ -56,7 +56,10 @@
 // ## Protocol (request -> reply; errors are caf::error of category "cogsup", SupError)
 //
 //   (start_child_atom, ChildSpec)   -> (std::string id, caf::actor)   not under simple_one_for_one
-//   (start_child_atom, caf::message) -> (std::string id, caf::actor)  simple_one_for_one only
+//   (start_child_atom, caf::message) -> (std::string id, caf::actor)  simple_one_for_one only,
+//                                                                    id "<template id>/<n>"
+//   (start_child_atom, std::string id, caf::message) -> (id, caf::actor) the same, named by the
+//                                                                    caller (e.g. "_ABC/0x1234abcd")
 //   (terminate_child_atom, std::string id) -> caf::ok_atom           stop it; keep its spec
 //                                                                    (dropped if temporary or dynamic)
 //   (restart_child_atom, std::string id)   -> caf::actor             start a stopped child again
@@ -95,7 +98,8 @@ namespace cog::supervision {
 
 // -- atoms (CAF 0.17: at most 10 characters) --------------------------------------------
 
-/// (start_child_atom, ChildSpec | caf::message args) -> (std::string id, caf::actor).
+/// (start_child_atom, ChildSpec | caf::message args | std::string id, caf::message args)
+/// -> (std::string id, caf::actor).
 using start_child_atom = caf::atom_constant<caf::atom("startchild")>;
 /// (terminate_child_atom, std::string id) -> caf::ok_atom.
 using terminate_child_atom = caf::atom_constant<caf::atom("termchild")>;

@@ -741,6 +741,31 @@ TEST_F(SupervisorTest, SimpleOneForOneStartsDynamicChildrenWithArguments) {
                                             "down:m7:shutdown"}));
 }
 
+TEST_F(SupervisorTest, SimpleOneForOneTakesCallerChosenIds) {
+  ChildSpec tmpl;
+  tmpl.id = "m";
+  tmpl.start_with_args = [this](caf::local_actor* p, const caf::message& args) {
+    return p->spawn(test_worker, "m", log, false, false, args.get_as<int>(0));
+  };
+  auto sup = spawn_sup(flags(Strategy::simple_one_for_one), {tmpl});
+  auto a = ask<std::string, caf::actor>(sup, start_child_atom::value, std::string("_MOD/0x00c0ffee"),
+                                        caf::make_message(3));
+  sched.run();
+  ASSERT_FALSE(a->err) << sys.render(a->err);
+  EXPECT_EQ(std::get<0>(a->value), "_MOD/0x00c0ffee");
+  auto dup = ask<std::string, caf::actor>(sup, start_child_atom::value, std::string("_MOD/0x00c0ffee"),
+                                          caf::make_message(4));
+  auto gen = ask<std::string, caf::actor>(sup, start_child_atom::value, caf::make_message(5));
+  sched.run();
+  EXPECT_TRUE(is_error(dup->err, SupError::duplicate_id));
+  EXPECT_EQ(std::get<0>(gen->value), "m/1");
+  auto rows = children_of(sup);
+  ASSERT_EQ(rows.size(), 2u);
+  auto g = ask<int>(rows[0].actor, caf::get_atom::value);
+  sched.run();
+  EXPECT_EQ(std::get<0>(g->value), 3);  // the duplicate did not replace it
+}
+
 TEST_F(SupervisorTest, SimpleOneForOneRefusesStaticOperations) {
   ChildSpec tmpl;
   tmpl.id = "m";
