@@ -9,8 +9,6 @@
 #include <cstdarg>
 #include <filesystem>
 #include <map>
-#include <set>
-#include <sstream>
 
 #include "common/check.hpp"
 #include "persistence/store_inspect.hpp"
