@@ -23,6 +23,7 @@ void validate(const MoverModellerParams& p) {
   COG_REQUIRE(p.r2_threshold >= 0 && p.r2_threshold < 1, "mover modeller: r2_threshold must be in [0, 1)");
   COG_REQUIRE(p.r2_relative >= 0 && p.r2_relative <= 1, "mover modeller: r2_relative must be in [0, 1]");
   COG_REQUIRE(std::isfinite(p.batch_s) && p.batch_s > 0, "mover modeller: batch_s must be > 0");
+  COG_REQUIRE(p.max_batches >= 1, "mover modeller: max_batches must be >= 1");
 }
 
 void episode_pairs(const MoverModellerParams& p, const MoverEpisode& e,
@@ -106,6 +107,17 @@ bool record_mover_sample(const MoverModellerParams& p, MoverModellerState& st, s
     st.current_a.clear();
   }
   return st.collected_s >= p.batch_s;
+}
+
+MoverBatchResult analyse_mover_batch(const MoverModellerParams& p, MoverModellerState& st, const std::string& mover,
+                                     const std::string& state) {
+  MoverBatchResult r;
+  r.model = analyse_mover(p, st.episodes, mover, state);  // throws before anything changes
+  st.episodes.clear();
+  st.collected_s = 0;
+  if (!r.model) ++st.batches_tried;
+  r.give_up = !r.model && st.batches_tried >= p.max_batches;
+  return r;
 }
 
 }  // namespace cog::pamet

@@ -35,6 +35,7 @@ struct MoverModellerParams {
   double r2_relative = 0.2;      // and above this fraction of R²_max (§7.1)
   std::size_t min_pairs = 100;   // fewer (v, A) pairs than this: no analysis
   double batch_s = 200.0;        // active-mover time to collect before analysing (s)
+  int max_batches = 5;           // batches without a model before the modeller gives up (§5.1)
 };
 /// Throws cog::InputError unless the params are usable.
 void validate(const MoverModellerParams& p);
@@ -68,6 +69,7 @@ struct MoverModellerState {
   std::vector<std::vector<double>> current_s;
   double collected_s = 0;                         // active time in finished episodes (s)
   std::size_t state_dim = 0;                      // fixed by the first sample
+  int batches_tried = 0;                          // analysed batches that gave no model
 };
 
 /// Records one sample: `a` is the mover's activation (nullopt: mover silent, which closes
@@ -75,5 +77,15 @@ struct MoverModellerState {
 /// Throws InputError (state unchanged) on NaN or a dimension change.
 bool record_mover_sample(const MoverModellerParams& p, MoverModellerState& st, std::optional<double> a,
                          const std::vector<double>& s);
+
+/// Outcome of analysing the collected batch.
+struct MoverBatchResult {
+  std::optional<MoverModel> model;  // register this model
+  bool give_up = false;             // max_batches analysed without a model: exit gracefully
+};
+/// Analyses the finished episodes, then clears them (the episode being recorded is kept).
+/// A batch without a model counts toward max_batches.
+MoverBatchResult analyse_mover_batch(const MoverModellerParams& p, MoverModellerState& st, const std::string& mover,
+                                     const std::string& state);
 
 }  // namespace cog::pamet

@@ -101,6 +101,29 @@ TEST(MoverModeller, NoModelWhenMoverDoesNothing) {
   EXPECT_FALSE(analyse_mover(p, {}, "E+", "STATE.arm"));
 }
 
+TEST(MoverModeller, GivesUpAfterMaxBatches) {
+  MoverModellerParams p;
+  p.max_batches = 2;
+  MoverModellerState st;
+  st.episodes = elbow_episodes(9, 0.0);  // a mover that does nothing
+  auto r = analyse_mover_batch(p, st, "E+", "s");
+  EXPECT_FALSE(r.model);
+  EXPECT_FALSE(r.give_up);
+  EXPECT_TRUE(st.episodes.empty());
+  st.episodes = elbow_episodes(10, 0.0);
+  r = analyse_mover_batch(p, st, "E+", "s");
+  EXPECT_TRUE(r.give_up);
+  st = MoverModellerState{};
+  st.episodes = elbow_episodes(11, 0.02);
+  r = analyse_mover_batch(p, st, "E+", "s");
+  ASSERT_TRUE(r.model);
+  EXPECT_FALSE(r.give_up);
+  EXPECT_EQ(st.batches_tried, 0);
+  st.episodes = {MoverEpisode{{{0}, {1}}, {1}}};  // malformed: refused, batch kept
+  EXPECT_THROW(analyse_mover_batch(p, st, "E+", "s"), InputError);
+  EXPECT_EQ(st.episodes.size(), 1u);
+}
+
 TEST(MoverModeller, RecorderSplitsEpisodesOnSilence) {
   MoverModellerParams p;
   p.batch_s = 0.1;
