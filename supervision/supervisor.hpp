@@ -32,7 +32,14 @@
 // touches, and every retry of a failed start) is recorded at actor-clock time; more than
 // max_restarts within period_s seconds and the supervisor stops all its children in
 // reverse start order and exits with SupError::max_restart_intensity. Its parent sees a
-// crash of a supervisor child and applies its own strategy: escalation.
+// crash of a supervisor child and applies its own strategy: escalation. (OTP exits with
+// `shutdown` here; this distinct reason counts as a crash, so a transient child supervisor
+// is restarted too, and the parent's intensity bounds the escalation.)
+//
+// Deviations from OTP: children start synchronously (the start function returns a handle;
+// there is no init acknowledgement); simple_one_for_one children are stopped one after the
+// other in reverse start order, not all at once; restart_child adds to a child's restart
+// count (not to the intensity).
 //
 // A start function that throws or returns an invalid handle during a restart leaves the
 // child "restarting" and the supervisor sends itself a retry (counted against the
@@ -70,11 +77,13 @@
 // Refusals change nothing: duplicate_id, unknown_id, already_running, restarting,
 // invalid_spec, not_supported (operation not valid for this strategy), start_failed.
 //
-// Integration: a module shell's ChildSpec::start spawns the shell and returns its handle.
-// Spawn it unlinked (plain `parent->spawn(...)`): the supervisor monitors it, and a link
-// would make the child's death look like an order to shut down once that child is gone. A node or subsystem supervisor is a child
-// made with supervisor_child(). Call add_supervision_types() on the actor_system_config
-// so errors render and replies can cross nodes.
+// Integration: a module shell's ChildSpec::start spawns the shell with a plain
+// `parent->spawn(...)` and returns its handle; the supervisor monitors it (and removes a
+// link to itself if the start function made one). A node or subsystem supervisor is a
+// child made with supervisor_child(). Call add_supervision_types() on the
+// actor_system_config so errors render and replies can cross nodes. Everything here is
+// for one node; a child on another node is supervised through its remote handle like
+// any other (its loss reads as a crash with exit_reason::unreachable).
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -153,7 +162,7 @@ ExitKind classify_exit(const caf::error& reason);
 
 // -- child specs -------------------------------------------------------------------------
 
-/// Starts a child: spawn it (unlinked) from `parent`, the supervisor, and return its
+/// Starts a child: spawn it from `parent`, the supervisor, and return its
 /// handle. Throwing or returning an invalid handle means the start failed.
 using StartFn = std::function<caf::actor(caf::local_actor* parent)>;
 
