@@ -20,6 +20,9 @@
 
 namespace cog::perception {
 
+/// pi, for degree conversions in defaults.
+inline constexpr double kPi = 3.14159265358979323846;
+
 /// Head joints in the shared order; index into HeadPose.
 enum class HeadJoint : std::size_t {
   kNeckPan = 0, kNeckTilt, kNeckRoll, kNeckLean, kEyeTilt, kEyeLeftPan, kEyeRightPan
@@ -36,8 +39,8 @@ enum class Eye { kLeft, kRight };
 /// Pinhole camera: size and field of view. Thesis: wide 120 deg, narrow 15 deg.
 struct CameraModel {
   int width = 128, height = 128;         ///< image size (pixels)
-  double fov_x = 120.0 * M_PI / 180.0;   ///< horizontal field of view (rad), in (0, pi)
-  double fov_y = 120.0 * M_PI / 180.0;   ///< vertical field of view (rad), in (0, pi)
+  double fov_x = 120.0 * kPi / 180.0;     ///< horizontal field of view (rad), in (0, pi)
+  double fov_y = 120.0 * kPi / 180.0;     ///< vertical field of view (rad), in (0, pi)
 };
 
 /// A gaze direction: pan (rad, + left) and tilt (rad, + up).

@@ -173,6 +173,20 @@ TEST(VisionPipeline, LeftFrameGivesDisparityVergenceAndDistance) {
   EXPECT_THROW(vision_step(p, s, right_tex, q, cv::Mat(64, 64, CV_8UC3)), InputError);
 }
 
+TEST(VisionPipeline, LesionedVividnessIgnoresTheDiscAndCameraMotionIsSuppressed) {
+  const VisionParams p = make_vision_params();
+  VisionState s;
+  set_weight(p.attention, s.attention, Filter::kVividness, 0.0);
+  const cv::Mat f = disc_frame({40, 90}, 10, {220, 20, 20});
+  VisionOutput o = vision_step(p, s, f, still());
+  EXPECT_EQ(o.regions[0].size(), 1u);  // the filter still reports it
+  EXPECT_FALSE(o.attention.valid);     // but attention ignores it
+  EXPECT_FALSE(o.target_valid);
+  o = vision_step(p, s, testing::noise_frame(4), still());  // everything changes at once
+  EXPECT_TRUE(o.motion_suppressed);
+  EXPECT_TRUE(o.regions[2].empty());
+}
+
 struct Trace {
   std::vector<cv::Point> positions, centres;
   std::vector<double> numbers;
