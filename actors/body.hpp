@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "actors/payload.hpp"
+#include "actors/services.hpp"
 #include "common/rng.hpp"
 #include "messages/ports.pb.h"
 
@@ -45,6 +46,8 @@ class BodyContext {
   virtual void set_status(std::string status) = 0;
   /// Asks for on_timer(tag) after `delay_s` robot seconds.
   virtual void after(double delay_s, int tag) = 0;
+  /// The node's shared services (the simulated body, device drivers, ...).
+  virtual Services& services() = 0;
 };
 
 /// Base class of module bodies. All callbacks run on the body's actor.

@@ -9,6 +9,7 @@
 
 #include "actors/module_kind.hpp"
 #include "actors/payload.hpp"
+#include "actors/services.hpp"
 
 namespace cog::actors {
 
@@ -32,6 +33,7 @@ struct NodeContext {
   const KindRegistry* kinds = nullptr;
   caf::actor_clock::time_point epoch{};
   DeliveryDigest* digest = nullptr;  // set in deterministic runs that want one
+  std::shared_ptr<Services> services = std::make_shared<Services>();
   double restart_window_s = 10.0;    // body restart intensity: at most
   int restart_max = 20;              // restart_max restarts in restart_window_s
 

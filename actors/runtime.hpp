@@ -37,6 +37,8 @@ class Runtime {
   caf::actor_system& system() { return *sys_; }
   const caf::actor& node() const { return node_; }
   NodeContextPtr context() const { return ctx_; }
+  /// The node's services (put the simulated body here before spawning its glue).
+  Services& services() { return *ctx_->services; }
   const RuntimeOptions& options() const { return opts_; }
 
   /// Sends a control request to this node and waits for the reply (in deterministic

@@ -82,6 +82,8 @@ class BodyRuntime final : public BodyContext {
     self_->delayed_send(self_, seconds(delay_s), timer_atom::value, tag);
   }
 
+  Services& services() override { return *ctx_->services; }
+
   void deliver(std::uint32_t port, Payload p) {
     latest_.at(port) = std::move(p);
     fresh_.at(port) = true;

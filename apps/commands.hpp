@@ -2,11 +2,14 @@
 // The `cog` subcommands. Each returns the process exit code; errors are thrown as
 // cog::InputError and printed by main as one line on stderr.
 #include "actors/module_kind.hpp"
+#include "common/experiment.hpp"
 
 namespace cog::apps {
 
 /// Every module kind cog knows (generic, meso, perception, devices, pamet).
 void register_all_kinds(actors::KindRegistry& reg);
+/// Every experiment cog can run.
+void register_all_experiments(ExperimentRegistry& reg);
 
 int cmd_node(int argc, char** argv);
 int cmd_sok(int argc, char** argv);

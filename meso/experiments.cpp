@@ -460,3 +460,27 @@ nlohmann::json run_experiment(const std::string& name, const std::string& svg_pa
 }
 
 }  // namespace cog::meso
+
+#include "common/experiment.hpp"
+
+namespace cog {
+
+void register_meso_experiments(ExperimentRegistry& reg) {
+  const std::pair<const char*, const char*> items[] = {
+      {"fatigue", "Figure 3-11: a muscle holds the elbow at 90 degrees until exhausted, then recovers"},
+      {"joint-pain", "Figure 3-10: learned joint limits and the pain band near each"},
+      {"coupling", "Figure 3-7: torque of a two-joint muscle over the elbow's range, simple vs complex model"},
+      {"stiffness", "Section 3.1: endpoint stiffness ellipses with and without the two-joint muscle"},
+  };
+  for (const auto& [name, desc] : items) {
+    const std::string n = name;
+    reg.add(Experiment{n, desc, [n](const ExperimentContext& ctx) {
+                         const std::string svg = ctx.out_dir + "/" + n + "/" + n + ".svg";
+                         auto j = meso::run_experiment(n, svg);
+                         j["figure"] = svg;
+                         return j;
+                       }});
+  }
+}
+
+}  // namespace cog

@@ -123,3 +123,10 @@ std::vector<std::string> experiment_names();
 nlohmann::json run_experiment(const std::string& name, const std::string& svg_path);
 
 }  // namespace cog::meso
+
+namespace cog {
+class ExperimentRegistry;
+/// Registers the meso experiments for `cog experiment`; figures go to
+/// OUT/<name>/<name>.svg and the metrics gain a "figure" key with that path.
+void register_meso_experiments(ExperimentRegistry& reg);
+}  // namespace cog
