@@ -5,3 +5,4 @@ cog_library(cog_actors SOURCES shell.cpp node.cpp locator.cpp runtime.cpp generi
   DEPS cog_actors_core CAF::core CAF::io)
 cog_test(actors_core_test SOURCES payload_test.cpp arbitrator_test.cpp DEPS cog_actors_core)
 cog_test(actors_test SOURCES runtime_test.cpp DEPS cog_actors)
+cog_bench(actors_bench SOURCES runtime_bench.cpp DEPS cog_actors)
