@@ -34,6 +34,7 @@ struct NodeContext {
   caf::actor_clock::time_point epoch{};
   DeliveryDigest* digest = nullptr;  // set in deterministic runs that want one
   std::shared_ptr<Services> services = std::make_shared<Services>();
+  bool deterministic = false;        // test_coordinator: no detached bodies (one thread)
   double restart_window_s = 10.0;    // body restart intensity: at most
   int restart_max = 20;              // restart_max restarts in restart_window_s
 

@@ -43,6 +43,7 @@ Runtime::Runtime(RuntimeOptions opts, const KindRegistry& kinds) : opts_(std::mo
   ctx->seed = opts_.seed;
   ctx->kinds = &kinds;
   ctx->epoch = sys_->clock().now();
+  ctx->deterministic = opts_.deterministic;
   if (opts_.digest) {
     digest_ = std::make_unique<DeliveryDigest>();
     ctx->digest = digest_.get();

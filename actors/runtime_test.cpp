@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <fstream>
 
 #include "actors/atoms.hpp"
 #include "actors/generic_kinds.hpp"
@@ -378,6 +380,26 @@ TEST(Runtime, AgeAdvancesWithRateAndAdjustments) {
   rt.run();
   st = info(rt, "age").status();
   EXPECT_NEAR(std::stod(st.substr(4)), 4.0, 1e-9) << st;
+}
+
+TEST(Runtime, RecorderWritesTheStreamsItHears) {
+  const std::string path = ::testing::TempDir() + "/cog_recorder_test.csv";
+  std::remove(path.c_str());
+  {
+    Runtime rt(det(), kinds());
+    ASSERT_TRUE(rt.spawn("signal", "src", {{"shape", "ramp"}, {"freq", "1"}, {"dim", "2"}, {"rate", "4"}}).ok());
+    EXPECT_FALSE(rt.spawn("recorder", "bad").ok());  // needs file=PATH
+    ASSERT_TRUE(rt.spawn("recorder", "rec", {{"file", path}}).ok());
+    ASSERT_TRUE(rt.connect("src:STATE.out", "rec:STATE.in").ok());
+    rt.advance(1.0);
+  }
+  std::ifstream f(path);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(f, l);) lines.push_back(l);
+  ASSERT_EQ(lines.size(), 4u);  // ticks at 0.25, 0.5, 0.75, 1.0
+  // t = 0.25: ramp 2(ft - floor(ft)) - 1 = -0.5 on both elements.
+  EXPECT_EQ(lines[0], "0.25,-0.5,-0.5");
+  EXPECT_EQ(lines[1], "0.5,0,0");
 }
 
 std::uint64_t sim_digest(std::uint64_t seed) {
