@@ -3,6 +3,7 @@
 set -euo pipefail
 build=${1:-build}
 mkdir -p "$build/bench"
+export COG_BINARY_DIR="$(cd "$build" && pwd)" COG_SOURCE_DIR="$(pwd)"
 for b in "$build"/bench_bin/*; do
   [ -x "$b" ] || continue
   name=$(basename "$b")
