@@ -14,3 +14,5 @@ cog_test(perception_test
 cog_bench(perception_bench
   SOURCES vision_bench.cpp
   DEPS cog_perception nlohmann_json::nlohmann_json)
+
+add_subdirectory(modules)
