@@ -1,13 +1,18 @@
 #include "actors/node.hpp"
 
+#include <chrono>
+#include <functional>
 #include <map>
+#include <set>
 
 #include "actors/arbitrator.hpp"
 #include "actors/atoms.hpp"
+#include "actors/checkpointing.hpp"
 #include "actors/locator.hpp"
 #include "actors/shell.hpp"
 #include "common/check.hpp"
 #include "messages/control.pb.h"
+#include "persistence/checkpoint_store.hpp"
 
 namespace cog::actors {
 namespace {
@@ -24,6 +29,7 @@ struct NodeState {
   NodeOptions opts;
   std::map<std::string, ModuleEntry> modules;
   caf::actor locator;
+  bool dumping = false;  // a checkpoint is being gathered
 };
 using node_actor = caf::stateful_actor<NodeState>;
 
@@ -132,11 +138,14 @@ std::string check_connection(const NodeState& st, const msg::Connection& c) {
   return {};
 }
 
-void do_connect(node_actor* self, const msg::Connection& c, caf::response_promise rp) {
+// Makes one connection; done("") on success, done(error line) otherwise.
+using Done = std::function<void(const std::string&)>;
+
+void do_connect(node_actor* self, const msg::Connection& c, Done done) {
   auto& st = self->state;
   const auto problem = check_connection(st, c);
   if (!problem.empty()) {
-    rp.deliver(reply_error(problem));
+    done(problem);
     return;
   }
   auto src = st.modules[c.src_module()].shell;
@@ -144,20 +153,26 @@ void do_connect(node_actor* self, const msg::Connection& c, caf::response_promis
   const auto bytes = c.SerializeAsString();
   self->request(dst, std::chrono::seconds(10), add_in_atom::value, bytes)
       .then(
-          [=](std::uint32_t dst_port) mutable {
+          [=](std::uint32_t dst_port) {
             self->request(src, std::chrono::seconds(10), add_out_atom::value, bytes, dst, dst_port)
                 .then(
-                    [=]() mutable {
+                    [=]() {
                       register_module(self, c.src_module());
                       register_module(self, c.dst_module());
-                      rp.deliver(reply_ok("connected " + describe(c)));
+                      done({});
                     },
-                    [=](const caf::error& e) mutable {
+                    [=](const caf::error& e) {
                       self->send(dst, del_in_atom::value, bytes);
-                      rp.deliver(reply_error(err_text(e)));
+                      done(err_text(e));
                     });
           },
-          [=](const caf::error& e) mutable { rp.deliver(reply_error(err_text(e))); });
+          [=](const caf::error& e) { done(err_text(e)); });
+}
+
+void do_connect(node_actor* self, const msg::Connection& c, caf::response_promise rp) {
+  do_connect(self, c, Done([=](const std::string& err) mutable {
+               rp.deliver(err.empty() ? reply_ok("connected " + describe(c)) : reply_error(err));
+             }));
 }
 
 void do_disconnect(node_actor* self, const msg::Connection& c, caf::response_promise rp) {
@@ -222,6 +237,186 @@ void do_ls(node_actor* self, caf::response_promise rp) {
   }
 }
 
+
+// ----------------------------------------------------------- checkpoints ----
+
+std::string db_of(const NodeState& st, const msg::ControlRequest& req) {
+  return req.db().empty() ? st.opts.db_dir : req.db();
+}
+
+std::string names_line(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& n : v) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+// Gathers one record per shell and commits them as one checkpoint into db; done(reply bytes).
+void do_dump(node_actor* self, const std::string& db, const std::string& note,
+             std::function<void(std::string)> done) {
+  auto& st = self->state;
+  if (st.dumping) return done(reply_error("a checkpoint is already being taken"));
+  struct Gather {
+    std::shared_ptr<persistence::CheckpointStore> store;
+    std::unique_ptr<persistence::CheckpointBuilder> builder;
+    std::size_t pending = 0;
+    std::string error;
+  };
+  auto g = std::make_shared<Gather>();
+  try {
+    persistence::OpenOptions oo;
+    oo.verify_all = false;  // seals are verified when a checkpoint is loaded
+    g->store = std::make_shared<persistence::CheckpointStore>(persistence::CheckpointStore::open(db, oo));
+  } catch (const std::exception& e) {
+    return done(reply_error(std::string("cannot take a checkpoint: ") + e.what()));
+  }
+  const double now = st.ctx->robot_time(self->clock().now());
+  const auto wall_ms = std::chrono::duration_cast<std::chrono::milliseconds>(
+                           std::chrono::system_clock::now().time_since_epoch())
+                           .count();
+  g->builder = std::make_unique<persistence::CheckpointBuilder>(now, wall_ms, 0.0, note);
+  std::vector<std::string> names;
+  for (auto& [name, e] : st.modules) names.push_back(name);
+  g->builder->expect(names);
+  g->pending = names.size();
+  st.dumping = true;
+  auto finish = [=]() {
+    self->state.dumping = false;
+    if (!g->error.empty()) return done(reply_error("checkpoint not taken: " + g->error));
+    try {
+      const auto id = g->store->commit(*g->builder);
+      g->store.reset();
+      msg::ControlReply r;
+      r.set_ok(true);
+      r.set_checkpoint_id(id);
+      r.set_text("checkpoint " + std::to_string(id) + ": " + std::to_string(g->builder->module_count()) +
+                 " modules in " + db);
+      done(r.SerializeAsString());
+    } catch (const std::exception& e) {
+      done(reply_error(std::string("checkpoint not taken: ") + e.what()));
+    }
+  };
+  if (g->pending == 0) return finish();
+  for (auto& [name, e] : st.modules) {
+    const std::string n = name;
+    self->request(e.shell, std::chrono::seconds(10), record_atom::value)
+        .then(
+            [=](const std::string& bytes) {
+              msg::ModuleRecord rec;
+              try {
+                COG_REQUIRE(rec.ParseFromString(bytes), "malformed record from " << n);
+                g->builder->add_module(rec);
+              } catch (const std::exception& ex) {
+                if (g->error.empty()) g->error = ex.what();
+              }
+              if (--g->pending == 0) finish();
+            },
+            [=](const caf::error& err) {
+              if (g->error.empty()) g->error = n + " did not report (" + err_text(err) + ")";
+              if (--g->pending == 0) finish();
+            });
+  }
+}
+
+// Everything a restore would do wrong, as one line ("" when it can go ahead).
+std::string check_restore(const NodeState& st, const persistence::Checkpoint& cp,
+                          std::map<std::string, ModuleDecl>& decls) {
+  try {
+    persistence::require_restorable(
+        cp, [&](const std::string& k) { return st.ctx->kinds->has(k); },
+        [&](const std::string& n) { return st.modules.count(n) != 0; });
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  std::vector<std::string> clash;
+  for (const auto& r : cp.modules)
+    if (st.modules.count(r.spec().name())) clash.push_back(r.spec().name());
+  if (!clash.empty()) return "modules already running here: " + names_line(clash);
+  for (const auto& r : cp.modules) {
+    try {
+      decls[r.spec().name()] = st.ctx->kinds->get(r.spec().kind()).declare(r.spec());
+    } catch (const std::exception& e) {
+      return r.spec().name() + ": " + e.what();
+    }
+  }
+  auto decl_of = [&](const std::string& n) -> const ModuleDecl* {
+    auto d = decls.find(n);
+    if (d != decls.end()) return &d->second;
+    auto m = st.modules.find(n);
+    return m == st.modules.end() ? nullptr : &m->second.decl;
+  };
+  for (const auto& r : cp.modules)
+    for (const auto& c : r.connections()) {
+      const auto* sd = decl_of(c.src_module());
+      const auto* dd = decl_of(c.dst_module());
+      const auto* out = sd ? find_decl(*sd, c.src_port(), false) : nullptr;
+      const auto* in = dd ? find_decl(*dd, c.dst_port(), true) : nullptr;
+      if (!out || !in) return "checkpoint connection " + describe(c) + " names a port that does not exist";
+      if (!types_compatible(out->type(), in->type()))
+        return "checkpoint connection " + describe(c) + ": " + describe_type(out->type()) + " does not fit " +
+               describe_type(in->type());
+    }
+  return {};
+}
+
+void do_restore(node_actor* self, const msg::ControlRequest& req, caf::response_promise rp) {
+  auto& st = self->state;
+  const auto db = db_of(st, req);
+  persistence::Checkpoint cp;
+  try {
+    persistence::OpenOptions oo;
+    oo.create_if_missing = false;
+    oo.read_only = true;
+    auto store = persistence::CheckpointStore::open(db, oo);
+    cp = req.checkpoint_id() ? store.load(req.checkpoint_id()) : store.load_latest();
+  } catch (const std::exception& e) {
+    rp.deliver(reply_error("cannot restore from " + db + ": " + e.what()));
+    return;
+  }
+  std::map<std::string, ModuleDecl> decls;
+  const auto problem = check_restore(st, cp, decls);
+  if (!problem.empty()) {
+    rp.deliver(reply_error("restore refused, nothing spawned: " + problem));
+    return;
+  }
+  std::vector<msg::Connection> conns;
+  for (const auto& r : cp.modules) {
+    auto spec = r.spec();
+    spec.set_node(st.ctx->node_name);
+    const auto err = do_spawn(self, spec, r.param_memory(), r.restarts());
+    COG_CHECK(err.empty(), "restore: validated module failed to spawn: " << err);
+    for (const auto& c : r.connections()) conns.push_back(c);
+  }
+  struct Pending {
+    std::size_t left;
+    std::vector<std::string> errors;
+  };
+  auto p = std::make_shared<Pending>(Pending{conns.size(), {}});
+  const std::string done_text = "restored checkpoint " + std::to_string(cp.meta.id()) + ": " +
+                                std::to_string(cp.modules.size()) + " modules, " + std::to_string(conns.size()) +
+                                " connections";
+  if (conns.empty()) {
+    rp.deliver(reply_ok(done_text));
+    return;
+  }
+  for (const auto& c : conns)
+    do_connect(self, c, Done([=](const std::string& err) mutable {
+                 if (!err.empty()) p->errors.push_back(describe(c) + ": " + err);
+                 if (--p->left > 0) return;
+                 if (p->errors.empty())
+                   rp.deliver(reply_ok(done_text));
+                 else
+                   rp.deliver(reply_error("restored modules but not every connection: " + names_line(p->errors)));
+               }));
+}
+
+void schedule_checkpoint(node_actor* self) {
+  const double s = self->state.opts.checkpoint_every_min * 60.0;
+  if (s <= 0) return;
+  self->delayed_send(self,
+                     std::chrono::duration_cast<caf::actor_clock::duration_type>(std::chrono::duration<double>(s)),
+                     ckpt_atom::value);
+}
+
 // Forwards a lifecycle command to one module's shell.
 template <class... Ts>
 void to_shell(node_actor* self, const std::string& module, caf::response_promise rp, std::string done, Ts... xs) {
@@ -264,6 +459,10 @@ void handle_control(node_actor* self, const msg::ControlRequest& req, caf::respo
       return to_shell(self, req.module(), rp, "resumed " + req.module(), resume_atom::value);
     case Op::EXIT:
       return to_shell(self, req.module(), rp, req.module() + " exited", exit_atom::value);
+    case Op::DUMP:
+      return do_dump(self, db_of(self->state, req), "dump", [=](std::string r) mutable { rp.deliver(r); });
+    case Op::RESTORE:
+      return do_restore(self, req, rp);
     case Op::SHUTDOWN:
       rp.deliver(reply_ok("node shutting down"));
       quit_node(self, caf::exit_reason::user_shutdown);
@@ -295,6 +494,7 @@ caf::behavior node_fun(node_actor* self, NodeContextPtr ctx, NodeOptions opts) {
       }
   });
   if (opts.own_locator) spawn_own_locator(self);
+  schedule_checkpoint(self);
   // Modules and the locator leave with the node.
   self->set_exit_handler([=](caf::exit_msg& em) { quit_node(self, em.reason); });
   return {
@@ -319,6 +519,15 @@ caf::behavior node_fun(node_actor* self, NodeContextPtr ctx, NodeOptions opts) {
       },
       [=](locator_atom, caf::actor loc) { attach_locator(self, std::move(loc)); },
       [=](locator_atom, query_atom) { return self->state.locator; },
+      [=](ckpt_atom) {
+        schedule_checkpoint(self);
+        if (self->state.dumping || self->state.modules.empty()) return;
+        do_dump(self, self->state.opts.db_dir, "periodic", [=](std::string r) {
+          msg::ControlReply rep;
+          rep.ParseFromString(r);
+          if (!rep.ok()) std::fprintf(stderr, "cog node: periodic %s\n", rep.error().c_str());
+        });
+      },
   };
 }
 

@@ -7,6 +7,13 @@
 //   (tap, module, port, actor)      → ControlReply bytes (used by `cog sok echo`)
 //   (locator, actor)                           attach to another node's locator
 //   (locator, query)                → actor    the locator in use (invalid while down)
+// DUMP gathers a ModuleRecord from every shell (each answers from its own state, so no
+// control loop waits), stages them in one CheckpointBuilder and commits one checkpoint
+// to the RocksDB store in ControlRequest::db (or NodeOptions::db_dir). RESTORE loads the
+// latest (or checkpoint_id) checkpoint, validates all of it first (unknown kinds named in
+// one error, dangling connections, names already running, bad parameters, mismatched
+// port types: nothing is spawned), then spawns every module by kind with its parameter
+// memory and restart count and re-makes every connection.
 #include <caf/all.hpp>
 
 #include "actors/node_context.hpp"
@@ -16,6 +23,8 @@ namespace cog::actors {
 struct NodeOptions {
   bool own_locator = true;          // spawn and supervise a locator on this node
   double locator_restart_s = 1.0;   // respawn delay of an own locator that died
+  std::string db_dir = "build/sok-db";  // checkpoint store used when a request names none
+  double checkpoint_every_min = 0;  // periodic checkpoints every N robot-minutes into db_dir (0: off)
 };
 
 /// Spawns the node actor.

@@ -4,6 +4,7 @@
 
 #include "actors/arbitrator.hpp"
 #include "actors/atoms.hpp"
+#include "actors/checkpointing.hpp"
 #include "actors/payload_inspect.hpp"
 #include "common/check.hpp"
 #include "common/hash.hpp"
@@ -227,7 +228,7 @@ void push_routes(shell_actor* self) {
 void spawn_body(shell_actor* self) {
   auto& st = self->state;
   auto routes = build_routes(st);
-  if (st.decl->detached)
+  if (st.decl->detached && !st.ctx->deterministic)
     st.body = self->spawn<caf::monitored + caf::detached>(body_fun, caf::actor_cast<caf::actor>(self), st.ctx,
                                                          st.spec, st.decl, st.params, routes, st.last_in,
                                                          st.suspended);
@@ -347,6 +348,15 @@ caf::behavior shell_fun(shell_actor* self, NodeContextPtr ctx, msg::ModuleSpec s
       [=](params_atom, std::string& bytes) { self->state.params = std::move(bytes); },
       [=](status_atom, std::string& s) { self->state.status = std::move(s); },
       [=](info_atom) { return info_bytes(self); },
+      [=](record_atom) {
+        const auto& st = self->state;
+        msg::ModuleRecord rec;
+        *rec.mutable_spec() = st.spec;
+        for (const auto& o : st.outs) *rec.add_connections() = o.c;
+        rec.set_param_memory(st.params);
+        rec.set_restarts(st.restarts);
+        return rec.SerializeAsString();
+      },
       [=](add_in_atom, const std::string& cbytes) -> caf::result<std::uint32_t> {
         auto& st = self->state;
         msg::Connection c;

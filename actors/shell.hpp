@@ -7,6 +7,7 @@
 // Protocol (requests answered with the value shown, or an error):
 //   (data, port, conn, Payload)                 a message for inport `port`
 //   (info)                      → string        ModuleInfo bytes
+//   (record)                    → string        ModuleRecord bytes (for checkpoints)
 //   (add_in, Connection bytes)  → uint32        record an incoming connection; inport index
 //   (add_out, Connection bytes, actor, uint32) → ok   route an outport to a shell's inport
 //   (del_in | del_out, Connection bytes) → ok

@@ -10,6 +10,7 @@ void usage() {
   std::cerr << "usage: cog <command> [options]\n"
                "  node [--name N] [--listen HOST:PORT] [--example]    run a node in real time\n"
                "  sok ls|connect|disconnect|spawn|kill|suspend|resume|exit|echo|shutdown ... [--node HOST:PORT]\n"
+               "  checkpoint ls|rm ID [--db DIR]                      list or remove checkpoints\n"
                "  sim --seed S --duration D [--digest]                the example network in virtual time\n"
                "  kinds                                               list module kinds\n"
                "  experiment NAME [--seed S] [--json]                 run a reproduction of the thesis\n"
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   try {
     if (cmd == "node") return cog::apps::cmd_node(argc, argv);
     if (cmd == "sok") return cog::apps::cmd_sok(argc, argv);
+    if (cmd == "checkpoint") return cog::apps::cmd_checkpoint(argc, argv);
     if (cmd == "sim") return cog::apps::cmd_sim(argc, argv);
     if (cmd == "kinds") return cog::apps::cmd_kinds(argc, argv);
     if (cmd == "experiment") return cog::apps::cmd_experiment(argc, argv);

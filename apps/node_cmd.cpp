@@ -1,4 +1,5 @@
 // `cog node`: runs a node in real time until SIGINT/SIGTERM or `cog sok` asks it to stop.
+#include <cmath>
 #include <csignal>
 #include <iostream>
 #include <thread>
@@ -13,7 +14,7 @@
 namespace cog::apps {
 
 int cmd_node(int argc, char** argv) {
-  Args args(argc, argv, 2, {"example"}, {"name", "listen", "seed", "threads"});
+  Args args(argc, argv, 2, {"example"}, {"name", "listen", "seed", "threads", "db", "checkpoint-every"});
   const auto [host, port] = parse_host_port(args.get("listen", "127.0.0.1:4242"));
   // Signals are taken by one thread with sigwait, so no handler runs inside CAF's threads.
   sigset_t set;
@@ -29,6 +30,11 @@ int cmd_node(int argc, char** argv) {
   opts.seed = static_cast<std::uint64_t>(args.get_int("seed", 1));
   opts.network = true;
   opts.threads = static_cast<int>(args.get_int("threads", 0));
+  opts.node.db_dir = args.get("db", opts.node.db_dir);
+  // --checkpoint-every N: a periodic checkpoint into --db every N robot-minutes.
+  opts.node.checkpoint_every_min = args.get_double("checkpoint-every", 0);
+  COG_REQUIRE(std::isfinite(opts.node.checkpoint_every_min) && opts.node.checkpoint_every_min >= 0,
+              "--checkpoint-every takes robot minutes > 0");
   actors::Runtime rt(opts, kinds);
   auto bound = rt.system().middleman().publish(rt.node(), port, host.c_str(), true);
   COG_REQUIRE(bound, "cannot listen on " << host << ":" << port << ": " << rt.system().render(bound.error()));

@@ -1,6 +1,7 @@
 // `cog sok ...`: the sok utility — talks to a running node over CAF's middleman.
 #include <caf/io/all.hpp>
 
+#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -126,12 +127,13 @@ int echo(Client& client, const std::string& ref, long count) {
 }  // namespace
 
 int cmd_sok(int argc, char** argv) {
-  Args args(argc, argv, 2, {"json", "hold", "shell"}, {"node", "count", "for"});
+  Args args(argc, argv, 2, {"json", "hold", "shell"}, {"node", "count", "for", "db", "id"});
   const auto& pos = args.positional();
   COG_REQUIRE(!pos.empty(),
-              "usage: cog sok ls|connect|disconnect|spawn|kill|suspend|resume|exit|echo|shutdown ... [--node HOST:PORT]");
+              "usage: cog sok ls|connect|disconnect|spawn|kill|suspend|resume|exit|echo|tree|dump|restore|shutdown ... "
+              "[--node HOST:PORT]");
   const std::string verb = pos[0];
-  Client client(args.get("node", "127.0.0.1:4242"));
+  const std::string where = args.get("node", "127.0.0.1:4242");
   msg::ControlRequest req;
   using Op = msg::ControlRequest;
   auto need_module = [&]() {
@@ -165,14 +167,30 @@ int cmd_sok(int argc, char** argv) {
   } else if (verb == "suspend" || verb == "resume" || verb == "exit") {
     need_module();
     req.set_op(verb == "suspend" ? Op::SUSPEND : verb == "resume" ? Op::RESUME : Op::EXIT);
+  } else if (verb == "dump" || verb == "restore") {
+    COG_REQUIRE(pos.size() == 1, "usage: cog sok " << verb << " [--db DIR]" << (verb == "restore" ? " [--id ID]" : ""));
+    req.set_op(verb == "dump" ? Op::DUMP : Op::RESTORE);
+    // A relative --db is taken from where the command runs (the node may run elsewhere).
+    if (args.has("db")) req.set_db(std::filesystem::absolute(args.get("db", "")).lexically_normal().string());
+    if (args.has("id")) {
+      COG_REQUIRE(verb == "restore", "--id is for restore");
+      const long id = args.get_int("id", 0);
+      COG_REQUIRE(id > 0, "--id must be a checkpoint id >= 1");
+      req.set_checkpoint_id(static_cast<std::uint64_t>(id));
+    }
+  } else if (verb == "tree") {
+    COG_REQUIRE(pos.size() == 1, "usage: cog sok tree");
+    req.set_op(Op::TREE);
   } else if (verb == "shutdown") {
     req.set_op(Op::SHUTDOWN);
   } else if (verb == "echo") {
     COG_REQUIRE(pos.size() == 2, "usage: cog sok echo MODULE:PORT [--count N]");
+    Client client(where);
     return echo(client, pos[1], args.get_int("count", 0));
   } else {
     throw InputError("unknown sok command '" + verb + "'");
   }
+  Client client(where);  // after the request is parsed: bad input is refused without a node
   const auto reply = client.call(req);
   if (!reply.ok()) throw InputError(reply.error().empty() ? "the node refused the request" : reply.error());
   if (verb == "ls") {
