@@ -2,6 +2,8 @@
 // The atoms of cog's actor protocol (CAF 0.17: at most 10 characters each).
 #include <caf/all.hpp>
 
+#include "actors/payload_inspect.hpp"
+
 #include <memory>
 #include <vector>
 
@@ -33,7 +35,32 @@ using compat_atom = caf::atom_constant<caf::atom("compat")>;
 using locator_atom = caf::atom_constant<caf::atom("locator")>;  // node: (re)attach to a locator
 using hold_end_atom = caf::atom_constant<caf::atom("hold_end")>;
 using ping_atom = caf::atom_constant<caf::atom("ping")>;
+using batch_atom = caf::atom_constant<caf::atom("batch")>;      // (batch, Batch) several data messages at once
 using query_atom = caf::atom_constant<caf::atom("query")>;
+
+/// One message for an inport, inside a batch.
+struct Delivery {
+  std::uint32_t port = 0;
+  std::uint64_t conn = 0;
+  Payload payload;
+};
+/// Messages a body emitted to one destination during one callback, sent as one CAF
+/// message: the receiver handles them in order, exactly as if sent one by one.
+struct Batch {
+  std::vector<Delivery> items;
+};
+inline bool operator==(const Delivery& a, const Delivery& b) {
+  return a.port == b.port && a.conn == b.conn && a.payload == b.payload;
+}
+inline bool operator==(const Batch& a, const Batch& b) { return a.items == b.items; }
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, Delivery& x) {
+  return f(caf::meta::type_name("cog.delivery"), x.port, x.conn, x.payload);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, Batch& x) {
+  return f(caf::meta::type_name("cog.batch"), x.items);
+}
 
 /// One destination of an outport, as the body sees it.
 struct Route {

@@ -28,7 +28,11 @@ std::uint64_t DeliveryDigest::count() const {
   return n_;
 }
 
-void add_cog_types(caf::actor_system_config& cfg) { cfg.add_message_type<Payload>("cog::Payload"); }
+void add_cog_types(caf::actor_system_config& cfg) {
+  cfg.add_message_type<Payload>("cog::Payload");
+  cfg.add_message_type<Delivery>("cog::Delivery");
+  cfg.add_message_type<Batch>("cog::Batch");
+}
 
 Runtime::Runtime(RuntimeOptions opts, const KindRegistry& kinds) : opts_(std::move(opts)) {
   cfg_ = std::make_unique<caf::actor_system_config>();

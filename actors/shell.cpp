@@ -60,7 +60,28 @@ class BodyRuntime final : public BodyContext {
     COG_CHECK(outport < decl_.ports.size() && !decl_.ports[outport].inport(),
               spec_.name() << ": emit on port " << outport << " which is not an outport");
     if (copy_to_shell_) self_->send(shell_, data_atom::value, static_cast<std::uint32_t>(outport), std::uint64_t{0}, p);
-    for (const Route& r : (*routes_)[outport]) self_->send(r.dst, data_atom::value, r.dst_port, r.conn, p);
+    // Queued per destination; flush() sends them when the callback returns.
+    for (const Route& r : (*routes_)[outport]) {
+      auto it = std::find_if(pending_.begin(), pending_.end(), [&](const auto& d) { return d.first == r.dst; });
+      if (it == pending_.end()) {
+        pending_.emplace_back(r.dst, Batch{});
+        it = pending_.end() - 1;
+      }
+      it->second.items.push_back(Delivery{r.dst_port, r.conn, p});
+    }
+  }
+  /// Sends what the last callback emitted: one message per destination (a Batch when
+  /// there is more than one item), in emission order per destination.
+  void flush() {
+    for (auto& [dst, batch] : pending_) {
+      if (batch.items.size() == 1) {
+        auto& d = batch.items.front();
+        self_->send(dst, data_atom::value, d.port, d.conn, std::move(d.payload));
+      } else if (!batch.items.empty()) {
+        self_->send(dst, batch_atom::value, std::move(batch));
+      }
+    }
+    pending_.clear();
   }
   const Payload& latest(std::size_t inport) const override { return latest_.at(inport); }
   bool fresh(std::size_t inport) const override { return fresh_.at(inport); }
@@ -107,6 +128,7 @@ class BodyRuntime final : public BodyContext {
   RouteTablePtr routes_;
   caf::actor shell_;
   bool copy_to_shell_ = false;
+  std::vector<std::pair<caf::actor, Batch>> pending_;
 };
 
 // The body actor. Ticks carry a generation so suspend/resume never doubles a loop.
@@ -139,19 +161,30 @@ caf::behavior body_fun(caf::event_based_actor* self, caf::actor shell, NodeConte
   };
   rt->set_shell(shell);  // parameter memory and status go to the shell
   body->start(*rt);
+  rt->flush();
   if (*running) start_loop();
   return {
       [=](input_atom, std::uint32_t port, Payload& p) {
         rt->deliver(port, std::move(p));
         if (*running) body->on_input(*rt, port);
+        rt->flush();
+      },
+      [=](batch_atom, Batch& b) {
+        for (auto& d : b.items) {
+          rt->deliver(d.port, std::move(d.payload));
+          if (*running) body->on_input(*rt, d.port);
+        }
+        rt->flush();
       },
       [=](tick_atom, std::uint64_t g) {
         if (g != *gen || !*running) return;
         self->delayed_send(self, period, tick_atom::value, g);
         body->on_tick(*rt);
+        rt->flush();
       },
       [=](timer_atom, int tag) {
         if (*running) body->on_timer(*rt, tag);
+        rt->flush();
       },
       [=](routes_atom, RouteTablePtr& r) { rt->set_routes(std::move(r)); },
       [=](tap_atom, bool copy_to_shell) { rt->set_copy_to_shell(copy_to_shell); },
@@ -202,6 +235,7 @@ struct ShellState {
   bool held = false;
   std::uint64_t hold_gen = 0;
   bool exiting = false;
+  ParamCellPtr cell;  // where parameter memory and restarts are mirrored (may be null)
 };
 
 using shell_actor = caf::stateful_actor<ShellState>;
@@ -268,9 +302,36 @@ caf::error input_error(const std::string& what) { return caf::make_error(caf::se
 
 bool parse_conn(const std::string& bytes, msg::Connection& c) { return c.ParseFromString(bytes); }
 
-caf::behavior shell_fun(shell_actor* self, NodeContextPtr ctx, msg::ModuleSpec spec, std::string params,
-                        std::uint32_t restarts) {
+// One message for port `port` from connection `conn`: taps, arbitration, digest and
+// the pigeonhole copy kept for a respawned body. Returns whether the body should see
+// `out`.
+bool accept(shell_actor* self, std::uint32_t port, std::uint64_t conn, Payload& p, Payload& out) {
   auto& st = self->state;
+  if (port >= st.decl->ports.size()) return false;
+  const auto& decl = st.decl->ports[port];
+  if (!decl.inport()) {  // copy of the body's own outport traffic, for taps
+    for (const auto& t : st.taps)
+      if (t.port == port) self->send(t.who, data_atom::value, port, conn, p);
+    return false;
+  }
+  const double now = st.ctx->robot_time(self->clock().now());
+  auto offered = st.arbs[port]->offer(conn, p, now);
+  if (!offered) return false;
+  if (st.ctx->digest)
+    st.ctx->digest->add(
+        st.spec.name(), decl.name(),
+        std::chrono::duration_cast<std::chrono::nanoseconds>(self->clock().now() - st.ctx->epoch).count(), *offered);
+  st.last_in[port] = *offered;
+  for (const auto& t : st.taps)
+    if (t.port == port) self->send(t.who, data_atom::value, port, conn, *offered);
+  out = std::move(*offered);
+  return true;
+}
+
+caf::behavior shell_fun(shell_actor* self, NodeContextPtr ctx, msg::ModuleSpec spec, std::string params,
+                        std::uint32_t restarts, ParamCellPtr cell) {
+  auto& st = self->state;
+  st.cell = std::move(cell);
   st.ctx = ctx;
   st.spec = spec;
   st.params = std::move(params);
@@ -306,6 +367,7 @@ caf::behavior shell_fun(shell_actor* self, NodeContextPtr ctx, msg::ModuleSpec s
       }
       st.restart_times.push_back(now);
       ++st.restarts;
+      if (st.cell) st.cell->set_restarts(st.restarts);
       spawn_body(self);
       return;
     }
@@ -324,28 +386,26 @@ caf::behavior shell_fun(shell_actor* self, NodeContextPtr ctx, msg::ModuleSpec s
   spawn_body(self);
   return {
       [=](data_atom, std::uint32_t port, std::uint64_t conn, Payload& p) {
-        auto& st = self->state;
-        if (port >= st.decl->ports.size()) return;
-        const auto& decl = st.decl->ports[port];
-        if (!decl.inport()) {  // copy of the body's own outport traffic, for taps
-          for (const auto& t : st.taps)
-            if (t.port == port) self->send(t.who, data_atom::value, port, conn, p);
-          return;
-        }
-        const double now = st.ctx->robot_time(self->clock().now());
-        auto out = st.arbs[port]->offer(conn, p, now);
-        if (!out) return;
-        if (st.ctx->digest)
-          st.ctx->digest->add(st.spec.name(), decl.name(),
-                              std::chrono::duration_cast<std::chrono::nanoseconds>(self->clock().now() - st.ctx->epoch)
-                                  .count(),
-                              *out);
-        st.last_in[port] = *out;
-        for (const auto& t : st.taps)
-          if (t.port == port) self->send(t.who, data_atom::value, port, conn, *out);
-        if (st.body) self->send(st.body, input_atom::value, port, std::move(*out));
+        Payload out;
+        if (accept(self, port, conn, p, out) && self->state.body)
+          self->send(self->state.body, input_atom::value, port, std::move(out));
       },
-      [=](params_atom, std::string& bytes) { self->state.params = std::move(bytes); },
+      [=](batch_atom, Batch& b) {
+        Batch for_body;
+        for (auto& d : b.items) {
+          Payload out;
+          if (accept(self, d.port, d.conn, d.payload, out)) for_body.items.push_back(Delivery{d.port, 0, std::move(out)});
+        }
+        if (!self->state.body || for_body.items.empty()) return;
+        if (for_body.items.size() == 1)
+          self->send(self->state.body, input_atom::value, for_body.items[0].port, std::move(for_body.items[0].payload));
+        else
+          self->send(self->state.body, batch_atom::value, std::move(for_body));
+      },
+      [=](params_atom, std::string& bytes) {
+        if (self->state.cell) self->state.cell->set_params(bytes);
+        self->state.params = std::move(bytes);
+      },
       [=](status_atom, std::string& s) { self->state.status = std::move(s); },
       [=](info_atom) { return info_bytes(self); },
       [=](record_atom) {
@@ -432,6 +492,7 @@ caf::behavior shell_fun(shell_actor* self, NodeContextPtr ctx, msg::ModuleSpec s
         st.held = false;
         if (!st.body) {
           ++st.restarts;
+          if (st.cell) st.cell->set_restarts(st.restarts);
           spawn_body(self);
         }
       },
@@ -452,6 +513,7 @@ caf::behavior shell_fun(shell_actor* self, NodeContextPtr ctx, msg::ModuleSpec s
           ++st.hold_gen;
           if (!st.body) {
             ++st.restarts;
+            if (st.cell) st.cell->set_restarts(st.restarts);
             spawn_body(self);
           }
         } else {
@@ -474,12 +536,18 @@ caf::behavior shell_fun(shell_actor* self, NodeContextPtr ctx, msg::ModuleSpec s
 
 caf::actor spawn_shell(caf::local_actor* parent, NodeContextPtr ctx, const msg::ModuleSpec& spec,
                        const std::string& params, std::uint32_t restarts) {
-  return parent->spawn(shell_fun, std::move(ctx), spec, params, restarts);
+  return parent->spawn(shell_fun, std::move(ctx), spec, params, restarts, ParamCellPtr{});
+}
+
+caf::actor spawn_shell(caf::local_actor* parent, NodeContextPtr ctx, const msg::ModuleSpec& spec, ParamCellPtr cell) {
+  const auto params = cell->params();
+  const auto restarts = cell->restarts();
+  return parent->spawn(shell_fun, std::move(ctx), spec, params, restarts, std::move(cell));
 }
 
 caf::actor spawn_shell(caf::actor_system& sys, NodeContextPtr ctx, const msg::ModuleSpec& spec,
                        const std::string& params, std::uint32_t restarts) {
-  return sys.spawn(shell_fun, std::move(ctx), spec, params, restarts);
+  return sys.spawn(shell_fun, std::move(ctx), spec, params, restarts, ParamCellPtr{});
 }
 
 }  // namespace cog::actors
