@@ -12,3 +12,5 @@ cog_test(meso_msprings_test SOURCES msprings_test.cpp DEPS cog_meso)
 cog_test(meso_forearm_test SOURCES forearm_test.cpp DEPS cog_meso)
 cog_test(meso_experiments_test SOURCES experiments_test.cpp DEPS cog_meso)
 cog_bench(meso_bench SOURCES msprings_bench.cpp DEPS cog_meso)
+
+add_subdirectory(modules)
