@@ -10,6 +10,7 @@
 #include "actors/checkpointing.hpp"
 #include "actors/locator.hpp"
 #include "actors/shell.hpp"
+#include "actors/sup_tree.hpp"
 #include "common/check.hpp"
 #include "messages/control.pb.h"
 #include "persistence/checkpoint_store.hpp"
@@ -18,9 +19,11 @@ namespace cog::actors {
 namespace {
 
 struct ModuleEntry {
-  caf::actor shell;
+  caf::actor shell;  // invalid while its supervisor restarts it
   msg::ModuleSpec spec;
   ModuleDecl decl;
+  ParamCellPtr cell;
+  std::string subsystem;
 };
 
 struct NodeState {
@@ -30,7 +33,25 @@ struct NodeState {
   std::map<std::string, ModuleEntry> modules;
   caf::actor locator;
   bool dumping = false;  // a checkpoint is being gathered
+  caf::actor tree;       // the root supervisor
+  SupSharedPtr shared = std::make_shared<SupShared>();
+  std::vector<msg::Connection> conns;  // every connection made, to re-make after a shell restart
+  std::map<std::string, caf::response_promise> pending_kill;  // kill --shell answered once back
 };
+
+bool same(const msg::Connection& a, const msg::Connection& b) {
+  return a.src_module() == b.src_module() && a.src_port() == b.src_port() && a.dst_module() == b.dst_module() &&
+         a.dst_port() == b.dst_port();
+}
+void note_conn(NodeState& st, const msg::Connection& c) {
+  for (const auto& x : st.conns)
+    if (same(x, c)) return;
+  st.conns.push_back(c);
+}
+void forget_conn(NodeState& st, const msg::Connection& c) {
+  st.conns.erase(std::remove_if(st.conns.begin(), st.conns.end(), [&](auto& x) { return same(x, c); }),
+                 st.conns.end());
+}
 using node_actor = caf::stateful_actor<NodeState>;
 
 std::string reply_error(const std::string& what) {
@@ -73,6 +94,7 @@ void register_module(node_actor* self, const std::string& name) {
   auto it = st.modules.find(name);
   if (it == st.modules.end() || !st.locator) return;
   auto shell = it->second.shell;
+  if (!shell) return;
   self->request(shell, std::chrono::seconds(10), info_atom::value)
       .then(
           [=](const std::string& info) {
@@ -113,9 +135,26 @@ std::string do_spawn(node_actor* self, msg::ModuleSpec spec, const std::string& 
   }
   if (spec.node().empty()) spec.set_node(st.ctx->node_name);
   if (spec.start_time() == 0) spec.set_start_time(st.ctx->robot_time(self->clock().now()));
-  auto shell = spawn_shell(self, st.ctx, spec, params, restarts);
+  auto cell = std::make_shared<ParamCell>(params, restarts);
+  auto shell = spawn_shell(self, st.ctx, spec, cell);
   self->monitor(shell);
-  st.modules[spec.name()] = ModuleEntry{shell, spec, std::move(decl)};
+  const auto sub = subsystem_of(spec.kind());
+  {
+    std::lock_guard<std::mutex> g(st.shared->m);
+    st.shared->modules[spec.name()] = SupShared::Module{spec, cell, sub};
+  }
+  st.modules[spec.name()] = ModuleEntry{shell, spec, std::move(decl), cell, sub};
+  // Hand the shell to its subsystem supervisor, which restarts it if it crashes or is killed.
+  if (auto sup = st.shared->subsystem(sub)) {
+    const auto name = spec.name();
+    self->request(sup, std::chrono::seconds(10), supervision::start_child_atom::value,
+                  module_child(st.ctx, self->address(), spec, cell, shell))
+        .then([](const std::string&, const caf::actor&) {},
+              [=](const caf::error& e) {
+                std::fprintf(stderr, "cog node: %s is not supervised: %s\n", name.c_str(),
+                             supervision::error_text(e).c_str());
+              });
+  }
   register_module(self, spec.name());
   return {};
 }
@@ -150,6 +189,10 @@ void do_connect(node_actor* self, const msg::Connection& c, Done done) {
   }
   auto src = st.modules[c.src_module()].shell;
   auto dst = st.modules[c.dst_module()].shell;
+  if (!src || !dst) {
+    done((src ? c.dst_module() : c.src_module()) + "'s shell is being restarted");
+    return;
+  }
   const auto bytes = c.SerializeAsString();
   self->request(dst, std::chrono::seconds(10), add_in_atom::value, bytes)
       .then(
@@ -157,6 +200,7 @@ void do_connect(node_actor* self, const msg::Connection& c, Done done) {
             self->request(src, std::chrono::seconds(10), add_out_atom::value, bytes, dst, dst_port)
                 .then(
                     [=]() {
+                      note_conn(self->state, c);
                       register_module(self, c.src_module());
                       register_module(self, c.dst_module());
                       done({});
@@ -184,6 +228,10 @@ void do_disconnect(node_actor* self, const msg::Connection& c, caf::response_pro
     return;
   }
   auto src = s->second.shell, dst = d->second.shell;
+  if (!src || !dst) {
+    rp.deliver(reply_error((src ? c.dst_module() : c.src_module()) + "'s shell is being restarted"));
+    return;
+  }
   const auto bytes = c.SerializeAsString();
   self->request(src, std::chrono::seconds(10), del_out_atom::value, bytes)
       .then(
@@ -191,6 +239,7 @@ void do_disconnect(node_actor* self, const msg::Connection& c, caf::response_pro
             self->request(dst, std::chrono::seconds(10), del_in_atom::value, bytes)
                 .then(
                     [=]() mutable {
+                      forget_conn(self->state, c);
                       register_module(self, c.src_module());
                       register_module(self, c.dst_module());
                       rp.deliver(reply_ok("disconnected " + describe(c)));
@@ -222,6 +271,13 @@ void do_ls(node_actor* self, caf::response_promise rp) {
   };
   for (auto& [name, e] : st.modules) {
     auto spec = e.spec;
+    if (!e.shell) {
+      auto* m = g->reply.add_modules();
+      *m->mutable_spec() = spec;
+      m->set_state("restarting");
+      finish();
+      continue;
+    }
     self->request(e.shell, std::chrono::seconds(10), info_atom::value)
         .then(
             [=](const std::string& bytes) mutable {
@@ -298,6 +354,21 @@ void do_dump(node_actor* self, const std::string& db, const std::string& note,
   if (g->pending == 0) return finish();
   for (auto& [name, e] : st.modules) {
     const std::string n = name;
+    if (!e.shell) {  // being restarted: what the node knows is what the shell will start with
+      msg::ModuleRecord rec;
+      *rec.mutable_spec() = e.spec;
+      for (const auto& c : st.conns)
+        if (c.src_module() == n) *rec.add_connections() = c;
+      rec.set_param_memory(e.cell->params());
+      rec.set_restarts(e.cell->restarts());
+      try {
+        g->builder->add_module(rec);
+      } catch (const std::exception& ex) {
+        if (g->error.empty()) g->error = ex.what();
+      }
+      if (--g->pending == 0) finish();
+      continue;
+    }
     self->request(e.shell, std::chrono::seconds(10), record_atom::value)
         .then(
             [=](const std::string& bytes) {
@@ -417,6 +488,103 @@ void schedule_checkpoint(node_actor* self) {
                      ckpt_atom::value);
 }
 
+// ------------------------------------------------------- supervision ----
+
+void kill_shell(node_actor* self, const std::string& module, caf::response_promise rp) {
+  auto it = self->state.modules.find(module);
+  if (it == self->state.modules.end()) {
+    rp.deliver(reply_error("unknown module '" + module + "'"));
+    return;
+  }
+  if (!it->second.shell) {
+    rp.deliver(reply_error(module + "'s shell is being restarted"));
+    return;
+  }
+  if (!self->state.tree || self->state.pending_kill.count(module)) {
+    rp.deliver(reply_error(self->state.tree ? module + "'s shell is being killed already"
+                                            : "this node has no supervision tree to restart " + module));
+    return;
+  }
+  // Answered when the supervisor's new shell is back with its connections (adopt_shell).
+  self->state.pending_kill.emplace(module, rp);
+  self->send_exit(it->second.shell, caf::exit_reason::kill);
+}
+
+void do_tree(node_actor* self, caf::response_promise rp) {
+  if (!self->state.tree) {
+    rp.deliver(reply_error("this node has no supervision tree"));
+    return;
+  }
+  self->request(self->state.tree, std::chrono::seconds(10), supervision::tree_atom::value)
+      .then([=](const supervision::TreeNode& t) mutable { rp.deliver(reply_ok(supervision::render_tree(t))); },
+            [=](const caf::error& e) mutable { rp.deliver(reply_error("no tree: " + err_text(e))); });
+}
+
+// A supervisor started a new shell for `name`: adopt it and re-make its connections
+// (the other ends drop their half of the old connection first; the node sends both in
+// order, so the removal reaches each shell before the new half).
+void adopt_shell(node_actor* self, const std::string& name, caf::actor shell) {
+  auto& st = self->state;
+  auto it = st.modules.find(name);
+  if (it == st.modules.end()) return;  // left sok space meanwhile
+  it->second.shell = shell;
+  self->monitor(shell);
+  register_module(self, name);
+  std::vector<msg::Connection> mine;
+  for (const auto& c : st.conns)
+    if (c.src_module() == name || c.dst_module() == name) mine.push_back(c);
+  auto left = std::make_shared<std::size_t>(mine.size());
+  auto answer = [=]() {
+    auto p = self->state.pending_kill.find(name);
+    if (p == self->state.pending_kill.end()) return;
+    p->second.deliver(reply_ok("killed " + name + "'s shell; its supervisor restarted it with " +
+                               std::to_string(mine.size()) + " connections"));
+    self->state.pending_kill.erase(p);
+  };
+  if (mine.empty()) answer();
+  for (const auto& c : mine) {
+    const auto bytes = c.SerializeAsString();
+    if (c.src_module() == name && c.dst_module() != name) {
+      auto d = st.modules.find(c.dst_module());
+      if (d != st.modules.end() && d->second.shell) self->send(d->second.shell, del_in_atom::value, bytes);
+    } else if (c.dst_module() == name && c.src_module() != name) {
+      auto s = st.modules.find(c.src_module());
+      if (s != st.modules.end() && s->second.shell) self->send(s->second.shell, del_out_atom::value, bytes);
+    }
+    do_connect(self, c, Done([=](const std::string& err) {
+                 // A far end that is itself restarting re-makes this connection when it returns.
+                 (void)err;
+                 if (--*left == 0) answer();
+               }));
+  }
+}
+
+// A module left sok space: forget it everywhere, including its supervisor's spec.
+void forget_module(node_actor* self, const std::string& name) {
+  auto& st = self->state;
+  auto it = st.modules.find(name);
+  if (it == st.modules.end()) return;
+  const auto sub = it->second.subsystem;
+  if (st.locator) self->send(st.locator, unreg_atom::value, name);
+  st.modules.erase(it);
+  st.conns.erase(std::remove_if(st.conns.begin(), st.conns.end(),
+                                [&](auto& c) { return c.src_module() == name || c.dst_module() == name; }),
+                 st.conns.end());
+  {
+    std::lock_guard<std::mutex> g(st.shared->m);
+    st.shared->modules.erase(name);
+  }
+  if (auto sup = st.shared->subsystem(sub)) {
+    self->request(sup, std::chrono::seconds(10), supervision::terminate_child_atom::value, name)
+        .then(
+            [=](caf::ok_atom) {
+              self->request(sup, std::chrono::seconds(10), supervision::delete_child_atom::value, name)
+                  .then([](caf::ok_atom) {}, [](const caf::error&) {});
+            },
+            [](const caf::error&) {});
+  }
+}
+
 // Forwards a lifecycle command to one module's shell.
 template <class... Ts>
 void to_shell(node_actor* self, const std::string& module, caf::response_promise rp, std::string done, Ts... xs) {
@@ -425,13 +593,19 @@ void to_shell(node_actor* self, const std::string& module, caf::response_promise
     rp.deliver(reply_error("unknown module '" + module + "'"));
     return;
   }
+  if (!it->second.shell) {
+    rp.deliver(reply_error(module + "'s shell is being restarted"));
+    return;
+  }
   self->request(it->second.shell, std::chrono::seconds(10), xs...)
       .then([=]() mutable { rp.deliver(reply_ok(done)); },
             [=](const caf::error& e) mutable { rp.deliver(reply_error(err_text(e))); });
 }
 
 void quit_node(node_actor* self, const caf::error& reason) {
-  for (auto& [name, e] : self->state.modules) self->send_exit(e.shell, reason);
+  for (auto& [name, e] : self->state.modules)
+    if (e.shell) self->send_exit(e.shell, reason);
+  if (self->state.tree) self->send_exit(self->state.tree, reason);
   if (self->state.locator && self->state.opts.own_locator) self->send_exit(self->state.locator, reason);
   self->quit(reason);
 }
@@ -451,6 +625,7 @@ void handle_control(node_actor* self, const msg::ControlRequest& req, caf::respo
     case Op::DISCONNECT:
       return do_disconnect(self, req.connection(), rp);
     case Op::KILL:
+      if (req.shell()) return kill_shell(self, req.module(), rp);
       return to_shell(self, req.module(), rp, "killed " + req.module() + "'s body", kill_atom::value, req.hold(),
                       req.hold_for_s());
     case Op::SUSPEND:
@@ -459,6 +634,8 @@ void handle_control(node_actor* self, const msg::ControlRequest& req, caf::respo
       return to_shell(self, req.module(), rp, "resumed " + req.module(), resume_atom::value);
     case Op::EXIT:
       return to_shell(self, req.module(), rp, req.module() + " exited", exit_atom::value);
+    case Op::TREE:
+      return do_tree(self, rp);
     case Op::DUMP:
       return do_dump(self, db_of(self->state, req), "dump", [=](std::string r) mutable { rp.deliver(r); });
     case Op::RESTORE:
@@ -477,6 +654,12 @@ caf::behavior node_fun(node_actor* self, NodeContextPtr ctx, NodeOptions opts) {
   self->state.opts = opts;
   self->set_down_handler([=](caf::down_msg& dm) {
     auto& st = self->state;
+    if (st.tree && dm.source == st.tree.address()) {
+      std::fprintf(stderr, "cog node: the supervision tree gave up (%s); modules are no longer restarted\n",
+                   caf::to_string(dm.reason).c_str());
+      st.tree = caf::actor{};
+      return;
+    }
     if (st.locator && dm.source == st.locator.address()) {
       st.locator = caf::actor{};  // modules run on; register again when it returns
       if (st.opts.own_locator)
@@ -487,13 +670,18 @@ caf::behavior node_fun(node_actor* self, NodeContextPtr ctx, NodeOptions opts) {
       return;
     }
     for (auto it = st.modules.begin(); it != st.modules.end(); ++it)
-      if (it->second.shell.address() == dm.source) {
-        if (st.locator) self->send(st.locator, unreg_atom::value, it->first);
-        st.modules.erase(it);
+      if (it->second.shell && it->second.shell.address() == dm.source) {
+        if (dm.reason == caf::exit_reason::normal || !st.tree) {
+          forget_module(self, it->first);  // `sok exit`: the module leaves sok space
+        } else {
+          it->second.shell = caf::actor{};  // its supervisor restarts it (shell_up)
+        }
         return;
       }
   });
   if (opts.own_locator) spawn_own_locator(self);
+  self->state.tree = spawn_node_tree(self, self->state.ctx, self->state.shared);
+  self->monitor(self->state.tree);
   schedule_checkpoint(self);
   // Modules and the locator leave with the node.
   self->set_exit_handler([=](caf::exit_msg& em) { quit_node(self, em.reason); });
@@ -508,6 +696,7 @@ caf::behavior node_fun(node_actor* self, NodeContextPtr ctx, NodeOptions opts) {
       [=](tap_atom, const std::string& module, const std::string& port, caf::actor who) -> caf::result<std::string> {
         auto it = self->state.modules.find(module);
         if (it == self->state.modules.end()) return reply_error("unknown module '" + module + "'");
+        if (!it->second.shell) return reply_error(module + "'s shell is being restarted");
         auto rp = self->make_response_promise();
         self->request(it->second.shell, std::chrono::seconds(10), tap_atom::value, port, who)
             .then([=]() mutable { rp.deliver(reply_ok("tapped " + module + ":" + port)); },
@@ -519,6 +708,7 @@ caf::behavior node_fun(node_actor* self, NodeContextPtr ctx, NodeOptions opts) {
       },
       [=](locator_atom, caf::actor loc) { attach_locator(self, std::move(loc)); },
       [=](locator_atom, query_atom) { return self->state.locator; },
+      [=](shell_up_atom, const std::string& name, caf::actor shell) { adopt_shell(self, name, std::move(shell)); },
       [=](ckpt_atom) {
         schedule_checkpoint(self);
         if (self->state.dumping || self->state.modules.empty()) return;

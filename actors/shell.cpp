@@ -235,6 +235,7 @@ struct ShellState {
   bool held = false;
   std::uint64_t hold_gen = 0;
   bool exiting = false;
+  ParamCellPtr cell;  // where parameter memory and restarts are mirrored (may be null)
 };
 
 using shell_actor = caf::stateful_actor<ShellState>;
@@ -328,8 +329,9 @@ bool accept(shell_actor* self, std::uint32_t port, std::uint64_t conn, Payload& 
 }
 
 caf::behavior shell_fun(shell_actor* self, NodeContextPtr ctx, msg::ModuleSpec spec, std::string params,
-                        std::uint32_t restarts) {
+                        std::uint32_t restarts, ParamCellPtr cell) {
   auto& st = self->state;
+  st.cell = std::move(cell);
   st.ctx = ctx;
   st.spec = spec;
   st.params = std::move(params);
@@ -365,6 +367,7 @@ caf::behavior shell_fun(shell_actor* self, NodeContextPtr ctx, msg::ModuleSpec s
       }
       st.restart_times.push_back(now);
       ++st.restarts;
+      if (st.cell) st.cell->set_restarts(st.restarts);
       spawn_body(self);
       return;
     }
@@ -399,7 +402,10 @@ caf::behavior shell_fun(shell_actor* self, NodeContextPtr ctx, msg::ModuleSpec s
         else
           self->send(self->state.body, batch_atom::value, std::move(for_body));
       },
-      [=](params_atom, std::string& bytes) { self->state.params = std::move(bytes); },
+      [=](params_atom, std::string& bytes) {
+        if (self->state.cell) self->state.cell->set_params(bytes);
+        self->state.params = std::move(bytes);
+      },
       [=](status_atom, std::string& s) { self->state.status = std::move(s); },
       [=](info_atom) { return info_bytes(self); },
       [=](record_atom) {
@@ -486,6 +492,7 @@ caf::behavior shell_fun(shell_actor* self, NodeContextPtr ctx, msg::ModuleSpec s
         st.held = false;
         if (!st.body) {
           ++st.restarts;
+          if (st.cell) st.cell->set_restarts(st.restarts);
           spawn_body(self);
         }
       },
@@ -506,6 +513,7 @@ caf::behavior shell_fun(shell_actor* self, NodeContextPtr ctx, msg::ModuleSpec s
           ++st.hold_gen;
           if (!st.body) {
             ++st.restarts;
+            if (st.cell) st.cell->set_restarts(st.restarts);
             spawn_body(self);
           }
         } else {
@@ -528,12 +536,18 @@ caf::behavior shell_fun(shell_actor* self, NodeContextPtr ctx, msg::ModuleSpec s
 
 caf::actor spawn_shell(caf::local_actor* parent, NodeContextPtr ctx, const msg::ModuleSpec& spec,
                        const std::string& params, std::uint32_t restarts) {
-  return parent->spawn(shell_fun, std::move(ctx), spec, params, restarts);
+  return parent->spawn(shell_fun, std::move(ctx), spec, params, restarts, ParamCellPtr{});
+}
+
+caf::actor spawn_shell(caf::local_actor* parent, NodeContextPtr ctx, const msg::ModuleSpec& spec, ParamCellPtr cell) {
+  const auto params = cell->params();
+  const auto restarts = cell->restarts();
+  return parent->spawn(shell_fun, std::move(ctx), spec, params, restarts, std::move(cell));
 }
 
 caf::actor spawn_shell(caf::actor_system& sys, NodeContextPtr ctx, const msg::ModuleSpec& spec,
                        const std::string& params, std::uint32_t restarts) {
-  return sys.spawn(shell_fun, std::move(ctx), spec, params, restarts);
+  return sys.spawn(shell_fun, std::move(ctx), spec, params, restarts, ParamCellPtr{});
 }
 
 }  // namespace cog::actors

@@ -16,16 +16,52 @@
 //   (suspend) | (resume) | (exit) → ok
 #include <caf/all.hpp>
 
+#include <memory>
+#include <mutex>
 #include <string>
 
 #include "actors/node_context.hpp"
 
 namespace cog::actors {
 
+/// The last parameter memory a shell reported, kept outside the shell so that a
+/// supervisor restarting a killed shell starts it with what it had. Shared by the shell
+/// (writer) and the node (reader); thread-safe.
+class ParamCell {
+ public:
+  explicit ParamCell(std::string params = {}, std::uint32_t restarts = 0)
+      : params_(std::move(params)), restarts_(restarts) {}
+  void set_params(const std::string& p) {
+    std::lock_guard<std::mutex> g(m_);
+    params_ = p;
+  }
+  void set_restarts(std::uint32_t r) {
+    std::lock_guard<std::mutex> g(m_);
+    restarts_ = r;
+  }
+  std::string params() const {
+    std::lock_guard<std::mutex> g(m_);
+    return params_;
+  }
+  std::uint32_t restarts() const {
+    std::lock_guard<std::mutex> g(m_);
+    return restarts_;
+  }
+
+ private:
+  mutable std::mutex m_;
+  std::string params_;
+  std::uint32_t restarts_ = 0;
+};
+using ParamCellPtr = std::shared_ptr<ParamCell>;
+
 /// Spawns a module shell (which spawns its body). `params` seeds parameter memory
 /// (from a checkpoint; empty for a new module). The kind must already be validated.
 caf::actor spawn_shell(caf::local_actor* parent, NodeContextPtr ctx, const msg::ModuleSpec& spec,
                        const std::string& params = {}, std::uint32_t restarts = 0);
+/// The same, reporting parameter memory and body restarts to `cell` as they change
+/// (and starting from the cell's contents).
+caf::actor spawn_shell(caf::local_actor* parent, NodeContextPtr ctx, const msg::ModuleSpec& spec, ParamCellPtr cell);
 caf::actor spawn_shell(caf::actor_system& sys, NodeContextPtr ctx, const msg::ModuleSpec& spec,
                        const std::string& params = {}, std::uint32_t restarts = 0);
 
@@ -35,3 +71,5 @@ std::uint64_t connection_id(const msg::Connection& c);
 std::string describe(const msg::Connection& c);
 
 }  // namespace cog::actors
+
+CAF_ALLOW_UNSAFE_MESSAGE_TYPE(cog::actors::ParamCellPtr)

@@ -8,8 +8,10 @@
 namespace {
 void usage() {
   std::cerr << "usage: cog <command> [options]\n"
-               "  node [--name N] [--listen HOST:PORT] [--example]    run a node in real time\n"
-               "  sok ls|connect|disconnect|spawn|kill|suspend|resume|exit|echo|shutdown ... [--node HOST:PORT]\n"
+               "  node [--name N] [--listen HOST:PORT] [--example] [--db DIR] [--checkpoint-every MIN]\n"
+               "                                                      run a node in real time\n"
+               "  sok ls|connect|disconnect|spawn|kill [--shell|--hold [--for D]]|suspend|resume|exit|echo|\n"
+               "      tree|dump [--db DIR]|restore [--db DIR] [--id ID]|shutdown ... [--node HOST:PORT]\n"
                "  checkpoint ls|rm ID [--db DIR]                      list or remove checkpoints\n"
                "  sim --seed S --duration D [--digest]                the example network in virtual time\n"
                "  kinds                                               list module kinds\n"

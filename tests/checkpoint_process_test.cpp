@@ -141,5 +141,26 @@ TEST(CheckpointProcess, HeldBodyIsEndedByResume) {
   EXPECT_EQ(m["restarts"], 1);
 }
 
+TEST(CheckpointProcess, KilledShellIsRestoredByItsSupervisor) {
+  Daemon node({"node", "--name", "n1", "--listen", "127.0.0.1:0", "--example"}, "listening on");
+  const auto addr = addr_of(node);
+  ASSERT_EQ(run_cog({"sok", "echo", "example/sum:STATE.sum", "--count", "5", "--node", addr}).exit_code, 0);
+  const auto before = ls_json(addr);
+  auto k = run_cog({"sok", "kill", "example/sum", "--shell", "--node", addr});
+  ASSERT_EQ(k.exit_code, 0) << k.err;
+  EXPECT_EQ(k.out, "killed example/sum's shell; its supervisor restarted it with 2 connections\n");
+  const auto after = ls_json(addr);
+  EXPECT_EQ(shape(after), shape(before));
+  EXPECT_EQ((*module(after, "example/sum"))["state"], "running");
+  EXPECT_GT((*module(after, "example/sum"))["param_bytes"].get<int>(), 0);
+  // Data flows again through the re-made connections.
+  EXPECT_EQ(run_cog({"sok", "echo", "example/sum:STATE.sum", "--count", "3", "--node", addr}).exit_code, 0);
+  auto t = run_cog({"sok", "tree", "--node", addr});
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  EXPECT_EQ(t.out.rfind("node n1 [one_for_one]", 0), 0u) << t.out;
+  EXPECT_NE(t.out.find("example/sum worker transient restarts=1"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("example/noise worker transient restarts=0"), std::string::npos) << t.out;
+}
+
 }  // namespace
 }  // namespace cog::testing
