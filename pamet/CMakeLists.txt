@@ -13,3 +13,8 @@ cog_test(pamet_finger_robot_test SOURCES finger_robot_test.cpp DEPS cog_pamet)
 cog_test(pamet_arm_movers_test SOURCES arm_movers_test.cpp DEPS cog_pamet)
 
 cog_bench(pamet_bench SOURCES pamet_bench.cpp DEPS cog_pamet)
+
+# Actor modules, the scenario runner and chapter 7's experiments (they need cog_actors,
+# declared later in the top-level folder order; CMake resolves targets at generate time).
+add_subdirectory(modules)
+add_subdirectory(${PROJECT_SOURCE_DIR}/scenarios ${PROJECT_BINARY_DIR}/scenarios)

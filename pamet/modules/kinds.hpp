@@ -1,0 +1,53 @@
+#pragma once
+// pamet's module kinds (thesis §5.2-5.4): thin actor wrappers around the pure models.
+//
+//   pamet/movers                 a mutually-inhibiting group of movers (Table 7.1): inports
+//                                ACT.<mover>, outports AOUT.<mover> (its activation while
+//                                active) and CMD.muscles (MaskedCommand in meso's muscle order)
+//   pamet/proto-mover-modeller   spawns a _MvMOD/ per (state parameter × mover)
+//   pamet/mover-modeller         §6.1 batch regression; registers the model, or exits
+//   pamet/proto-controller       groups registered mover models, spawns _CTRL/ controllers
+//   pamet/controller             VEL.in (grab, 60 ms) → ACT.<mover>
+//   pamet/proto-action-modeller  spawns a _PCMod/ per controlled state
+//   pamet/action-modeller        §6.2 position-constant models; spawns _PCA/ actors
+//   pamet/actor                  §5.3.3; STATE.in, ACT.in → VEL.out, AOUT.active
+//   pamet/proto-trigger-modeller spawns a _PTMod/ per (actor × stimulus)
+//   pamet/trigger-modeller       §6.3; spawns _PTG/ triggers
+//   pamet/trigger                §5.3.4; STATE.in → AOUT.out (P(T|s)) to its actor
+//   emo/happy, emo/sad           §5.4.2, 40 Hz
+//   pamet/kinematic-body         stand-in body (6 arm + 2 hand joints) for runs without MuJoCo
+//   pamet/trainer                the scenario trainer's hands and objects (TrainerHook service)
+// Proto-modules wake when the age module's STATE.age reaches their wake age (§5.4.1).
+// Parameters starting with "child." on a proto-module or modeller are passed (without
+// the prefix) to what it spawns.
+#include <string>
+#include <vector>
+
+#include "actors/module_kind.hpp"
+
+namespace cog::pamet {
+
+/// Registers every kind above.
+void register_pamet_kinds(actors::KindRegistry& reg);
+
+/// What the trainer module asks its hook each 50 Hz step, and gets back.
+struct TrainerInput {
+  double t = 0;
+  std::vector<double> arm, hand;  // joint angles (rad), empty until the body has spoken
+};
+struct TrainerOutput {
+  std::vector<double> tactile = std::vector<double>(6, 0.0);  // six tactile channels (>= 0)
+  std::vector<double> visual;                                 // feature vector of what is in view
+  std::vector<double> guide_target;                           // 8 joint targets (rad) while guiding
+  std::vector<double> guide_weight;                           // 8 weights: 1 guided, 0 free
+};
+/// The scenario side of the trainer module (service "pamet.trainer").
+class TrainerHook {
+ public:
+  virtual ~TrainerHook() = default;
+  virtual TrainerOutput step(const TrainerInput& in) = 0;
+  virtual std::size_t visual_dim() const = 0;
+};
+inline constexpr const char* kTrainerService = "pamet.trainer";
+
+}  // namespace cog::pamet
