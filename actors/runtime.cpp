@@ -151,4 +151,21 @@ msg::ControlReply Runtime::ls() {
   return control(req);
 }
 
+void Runtime::build(const std::vector<msg::ModuleSpec>& modules, const std::vector<msg::Connection>& connections) {
+  for (const auto& m : modules) {
+    msg::ControlRequest r;
+    r.set_op(msg::ControlRequest::SPAWN);
+    *r.mutable_spec() = m;
+    const auto rep = control(r);
+    COG_REQUIRE(rep.ok(), rep.error());
+  }
+  for (const auto& c : connections) {
+    msg::ControlRequest r;
+    r.set_op(msg::ControlRequest::CONNECT);
+    *r.mutable_connection() = c;
+    const auto rep = control(r);
+    COG_REQUIRE(rep.ok(), rep.error());
+  }
+}
+
 }  // namespace cog::actors

@@ -49,6 +49,9 @@ class Runtime {
                           const std::map<std::string, std::string>& params = {});
   msg::ControlReply connect(const std::string& src, const std::string& dst);  // "mod:PORT"
   msg::ControlReply ls();
+  /// Spawns the modules, then makes the connections; throws cog::InputError with the
+  /// node's reply at the first refusal.
+  void build(const std::vector<msg::ModuleSpec>& modules, const std::vector<msg::Connection>& connections);
 
   // -- deterministic mode ---------------------------------------------------
   /// Runs every pending job (no time passes).

@@ -32,18 +32,7 @@ int example_demo(std::uint64_t seed) {
   opts.deterministic = true;
   opts.digest = true;
   actors::Runtime rt(opts, kinds);
-  for (const auto& s : actors::example_network_modules()) {
-    msg::ControlRequest r;
-    r.set_op(msg::ControlRequest::SPAWN);
-    *r.mutable_spec() = s;
-    COG_REQUIRE(rt.control(r).ok(), "cannot spawn " << s.name());
-  }
-  for (const auto& c : actors::example_network_connections()) {
-    msg::ControlRequest r;
-    r.set_op(msg::ControlRequest::CONNECT);
-    *r.mutable_connection() = c;
-    COG_REQUIRE(rt.control(r).ok(), "cannot connect " << c.src_module());
-  }
+  rt.build(actors::example_network_modules(), actors::example_network_connections());
   rt.advance(10.0);
   std::cout << "sok space after 10 robot-seconds (" << rt.digest().count() << " messages, digest "
             << std::hex << rt.digest().value() << std::dec << "):\n";

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "actors/atoms.hpp"
+#include "actors/cluster.hpp"
 #include "actors/generic_kinds.hpp"
 #include "actors/runtime.hpp"
 #include "apps/cli_args.hpp"
@@ -14,8 +15,17 @@
 namespace cog::apps {
 
 int cmd_node(int argc, char** argv) {
-  Args args(argc, argv, 2, {"example"}, {"name", "listen", "seed", "threads", "db", "checkpoint-every"});
-  const auto [host, port] = parse_host_port(args.get("listen", "127.0.0.1:4242"));
+  Args args(argc, argv, 2, {"example"}, {"name", "listen", "seed", "threads", "db", "checkpoint-every", "rack"});
+  std::shared_ptr<const msg::Rack> rack;
+  std::string listen = args.get("listen", "127.0.0.1:4242");
+  if (args.has("rack")) {  // one node of a rack: its name picks its address and its peers
+    COG_REQUIRE(args.has("name"), "--rack needs --name NODE");
+    rack = std::make_shared<const msg::Rack>(actors::load_rack(args.get("rack", "")));
+    const auto& me = actors::rack_node(*rack, args.get("name", ""));
+    COG_REQUIRE(!args.has("listen"), "--listen and --rack: the rack file gives this node's address");
+    listen = me.host() + ":" + std::to_string(me.port());
+  }
+  const auto [host, port] = parse_host_port(listen);
   // Signals are taken by one thread with sigwait, so no handler runs inside CAF's threads.
   sigset_t set;
   sigemptyset(&set);
@@ -31,6 +41,7 @@ int cmd_node(int argc, char** argv) {
   opts.network = true;
   opts.threads = static_cast<int>(args.get_int("threads", 0));
   opts.node.db_dir = args.get("db", opts.node.db_dir);
+  opts.node.rack = rack;
   // --checkpoint-every N: a periodic checkpoint into --db every N robot-minutes.
   opts.node.checkpoint_every_min = args.get_double("checkpoint-every", 0);
   COG_REQUIRE(std::isfinite(opts.node.checkpoint_every_min) && opts.node.checkpoint_every_min >= 0,
@@ -39,20 +50,7 @@ int cmd_node(int argc, char** argv) {
   auto bound = rt.system().middleman().publish(rt.node(), port, host.c_str(), true);
   COG_REQUIRE(bound, "cannot listen on " << host << ":" << port << ": " << rt.system().render(bound.error()));
   if (args.flag("example")) {
-    for (const auto& s : actors::example_network_modules()) {
-      msg::ControlRequest r;
-      r.set_op(msg::ControlRequest::SPAWN);
-      *r.mutable_spec() = s;
-      auto rep = rt.control(r);
-      COG_REQUIRE(rep.ok(), rep.error());
-    }
-    for (const auto& c : actors::example_network_connections()) {
-      msg::ControlRequest r;
-      r.set_op(msg::ControlRequest::CONNECT);
-      *r.mutable_connection() = c;
-      auto rep = rt.control(r);
-      COG_REQUIRE(rep.ok(), rep.error());
-    }
+    rt.build(actors::example_network_modules(), actors::example_network_connections());
   }
   std::cout << "node " << opts.node_name << " listening on " << host << ":" << *bound << std::endl;
   std::thread waiter([&] {

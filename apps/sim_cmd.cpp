@@ -22,20 +22,7 @@ int cmd_sim(int argc, char** argv) {
   opts.digest = true;
   const double duration = parse_duration_s(args.get("duration", "10s"));
   actors::Runtime rt(opts, kinds);
-  for (const auto& s : actors::example_network_modules()) {
-    msg::ControlRequest r;
-    r.set_op(msg::ControlRequest::SPAWN);
-    *r.mutable_spec() = s;
-    auto rep = rt.control(r);
-    COG_REQUIRE(rep.ok(), rep.error());
-  }
-  for (const auto& c : actors::example_network_connections()) {
-    msg::ControlRequest r;
-    r.set_op(msg::ControlRequest::CONNECT);
-    *r.mutable_connection() = c;
-    auto rep = rt.control(r);
-    COG_REQUIRE(rep.ok(), rep.error());
-  }
+  rt.build(actors::example_network_modules(), actors::example_network_connections());
   rt.advance(duration);
   std::printf("simulated %.3f s, %llu messages delivered\n", rt.now(),
               static_cast<unsigned long long>(rt.digest().count()));
