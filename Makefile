@@ -2,6 +2,8 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 CTEST_JOBS ?= $(JOBS)
+# ccache shares objects between checkouts of the tree (paths made relative to it).
+export CCACHE_BASEDIR := $(CURDIR)
 
 .PHONY: all deps configure build test bench demo clean
 
