@@ -16,3 +16,8 @@ cog_bench(perception_bench
   DEPS cog_perception nlohmann_json::nlohmann_json)
 
 add_subdirectory(modules)
+
+# The rendered experiments (MuJoCo scene through devices::Renderer).
+cog_library(cog_perception_experiments SOURCES rendered_experiments.cpp
+  DEPS cog_perception cog_devices nlohmann_json::nlohmann_json)
+cog_test(perception_experiments_test SOURCES rendered_experiments_test.cpp DEPS cog_perception_experiments)
