@@ -16,3 +16,5 @@ cog_test(devices_trainer_test SOURCES trainer_test.cpp trainer_script_test.cpp D
 cog_test(devices_adapters_test SOURCES sim_devices_test.cpp DEPS cog_devices)
 
 cog_bench(devices_bench SOURCES sim_bench.cpp DEPS cog_devices)
+
+add_subdirectory(modules)

@@ -1,0 +1,75 @@
+#include "devices/modules/robot.hpp"
+
+#include <cmath>
+
+#include "common/check.hpp"
+
+namespace cog::devices {
+namespace {
+
+void require_ok(const msg::ControlReply& r, const std::string& what) {
+  COG_REQUIRE(r.ok(), "boot_body: " << what << ": " << r.error());
+}
+
+std::string num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+}  // namespace
+
+std::shared_ptr<SimWorld> boot_body(actors::Runtime& rt, const RobotOptions& opts) {
+  COG_REQUIRE(rt.services().find<SimWorld>(kSimWorldService) == nullptr, "boot_body: this node already has a body");
+  COG_REQUIRE(std::isfinite(opts.torso_k), "boot_body: torso_k must be finite");
+  CogSimParams sp;
+  sp.model_path = opts.model_path;
+  sp.seed = opts.seed ? opts.seed : rt.options().seed;
+  auto world = std::make_shared<SimWorld>(sp, rt.now());
+  rt.services().put(kSimWorldService, world);
+  const bool real = !rt.options().deterministic;
+  std::vector<std::string> spawned;
+  auto spawn = [&](const std::string& kind, const std::string& name, std::map<std::string, std::string> p = {}) {
+    require_ok(rt.spawn(kind, name, p), "spawn " + name);
+    spawned.push_back(name);
+  };
+  auto connect = [&](const std::string& a, const std::string& b) { require_ok(rt.connect(a, b), a + " -> " + b); };
+  try {
+    spawn("sim/world", "sim/world", {{"render", opts.render ? "1" : "0"}, {"detached", real ? "1" : "0"}});
+    spawn("glue/mei", "glue/mei");
+    spawn("glue/uei", "glue/uei");
+    spawn("glue/head", "glue/head");
+    spawn("glue/gyro", "glue/gyro");
+    spawn("motor/msprings", "motor/msprings",
+          {{"complex", opts.complex_coupling ? "1" : "0"}, {"hold", opts.hold ? "1" : "0"}, {"torso_k", num(opts.torso_k)}});
+    connect("glue/uei:STATE.theta", "motor/msprings:STATE.theta");
+    connect("glue/mei:STATE.encoders", "motor/msprings:STATE.torso");
+    connect("motor/msprings:STATE.torque", "glue/mei:CTL.torque");
+    if (opts.jlimits) {
+      spawn("motor/jlimits", "motor/jlimits");
+      connect("glue/uei:STATE.theta", "motor/jlimits:STATE.theta");
+      connect("glue/mei:STATE.encoders", "motor/jlimits:STATE.torso");
+    }
+    if (opts.render) {
+      for (auto cam : kCameras) {
+        const std::string name = "glue/framegrabber/" + std::string(cam);
+        spawn("glue/framegrabber", name, {{"camera", std::string(cam)}, {"sync", "1"}});
+        connect("sim/world:STATE.frame", name + ":CTL.sync");
+      }
+    }
+  } catch (...) {  // leave nothing half-built
+    for (const auto& name : spawned) {
+      msg::ControlRequest r;
+      r.set_op(msg::ControlRequest::EXIT);
+      r.set_module(name);
+      rt.control(r);
+    }
+    rt.services().remove(kSimWorldService);
+    throw;
+  }
+  return world;
+}
+
+std::shared_ptr<SimWorld> sim_world(actors::Runtime& rt) { return rt.services().get<SimWorld>(kSimWorldService); }
+
+}  // namespace cog::devices

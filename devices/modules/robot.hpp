@@ -1,0 +1,41 @@
+#pragma once
+// Booting the simulated Cog in a Runtime: the SimWorld service plus the modules of the
+// body, spawned and connected. The Runtime's KindRegistry must hold the kinds of
+// register_devices_kinds and cog::meso::register_meso_kinds.
+//
+//   glue/uei:STATE.theta ──> motor/msprings:STATE.theta, motor/jlimits:STATE.theta
+//   glue/mei:STATE.encoders ──> motor/msprings:STATE.torso, motor/jlimits:STATE.torso
+//   motor/msprings:STATE.torque ──> glue/mei:CTL.torque
+//   sim/world:STATE.frame ──> glue/framegrabber/<camera>:CTL.sync   (render on)
+//   glue/head, glue/gyro: spawned, for perception to connect
+// Controllers send cog.msg.MaskedCommand to motor/msprings:VEL.muscles (meso muscle order).
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "actors/runtime.hpp"
+#include "devices/modules/sim_world.hpp"
+
+namespace cog::devices {
+
+/// What boot_body builds.
+struct RobotOptions {
+  std::uint64_t seed = 0;         ///< sim noise seed; 0 = the Runtime's seed
+  bool render = false;            ///< cameras at 30 fps + four glue/framegrabber modules (~7 ms per frame)
+  bool complex_coupling = false;  ///< msprings on meso's complex skeletal model
+  bool hold = true;               ///< msprings hold=1: silent muscles keep their set point (see meso_kinds.hpp)
+  double torso_k = 100;           ///< tonic torso stiffness (N·m/rad); 0 = the torso falls on its stops
+  bool jlimits = true;            ///< spawn motor/jlimits
+  std::string model_path;         ///< MJCF; empty = the shipped model
+};
+
+/// Creates the SimWorld (sim time 0 = rt.now()), puts it under kSimWorldService and
+/// spawns and connects the body's modules. Throws cog::InputError naming the step that
+/// failed (a world already booted, unknown kinds, bad options, a model that fails to load).
+std::shared_ptr<SimWorld> boot_body(actors::Runtime& rt, const RobotOptions& opts = {});
+
+/// The runtime's SimWorld (for scenarios: trainer, sim state); throws cog::InputError if
+/// boot_body has not run.
+std::shared_ptr<SimWorld> sim_world(actors::Runtime& rt);
+
+}  // namespace cog::devices

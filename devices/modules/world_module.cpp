@@ -1,0 +1,126 @@
+// sim/world: physics at 1 kHz and the cameras at 30 fps, on the SimWorld service.
+#include <cmath>
+#include <cstdio>
+
+#include "common/check.hpp"
+#include "devices/modules/devices_kinds.hpp"
+#include "devices/modules/sim_world.hpp"
+#include "devices/renderer.hpp"
+#include "messages/payloads.pb.h"
+
+namespace cog::devices {
+namespace {
+using namespace cog::actors;
+
+struct WorldConfig {
+  bool render;
+  double fps;
+  long max_catchup;
+};
+
+WorldConfig config(const msg::ModuleSpec& s) {
+  WorldConfig c;
+  const long r = param_int(s, "render", 0);
+  COG_REQUIRE(r == 0 || r == 1, s.name() << ": render is 0 or 1");
+  c.render = r == 1;
+  c.fps = param_double(s, "fps", kFramesPerSecond);
+  COG_REQUIRE(c.fps > 0 && c.fps <= 200, s.name() << ": fps must be in (0, 200]");
+  c.max_catchup = param_int(s, "max_catchup", 50);
+  COG_REQUIRE(c.max_catchup >= 1 && c.max_catchup <= 10000, s.name() << ": max_catchup must be in [1, 10000]");
+  return c;
+}
+
+ModuleDecl declare(const msg::ModuleSpec& s) {
+  config(s);
+  const long det = param_int(s, "detached", 0);
+  COG_REQUIRE(det == 0 || det == 1, s.name() << ": detached is 0 or 1");
+  ModuleDecl d;
+  d.ports.push_back(outport("STATE.frame", vector_type(1, {"frame"})));
+  d.rate_hz = 1000;
+  d.detached = det == 1;  // real mode: its own thread, which owns the renderer's GL context
+  return d;
+}
+
+class WorldBody : public Body {
+ public:
+  explicit WorldBody(const msg::ModuleSpec& s) : c_(config(s)) {}
+
+  void start(BodyContext& ctx) override {
+    world_ = ctx.services().get<SimWorld>(kSimWorldService);
+    frame_port_ = ctx.port("STATE.frame");
+    status_ = "stepping";
+    if (c_.render) {
+      try {
+        mirror_ = make_cog_sim(world_->params());  // rendered from a copy, so physics never waits on GL
+        renderer_ = std::make_unique<Renderer>(*mirror_);
+        status_ = "stepping, rendering at " + std::to_string(static_cast<int>(c_.fps)) + " fps";
+      } catch (const std::exception& e) {
+        renderer_.reset();
+        status_ = std::string("stepping, rendering off: ") + e.what();
+      }
+    }
+    ctx.set_status(status_);
+  }
+
+  void on_tick(BodyContext& ctx) override {
+    const double now = ctx.now();
+    long f = -1;
+    {
+      auto lk = world_->lock();
+      CogSim& sim = world_->sim();
+      const double dt = sim.params.timestep_s;
+      const long long target = std::llround((now - world_->robot_t0()) / dt);
+      const long long done = std::llround(sim_time(sim) / dt);
+      long long n = target - done;
+      if (n > c_.max_catchup) {  // cannot keep up: let sim time slip
+        world_->slip((n - c_.max_catchup) * dt);
+        slipped_ += (n - c_.max_catchup) * dt;
+        n = c_.max_catchup;
+      }
+      if (n > 0) trainer_step(world_->trainer(), sim, static_cast<int>(n));
+      if (renderer_) {
+        const long fi = frame_index(sim_time(sim), c_.fps);
+        if (fi != last_frame_) {
+          last_frame_ = f = fi;
+          mj_copyData(mirror_->data.get(), sim.model.get(), sim.data.get());
+        }
+      }
+    }
+    if (f >= 0) {
+      for (std::size_t c = 0; c < kCameras.size(); ++c) {
+        renderer_->render_into(*mirror_, kCameras[c], img_);
+        world_->store_frame(c, img_, f);
+      }
+      msg::Vector v;
+      v.set_t(now);
+      v.add_v(static_cast<double>(f));
+      ctx.emit(frame_port_, make_payload(std::move(v)));
+    }
+    if (slipped_ > 0 && ++ticks_ % 1000 == 0) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, ", sim time slipped %.3f s", slipped_);
+      ctx.set_status(status_ + buf);
+    }
+  }
+
+ private:
+  WorldConfig c_;
+  std::shared_ptr<SimWorld> world_;
+  std::unique_ptr<CogSim> mirror_;
+  std::unique_ptr<Renderer> renderer_;
+  Image img_;
+  std::size_t frame_port_ = 0;
+  long last_frame_ = -1;
+  double slipped_ = 0;
+  long ticks_ = 0;
+  std::string status_;
+};
+
+}  // namespace
+
+ModuleKind world_kind() {
+  return ModuleKind{"sim/world", "the simulated robot and room: 1 kHz physics, cameras at 30 fps", declare,
+                    [](const msg::ModuleSpec& s) -> std::unique_ptr<Body> { return std::make_unique<WorldBody>(s); }};
+}
+
+}  // namespace cog::devices
