@@ -1,1 +1,18 @@
-# placeholder
+# The trainer's scenarios: schema, runner and chapter 7's experiments (added from
+# pamet/CMakeLists.txt). scenario.proto is compiled here with messages' protoc pattern.
+set(_out_cc ${PROJECT_BINARY_DIR}/scenarios/scenario.pb.cc)
+set(_out_h ${PROJECT_BINARY_DIR}/scenarios/scenario.pb.h)
+add_custom_command(OUTPUT ${_out_cc} ${_out_h}
+  COMMAND protobuf::protoc --proto_path=${PROJECT_SOURCE_DIR} --cpp_out=${PROJECT_BINARY_DIR}
+          ${CMAKE_CURRENT_SOURCE_DIR}/scenario.proto
+  DEPENDS scenario.proto protobuf::protoc
+  COMMENT "protoc scenarios/scenario.proto")
+add_library(cog_scenario_proto STATIC ${_out_cc} ${_out_h})
+target_include_directories(cog_scenario_proto PUBLIC ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+target_link_libraries(cog_scenario_proto PUBLIC protobuf::libprotobuf)
+target_compile_options(cog_scenario_proto PRIVATE -w)
+
+cog_library(cog_scenarios SOURCES runner.cpp trainer.cpp experiments.cpp
+  DEPS cog_pamet_modules cog_scenario_proto cog_persistence nlohmann_json::nlohmann_json)
+target_compile_definitions(cog_scenarios PRIVATE COG_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+cog_test(scenarios_test SOURCES scenarios_test.cpp DEPS cog_scenarios)

@@ -146,6 +146,13 @@ class MoversBody : public Body {
       aout_.push_back(ctx.port("AOUT." + m.name));
     }
     cmd_ = ctx.port("CMD.muscles");
+    scale_ = ctx.port("CTL.rate_scale");
+  }
+  void on_input(BodyContext& ctx, std::size_t port) override {
+    if (port != scale_) return;
+    const auto v = values(ctx, scale_);
+    ctx.take(scale_);
+    if (v.size() == 1 && std::isfinite(v[0]) && v[0] >= 0 && v[0] <= 1) st_.rate_scale = v[0];
   }
   void on_tick(BodyContext& ctx) override {
     std::vector<std::optional<double>> ext(p_.movers.size());
@@ -184,7 +191,7 @@ class MoversBody : public Body {
   std::vector<int> slots_;
   MoverGroupState st_;
   std::vector<std::size_t> act_, aout_;
-  std::size_t cmd_ = 0;
+  std::size_t cmd_ = 0, scale_ = 0;
   long ticks_ = 0;
   int last_ = -2;
 };
@@ -197,6 +204,7 @@ ModuleDecl declare_movers(const msg::ModuleSpec& s) {
     d.ports.push_back(outport("AOUT." + m.name, type_of("cog.msg.Activation")));
   }
   d.ports.push_back(outport("CMD.muscles", type_of("cog.msg.MaskedCommand")));
+  d.ports.push_back(inport("CTL.rate_scale", vector_type(1)));
   d.rate_hz = 50;
   return d;
 }
@@ -327,8 +335,10 @@ class MoverModellerBody : public Body {
     auto& d = reg.mover_diag[ctx.spec().name()];
     d.r2 = regress_mover(p_, st_.episodes).r2;
     ++d.batches;
+    auto episodes = st_.episodes;
     const auto r = analyse_mover_batch(p_, st_, mover_, state_);
     if (r.model) {
+      d.episodes = std::move(episodes);
       reg.movers[ctx.spec().name()] = RegisteredMover{*r.model, ctx.spec().name(), module_, state_};
       reg.log(ctx.now(), "mover-model", ctx.spec().name(), mover_ + " on " + state_);
       ctx.save_params(to_bytes(*r.model));
@@ -954,6 +964,7 @@ class TrainerBody : public Body {
     tactile_ = ctx.port("STATE.tactile");
     visual_ = ctx.port("STATE.visual");
     guide_ = ctx.port("CTL.guide");
+    scale_ = ctx.port("CTL.rate_scale");
   }
   void on_tick(BodyContext& ctx) override {
     auto hook = service<TrainerHook>(ctx, kTrainerService);
@@ -966,10 +977,11 @@ class TrainerBody : public Body {
       g.insert(g.end(), out.guide_weight.begin(), out.guide_weight.end());
       ctx.emit(guide_, vec(ctx.now(), g));
     }
+    if (out.mover_rate_scale >= 0) ctx.emit(scale_, vec(ctx.now(), {out.mover_rate_scale}));
   }
 
  private:
-  std::size_t arm_ = 0, hand_ = 0, tactile_ = 0, visual_ = 0, guide_ = 0;
+  std::size_t arm_ = 0, hand_ = 0, tactile_ = 0, visual_ = 0, guide_ = 0, scale_ = 0;
 };
 
 ModuleDecl declare_trainer(const msg::ModuleSpec& s) {
@@ -981,6 +993,7 @@ ModuleDecl declare_trainer(const msg::ModuleSpec& s) {
   d.ports.push_back(outport("STATE.tactile", vector_type(6)));
   d.ports.push_back(outport("STATE.visual", vector_type(static_cast<std::uint32_t>(vdim))));
   d.ports.push_back(outport("CTL.guide", vector_type(16)));
+  d.ports.push_back(outport("CTL.rate_scale", vector_type(1)));
   d.rate_hz = 50;
   return d;
 }

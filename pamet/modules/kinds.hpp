@@ -2,8 +2,9 @@
 // pamet's module kinds (thesis §5.2-5.4): thin actor wrappers around the pure models.
 //
 //   pamet/movers                 a mutually-inhibiting group of movers (Table 7.1): inports
-//                                ACT.<mover>, outports AOUT.<mover> (its activation while
-//                                active) and CMD.muscles (MaskedCommand in meso's muscle order)
+//                                ACT.<mover>, CTL.rate_scale (spontaneous-rate factor), outports
+//                                AOUT.<mover> (its activation while active) and CMD.muscles
+//                                (MaskedCommand in meso's muscle order)
 //   pamet/proto-mover-modeller   spawns a _MvMOD/ per (state parameter × mover)
 //   pamet/mover-modeller         §6.1 batch regression; registers the model, or exits
 //   pamet/proto-controller       groups registered mover models, spawns _CTRL/ controllers
@@ -40,6 +41,7 @@ struct TrainerOutput {
   std::vector<double> visual;                                 // feature vector of what is in view
   std::vector<double> guide_target;                           // 8 joint targets (rad) while guiding
   std::vector<double> guide_weight;                           // 8 weights: 1 guided, 0 free
+  double mover_rate_scale = -1;                               // in [0, 1]: sent to the movers; < 0: nothing
 };
 /// The scenario side of the trainer module (service "pamet.trainer").
 class TrainerHook {

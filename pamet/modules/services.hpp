@@ -40,6 +40,7 @@ struct RegisteredMover {
 struct MoverDiagnostics {
   std::string mover, state_ref;
   std::vector<double> r2;
+  std::vector<MoverEpisode> episodes;  // the last analysed batch when it gave a model (for Fig. 7-4)
   int batches = 0;
   bool found = false, gave_up = false;
 };

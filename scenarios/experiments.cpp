@@ -1,0 +1,62 @@
+#include "scenarios/experiments.hpp"
+
+#include <filesystem>
+
+#include "scenarios/runner.hpp"
+
+namespace cog::pamet {
+namespace {
+
+// Runs scenarios/<name>.textproto; the JSON is the measurements at top level, plus
+// "body", "robot_time_s", "learned", "criteria" (each criterion of the brief and whether it holds).
+nlohmann::json run_named(const std::string& name, const ExperimentContext& ctx,
+                         const std::vector<std::tuple<std::string, std::string, double>>& criteria) {
+  const auto s = load_scenario(scenarios_dir() + "/" + name + ".textproto");
+  ScenarioOptions o;
+  o.seed = ctx.seed;
+  o.fast = ctx.fast;
+  o.report_html = ctx.out_dir + "/" + name + "/report.html";
+  std::filesystem::create_directories(ctx.out_dir + "/" + name);
+  const auto r = run_scenario(s, o);
+  nlohmann::json out = r["measurements"];
+  out["body"] = r["body"];
+  out["robot_time_s"] = r["robot_time_s"];
+  out["learned"] = r["learned"];
+  out["counts"] = r["counts"];
+  out["report"] = r["report"];
+  if (!r["spawn_errors"].empty()) out["spawn_errors"] = r["spawn_errors"];
+  nlohmann::json crit = nlohmann::json::object();
+  for (const auto& [key, op, v] : criteria) {
+    const auto& x = out[key];
+    const bool ok = x.is_number() && (op == ">=" ? x.get<double>() >= v : op == "<=" ? x.get<double>() <= v : x.get<double>() > v);
+    crit[key + " " + op + " " + std::to_string(v)] = ok;
+  }
+  out["criteria"] = crit;
+  return out;
+}
+
+}  // namespace
+
+void register_pamet_experiments(ExperimentRegistry& reg) {
+  reg.add({"movers", "§7.1: mover modellers find which joints each Table 7.1 mover drives (precision, recall, R²)",
+           [](const ExperimentContext& c) {
+             return run_named("movers", c, {{"precision", ">=", 0.9}, {"recall", ">=", 0.9}, {"elbow_r2", ">=", 0.8},
+                                            {"thumb_r2", "<=", 0.1}});
+           }});
+  reg.add({"pointing", "§7.2: learning to point at a red ball: action model, actor, trigger (hit and false rates)",
+           [](const ExperimentContext& c) {
+             return run_named("pointing", c, {{"hit_rate", ">=", 0.95}, {"false_rate", "<=", 0.05}, {"rewards", ">", 0}});
+           }});
+  reg.add({"postures", "§7.3: two guided-and-rewarded postures become two action models and actors",
+           [](const ExperimentContext& c) { return run_named("postures", c, {{"actors_near_forward", ">=", 1}, {"actors_near_up", ">=", 1}}); }});
+  reg.add({"visual-triggers", "§7.2-7.3: a red ball triggers the action, a green tube does not",
+           [](const ExperimentContext& c) {
+             return run_named("visual-triggers", c, {{"correct_rate", ">=", 0.9}, {"wrong_rate", "<=", 0.05}});
+           }});
+  reg.add({"shaping", "§7.3, Fig. 7-20: a rewarded posture moved a little at a time raises the learned goal",
+           [](const ExperimentContext& c) {
+             return run_named("shaping", c, {{"raise_rad", ">", 0}, {"triggered", ">", 0}});
+           }});
+}
+
+}  // namespace cog::pamet

@@ -1,0 +1,574 @@
+#include "scenarios/runner.hpp"
+
+#include <google/protobuf/io/tokenizer.h>
+#include <google/protobuf/text_format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "actors/generic_kinds.hpp"
+#include "actors/runtime.hpp"
+#include "common/check.hpp"
+#include "common/svg_plot.hpp"
+#include "pamet/figures.hpp"
+#include "pamet/modules/kinds.hpp"
+#include "pamet/modules/services.hpp"
+#include "pamet/mover.hpp"
+#include "pamet/serialize.hpp"
+#include "persistence/checkpoint_store.hpp"
+#include "scenarios/trainer.hpp"
+
+namespace cog::pamet {
+namespace {
+
+using scenario::Scenario;
+
+std::vector<std::string> groups_of(const Scenario& s) {
+  std::vector<std::string> g(s.groups().begin(), s.groups().end());
+  if (g.empty()) g = {"arm", "hand"};
+  return g;
+}
+
+void validate_posture(const scenario::Posture& p, const std::string& where) {
+  COG_REQUIRE(p.group() == "arm" || p.group() == "hand", where << ": posture group must be arm or hand, got '" << p.group() << "'");
+  const int n = p.group() == "arm" ? 6 : 2;
+  COG_REQUIRE(p.joints_size() == n, where << ": a " << p.group() << " posture has " << n << " joints, got " << p.joints_size());
+  for (double q : p.joints()) COG_REQUIRE(std::isfinite(q) && std::fabs(q) <= 1.2, where << ": joint targets must be in [-1.2, 1.2] rad");
+  for (auto a : p.axes()) COG_REQUIRE(static_cast<int>(a) < n, where << ": axis " << a << " out of range");
+  COG_REQUIRE(p.tolerance() >= 0, where << ": tolerance must be >= 0");
+}
+
+const char* kModules[] = {"movers", "movers/arm", "movers/hand", "body", "proto-mover-modeller", "proto-controller",
+                          "proto-action-modeller", "proto-trigger-modeller", "age"};
+
+}  // namespace
+
+void validate(const Scenario& s) {
+  COG_REQUIRE(!s.name().empty(), "scenario: needs a name");
+  for (const auto& g : groups_of(s)) COG_REQUIRE(g == "arm" || g == "hand", "scenario: unknown group '" << g << "' (arm, hand)");
+  for (const auto& st : s.stimuli())
+    COG_REQUIRE(st == "visual" || st == "tactile", "scenario: unknown stimulus '" << st << "' (visual, tactile)");
+  COG_REQUIRE(s.age_rate() >= 0, "scenario: age_rate must be >= 0");
+  for (const auto* m : {&s.params(), &s.fast_params()})
+    for (const auto& [k, v] : *m) {
+      const auto dot = k.find('.');
+      bool known = false;
+      for (const char* mod : kModules) known = known || k.substr(0, dot) == mod;
+      COG_REQUIRE(dot != std::string::npos && known, "scenario: parameter '" << k << "' is not <module>.<param> of a known module");
+    }
+  COG_REQUIRE(s.phases_size() > 0, "scenario: needs at least one phase");
+  std::set<std::string> phases;
+  for (const auto& p : s.phases()) {
+    const std::string where = "phase '" + p.name() + "'";
+    COG_REQUIRE(!p.name().empty() && phases.insert(p.name()).second, "scenario: phases need distinct names ('" << p.name() << "')");
+    COG_REQUIRE(p.duration_s() > 0 && p.fast_duration_s() >= 0, where << ": duration_s must be > 0");
+    COG_REQUIRE(!p.has_mover_rate_scale() || (p.mover_rate_scale() >= 0 && p.mover_rate_scale() <= 1),
+                where << ": mover_rate_scale must be in [0, 1]");
+    if (!p.until().empty()) {
+      const auto& u = p.until();
+      COG_REQUIRE(u == "mover_modellers_done" || u.find(">=") != std::string::npos, where << ": unknown until '" << u << "'");
+    }
+    for (const auto& r : p.rules()) {
+      if (r.has_reward_at_posture()) {
+        validate_posture(r.reward_at_posture().posture(), where);
+        if (r.reward_at_posture().has_posture_end()) validate_posture(r.reward_at_posture().posture_end(), where);
+        if (!r.reward_at_posture().only_after().empty()) object_features(r.reward_at_posture().only_after());
+      } else if (r.has_guide()) {
+        validate_posture(r.guide().posture(), where);
+      } else if (r.has_present()) {
+        object_features(r.present().object());
+        COG_REQUIRE(r.present().when() != scenario::PresentObject::PERIODIC || r.present().period_s() > 0,
+                    where << ": a periodic presentation needs period_s > 0");
+      } else if (r.has_periodic_touch()) {
+        COG_REQUIRE(r.periodic_touch().period_s() > 0, where << ": periodic_touch needs period_s > 0");
+        COG_REQUIRE(r.periodic_touch().touch().channel() < 6, where << ": tactile channels are 0..5");
+      } else {
+        COG_REQUIRE(false, where << ": an empty rule");
+      }
+    }
+  }
+  std::set<std::string> names;
+  for (const auto& m : s.measurements()) {
+    COG_REQUIRE(!m.name().empty() && names.insert(m.name()).second, "scenario: measurements need distinct names ('" << m.name() << "')");
+    COG_REQUIRE(m.phase().empty() || phases.count(m.phase()), "measurement " << m.name() << ": unknown phase '" << m.phase() << "'");
+    if (m.has_follows()) validate_posture(m.follows().posture(), "measurement " + m.name());
+    else if (m.has_spontaneous()) validate_posture(m.spontaneous().posture(), "measurement " + m.name());
+    else if (m.has_actors_near()) validate_posture(m.actors_near().posture(), "measurement " + m.name());
+    else if (m.has_count()) {
+      static const std::set<std::string> ok{"rewards", "presentations", "controllers", "actors", "triggers",
+                                            "trigger_firings", "mover_models", "mover_precision", "mover_recall"};
+      COG_REQUIRE(ok.count(m.count().what()), "measurement " << m.name() << ": unknown count '" << m.count().what() << "'");
+    } else if (m.has_mover_r2()) {
+      COG_REQUIRE(m.mover_r2().state() == "arm" || m.mover_r2().state() == "hand", "measurement " << m.name() << ": state arm or hand");
+    } else if (!m.has_goal_shift()) {
+      COG_REQUIRE(false, "measurement " << m.name() << ": no kind");
+    }
+  }
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& origin) {
+  Scenario s;
+  struct Collector : google::protobuf::io::ErrorCollector {
+    std::string first;
+    void AddError(int line, int col, const std::string& m) override {
+      if (first.empty()) first = "line " + std::to_string(line + 1) + ":" + std::to_string(col + 1) + ": " + m;
+    }
+  } errors;
+  google::protobuf::TextFormat::Parser parser;
+  parser.RecordErrorsTo(&errors);
+  COG_REQUIRE(parser.ParseFromString(text, &s), origin << ": " << errors.first);
+  try {
+    validate(s);
+  } catch (const InputError& e) {
+    COG_REQUIRE(false, origin << ": " << e.what());
+  }
+  return s;
+}
+
+Scenario load_scenario(const std::string& path) {
+  std::ifstream f(path);
+  COG_REQUIRE(f, "cannot read scenario " << path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return parse_scenario(ss.str(), path);
+}
+
+std::string scenarios_dir() {
+  if (const char* d = std::getenv("COG_SOURCE_DIR")) return std::string(d) + "/scenarios";
+  return COG_SCENARIOS_DIR;
+}
+
+namespace {
+
+struct Run {
+  const Scenario& s;
+  const ScenarioOptions& o;
+  std::map<std::string, std::string> params;  // merged "<module>.<param>"
+  std::shared_ptr<ModelRegistry> reg = std::make_shared<ModelRegistry>();
+  std::shared_ptr<SpawnService> spawns = std::make_shared<SpawnService>();
+  std::shared_ptr<ScenarioTrainer> trainer;
+  std::vector<std::pair<double, double>> phase_spans;  // [start, end) per phase
+
+  std::map<std::string, std::string> module_params(const std::string& module,
+                                                   std::map<std::string, std::string> base) const {
+    for (const auto& [k, v] : params) {
+      const auto dot = k.find('.');
+      const auto mod = k.substr(0, dot);
+      if (mod == module || (mod == "movers" && module.rfind("movers/", 0) == 0)) base[k.substr(dot + 1)] = v;
+    }
+    return base;
+  }
+};
+
+const actors::KindRegistry& kinds() {
+  static actors::KindRegistry reg = [] {
+    actors::KindRegistry r;
+    actors::register_generic_kinds(r);
+    register_pamet_kinds(r);
+    return r;
+  }();
+  return reg;
+}
+
+bool until_met(const std::string& u, const ModelRegistry& reg) {
+  if (u.empty()) return false;
+  if (u == "mover_modellers_done") {
+    if (reg.mover_diag.empty()) return false;
+    for (const auto& [n, d] : reg.mover_diag)
+      if (!d.found && !d.gave_up) return false;
+    return true;
+  }
+  const auto ge = u.find(">=");
+  const auto what = u.substr(0, ge);
+  const long n = std::strtol(u.c_str() + ge + 2, nullptr, 10);
+  std::size_t have = 0;
+  if (what == "controllers") have = reg.controllers.size();
+  else if (what == "actors") have = reg.actors.size();
+  else if (what == "triggers") have = reg.triggers.size();
+  else if (what == "mover_models") have = reg.movers.size();
+  else COG_REQUIRE(false, "unknown until '" << u << "'");
+  return static_cast<long>(have) >= n;
+}
+
+int state_dim(const std::string& g) { return g == "arm" ? 6 : 2; }
+
+// Posture entries (not-near → near) in the 10 Hz log within [t0, t1).
+std::vector<double> entries(const ScenarioTrainer& tr, const scenario::Posture& p, double t0, double t1) {
+  std::vector<double> out;
+  bool prev = true;  // an entry needs a not-near sample first
+  for (const auto& s : tr.samples) {
+    if (s.t < t0 || s.t >= t1) continue;
+    const bool n = near_posture(p, p.group() == "hand" ? s.hand : s.arm);
+    if (n && !prev) out.push_back(s.t);
+    prev = n;
+  }
+  return out;
+}
+
+bool stimulus_match(const std::string& kind, const std::string& stim) {
+  return kind == "present:" + stim || (stim == "tap" && kind == "tap");
+}
+
+double measure(const Run& run, const scenario::Measurement& m, nlohmann::json& extra) {
+  const auto& tr = *run.trainer;
+  double t0 = 0, t1 = 1e300;
+  int phase = -1;
+  if (!m.phase().empty())
+    for (int i = 0; i < run.s.phases_size(); ++i)
+      if (run.s.phases(i).name() == m.phase()) {
+        phase = i;
+        t0 = run.phase_spans[i].first;
+        t1 = run.phase_spans[i].second;
+      }
+  auto in_phase = [&](const TrainerEvent& e) { return phase < 0 || e.phase == phase; };
+  const auto& reg = *run.reg;
+  if (m.has_follows()) {
+    const double within = m.follows().within_s() > 0 ? m.follows().within_s() : 5.0;
+    const auto ent = entries(tr, m.follows().posture(), t0, t1 + within);
+    int n = 0, hits = 0;
+    for (const auto& e : tr.events) {
+      if (!in_phase(e) || !stimulus_match(e.kind, m.follows().stimulus())) continue;
+      ++n;
+      hits += std::any_of(ent.begin(), ent.end(), [&](double x) { return x >= e.t && x <= e.t + within; });
+    }
+    extra[m.name() + "_n"] = n;
+    return n ? static_cast<double>(hits) / n : 0.0;
+  }
+  if (m.has_spontaneous()) {
+    const auto& sp = m.spontaneous();
+    const double win = sp.window_s() > 0 ? sp.window_s() : 10.0, within = sp.within_s() > 0 ? sp.within_s() : 5.0;
+    const auto ent = entries(tr, sp.posture(), t0, t1);
+    std::vector<double> stim;
+    for (const auto& e : tr.events)
+      if (in_phase(e) && (e.kind.rfind("present:", 0) == 0 || e.kind == "tap")) stim.push_back(e.t);
+    const double end = std::min(t1, run.phase_spans.back().second);
+    int windows = 0, responses = 0;
+    for (double w = t0; w + win <= end; w += win) {
+      // a window is stimulus-free when no stimulus falls in [w − within, w + win)
+      if (std::any_of(stim.begin(), stim.end(), [&](double x) { return x >= w - within && x < w + win; })) continue;
+      ++windows;
+      responses += std::any_of(ent.begin(), ent.end(), [&](double x) { return x >= w && x < w + win; });
+    }
+    extra[m.name() + "_windows"] = windows;
+    return windows ? static_cast<double>(responses) / windows : 0.0;
+  }
+  if (m.has_count()) {
+    const auto& w = m.count().what();
+    if (w == "rewards" || w == "presentations") {
+      int n = 0;
+      for (const auto& e : tr.events)
+        if (in_phase(e) && (w == "rewards" ? e.kind == "reward" : e.kind.rfind("present:", 0) == 0)) ++n;
+      return n;
+    }
+    if (w == "controllers") return static_cast<double>(reg.controllers.size());
+    if (w == "actors") {
+      int n = 0;
+      for (const auto& [k, a] : reg.actors) n += !a.expired;
+      return n;
+    }
+    if (w == "triggers") return static_cast<double>(reg.triggers.size());
+    if (w == "trigger_firings") {
+      int n = 0;
+      for (const auto& [k, t] : reg.triggers) n += t.firings;
+      return n;
+    }
+    if (w == "mover_models") return static_cast<double>(reg.movers.size());
+    // precision / recall against Table 7.1
+    int right = 0, expected = 0;
+    for (const auto& g : groups_of(run.s)) {
+      const auto& movers = g == "arm" ? right_arm_movers() : hand_movers();
+      expected += static_cast<int>(movers.size());
+      for (const auto& [k, rm] : reg.movers) {
+        if (rm.state_ref != "body:STATE." + g) continue;
+        for (const auto& mv : movers)
+          if (mv.name == rm.model.mover && rm.mover_module == "movers/" + g) {
+            std::vector<bool> want;
+            for (double v : mv.velocity) want.push_back(v != 0);
+            right += want == rm.model.axes;
+          }
+      }
+    }
+    const int found = static_cast<int>(reg.movers.size());
+    extra[m.name() + "_right"] = right;
+    return w == "mover_precision" ? (found ? static_cast<double>(right) / found : 0.0)
+                                  : (expected ? static_cast<double>(right) / expected : 0.0);
+  }
+  if (m.has_mover_r2()) {
+    for (const auto& [k, d] : reg.mover_diag)
+      if (d.mover == m.mover_r2().mover() && d.state_ref == "body:STATE." + m.mover_r2().state() &&
+          m.mover_r2().axis() < d.r2.size())
+        return d.r2[m.mover_r2().axis()];
+    return std::nan("");
+  }
+  if (m.has_goal_shift()) {
+    const ScenarioTrainer::Goal* first = nullptr;
+    const ScenarioTrainer::Goal* newest = nullptr;
+    // first: the earliest-created actor of the group (map order is by name; use first.last_t order)
+    double first_t = 1e300;
+    for (const auto& [n, g] : tr.goals) {
+      if (g.group != m.goal_shift().group() || g.first.empty()) continue;
+      if (!newest || g.last_t > newest->last_t) newest = &g;
+    }
+    for (const auto& e : reg.events)
+      if (e.what == "action-model" && tr.goals.count(e.name) && tr.goals.at(e.name).group == m.goal_shift().group() &&
+          e.t < first_t) {
+        first_t = e.t;
+        first = &tr.goals.at(e.name);
+      }
+    const auto j = m.goal_shift().joint();
+    if (!first || !newest || j >= first->first.size()) return 0.0;
+    return newest->last[j] - first->first[j];
+  }
+  if (m.has_actors_near()) {
+    int n = 0;
+    const auto& p = m.actors_near().posture();
+    for (const auto& [k, a] : reg.actors) {
+      if (a.expired || a.model.axes.empty()) continue;
+      if (a.state_ref != "body:STATE." + p.group()) continue;
+      const auto goal = goal_offset(a.model);
+      scenario::Posture q = p;
+      q.clear_axes();
+      for (std::size_t ax = 0; ax < a.model.axes.size(); ++ax)
+        if (a.model.axes[ax]) {
+          for (auto pa : p.axes())
+            if (pa == ax) q.add_axes(static_cast<std::uint32_t>(ax));
+          if (p.axes_size() == 0) q.add_axes(static_cast<std::uint32_t>(ax));
+        }
+      if (q.axes_size() == 0) continue;
+      n += near_posture(q, goal);
+    }
+    return n;
+  }
+  return std::nan("");
+}
+
+std::string html_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+  return o;
+}
+
+void write_report(const Run& run, const nlohmann::json& result, const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path html(path);
+  const auto fig_dir = html.parent_path() / (html.stem().string() + "_figures");
+  fs::create_directories(fig_dir);
+  std::vector<std::pair<std::string, std::string>> figs;  // file, caption
+  auto add = [&](const SvgChart& c, const std::string& file, const std::string& caption) {
+    c.write((fig_dir / file).string());
+    figs.emplace_back(fig_dir.filename().string() + "/" + file, caption);
+  };
+  const auto& reg = *run.reg;
+  // Joint traces (the arm over the whole run) with phase markers.
+  {
+    SvgChart c("arm joints over robot time", "robot time (s)", "joint (rad)");
+    static const char* names[] = {"ShA", "ShB", "ShC", "El", "WrA", "WrB"};
+    static const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b"};
+    const std::size_t stride = std::max<std::size_t>(1, run.trainer->samples.size() / 3000);
+    for (int j = 0; j < 6; ++j) {
+      SvgSeries s;
+      s.label = names[j];
+      s.color = colors[j];
+      for (std::size_t i = 0; i < run.trainer->samples.size(); i += stride) {
+        const auto& x = run.trainer->samples[i];
+        if (x.arm.size() == 6) s.points.emplace_back(x.t, x.arm[static_cast<std::size_t>(j)]);
+      }
+      c.add(s);
+    }
+    for (int i = 0; i < run.s.phases_size(); ++i) c.marker(run.phase_spans[i].first, run.s.phases(i).name());
+    add(c, "joints.svg", "Arm joint angles; markers at phase starts.");
+  }
+  // Fig. 7-4: mover fits of the elbow movers (or the first model found).
+  int fits = 0;
+  for (const auto& [n, d] : reg.mover_diag) {
+    if (!d.found || d.episodes.empty() || fits >= 3) continue;
+    if (d.mover != "E+" && d.mover != "pinch" && d.mover != "Sa+") continue;
+    const auto& m = reg.movers.at(n).model;
+    std::vector<std::size_t> axes;
+    std::vector<std::string> names;
+    for (std::size_t a = 0; a < m.axes.size(); ++a) {
+      axes.push_back(a);
+      names.push_back("axis " + std::to_string(a));
+    }
+    add(mover_fit_figure(MoverModellerParams{}, d.episodes, m, axes, names), "mover_fit_" + std::to_string(fits) + ".svg",
+        "Fig. 7-4: velocity vs activation, mover " + d.mover + " on " + d.state_ref);
+    ++fits;
+  }
+  // Fig. 7-7: action models on their first two claimed axes.
+  {
+    std::map<std::pair<std::size_t, std::size_t>, std::vector<ActionModel>> by_axes;
+    for (const auto& [n, a] : reg.actors) {
+      const auto ax = claimed_axes(a.model.axes);
+      if (ax.size() >= 2) by_axes[{ax[0], ax[1]}].push_back(a.model);
+    }
+    int k = 0;
+    for (const auto& [ax, models] : by_axes) {
+      add(action_models_figure(models, ax.first, ax.second, "joint " + std::to_string(ax.first),
+                               "joint " + std::to_string(ax.second)),
+          "action_models_" + std::to_string(k++) + ".svg", "Fig. 7-7: action models (rewarded means, 1-sigma ellipses)");
+    }
+  }
+  // Fig. 7-11: each trigger's densities on its first claimed axis.
+  int k = 0;
+  for (const auto& [n, t] : reg.triggers) {
+    const auto ax = claimed_axes(t.model.axes);
+    if (ax.empty()) continue;
+    add(trigger_figure(t.model, ax[0], -0.2, 1.2, "stimulus axis " + std::to_string(ax[0])),
+        "trigger_" + std::to_string(k++) + ".svg", "Fig. 7-11: trigger " + n + " (" + t.model.stimulus + ")");
+  }
+  std::ofstream f(path);
+  COG_REQUIRE(f, "cannot write report " << path);
+  f << "<!doctype html><html><head><meta charset='utf-8'><title>" << html_escape(run.s.name())
+    << "</title></head><body style='font-family:sans-serif'>\n<h1>scenario " << html_escape(run.s.name()) << "</h1>\n<p>"
+    << html_escape(run.s.description()) << "</p>\n<p>seed " << run.o.seed << (run.o.fast ? ", fast variant" : "")
+    << ", body: kinematic stand-in, robot time " << result["robot_time_s"].get<double>() << " s</p>\n<h2>measurements</h2><table border=1>";
+  for (auto it = result["measurements"].begin(); it != result["measurements"].end(); ++it)
+    f << "<tr><td>" << html_escape(it.key()) << "</td><td>" << it->dump() << "</td></tr>";
+  f << "</table>\n<h2>figures</h2>\n";
+  for (const auto& [file, cap] : figs) f << "<figure><img src='" << file << "'><figcaption>" << html_escape(cap) << "</figcaption></figure>\n";
+  f << "<h2>learning events</h2><table border=1><tr><th>t (s)</th><th>what</th><th>module</th><th>detail</th></tr>";
+  for (const auto& e : reg.events)
+    f << "<tr><td>" << e.t << "</td><td>" << e.what << "</td><td>" << html_escape(e.name) << "</td><td>" << html_escape(e.detail) << "</td></tr>";
+  f << "</table></body></html>\n";
+}
+
+void save_db(actors::Runtime& rt, const Run& run, const std::string& dir, nlohmann::json& result) {
+  msg::ControlRequest req;
+  req.set_op(msg::ControlRequest::DUMP);
+  req.set_db(std::filesystem::absolute(dir).lexically_normal().string());
+  const auto reply = rt.control(req);
+  if (reply.ok()) {
+    result["db"] = {{"dir", dir}, {"checkpoint_id", reply.checkpoint_id()}, {"via", "runtime DUMP"}};
+    return;
+  }
+  // Fallback: the model registry straight into a CheckpointStore.
+  auto store = persistence::CheckpointStore::open(dir);
+  persistence::CheckpointBuilder b(rt.now(), 0, 0.0, "scenario " + run.s.name());
+  for (const auto& [n, m] : run.reg->movers) b.add_model(n, to_bytes(m.model));
+  for (const auto& [n, a] : run.reg->actors) b.add_model(n, to_bytes(a.model));
+  for (const auto& [n, t] : run.reg->triggers) b.add_model(n, to_bytes(t.model));
+  const auto id = store.commit(b);
+  result["db"] = {{"dir", dir}, {"checkpoint_id", id}, {"via", "CheckpointStore (registry only): " + reply.error()}};
+}
+
+}  // namespace
+
+nlohmann::json run_scenario(const Scenario& s, const ScenarioOptions& o) {
+  validate(s);
+  Run run{s, o};
+  for (const auto& [k, v] : s.params()) run.params[k] = v;
+  if (o.fast)
+    for (const auto& [k, v] : s.fast_params()) run.params[k] = v;
+  actors::RuntimeOptions ro;
+  ro.node_name = "cog";
+  ro.seed = o.seed;
+  ro.deterministic = true;
+  actors::Runtime rt(ro, kinds());
+  run.trainer = std::make_shared<ScenarioTrainer>(o.seed * 7919 + 17, run.reg);
+  rt.services().put(kRegistryService, run.reg);
+  rt.services().put(kSpawnService, run.spawns);
+  rt.services().put<TrainerHook>(kTrainerService, run.trainer);
+
+  auto must = [&](const msg::ControlReply& r, const std::string& what) {
+    COG_REQUIRE(r.ok(), "scenario " << s.name() << ": " << what << ": " << r.error());
+  };
+  const auto groups = groups_of(s);
+  must(rt.spawn("age", "age", run.module_params("age", {{"rate", std::to_string(s.age_rate() > 0 ? s.age_rate() : 1.0)}})), "age");
+  must(rt.spawn("pamet/kinematic-body", "body", run.module_params("body", {})), "body");
+  must(rt.spawn("pamet/trainer", "trainer", {{"visual_dim", "4"}}), "trainer");
+  must(rt.spawn("emo/happy", "emo/happy"), "emo/happy");
+  std::string movers_csv, states_csv;
+  for (const auto& g : groups) {
+    const auto mod = "movers/" + g;
+    must(rt.spawn("pamet/movers", mod, run.module_params(mod, {{"group", g == "arm" ? "right_arm" : "hand"}})), mod);
+    must(rt.connect(mod + ":CMD.muscles", "body:CMD.muscles"), "connect " + mod);
+    must(rt.connect("trainer:CTL.rate_scale", mod + ":CTL.rate_scale"), "connect " + mod);
+    movers_csv += (movers_csv.empty() ? "" : ",") + mod + ":" + (g == "arm" ? "right_arm" : "hand");
+    states_csv += (states_csv.empty() ? "" : ",") + std::string("body:STATE.") + g;
+  }
+  std::string stimuli;
+  for (const auto& st : s.stimuli()) stimuli += (stimuli.empty() ? "" : ",") + std::string("trainer:STATE.") + st;
+  must(rt.spawn("pamet/proto-mover-modeller", "proto-mover-modeller",
+                run.module_params("proto-mover-modeller", {{"movers", movers_csv}, {"states", states_csv}})), "proto-mover-modeller");
+  must(rt.spawn("pamet/proto-controller", "proto-controller", run.module_params("proto-controller", {})), "proto-controller");
+  must(rt.spawn("pamet/proto-action-modeller", "proto-action-modeller", run.module_params("proto-action-modeller", {})),
+       "proto-action-modeller");
+  if (!stimuli.empty())
+    must(rt.spawn("pamet/proto-trigger-modeller", "proto-trigger-modeller",
+                  run.module_params("proto-trigger-modeller", {{"stimuli", stimuli}})), "proto-trigger-modeller");
+  for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{
+           {"trainer:CTL.guide", "body:CTL.guide"}, {"body:STATE.arm", "trainer:STATE.arm"},
+           {"body:STATE.hand", "trainer:STATE.hand"}, {"trainer:STATE.tactile", "emo/happy:STATE.tactile"},
+           {"age:STATE.age", "proto-mover-modeller:STATE.age"}, {"age:STATE.age", "proto-controller:STATE.age"},
+           {"age:STATE.age", "proto-action-modeller:STATE.age"}})
+    must(rt.connect(a, b), "connect " + a + " -> " + b);
+  if (!stimuli.empty()) must(rt.connect("age:STATE.age", "proto-trigger-modeller:STATE.age"), "connect age");
+
+  double total = 0;
+  for (const auto& p : s.phases()) total += o.fast && p.fast_duration_s() > 0 ? p.fast_duration_s() : p.duration_s();
+  nlohmann::json phases = nlohmann::json::array();
+  double next_progress = 0;
+  double elapsed_budget = 0;
+  for (int i = 0; i < s.phases_size(); ++i) {
+    const auto& p = s.phases(i);
+    const double dur = o.fast && p.fast_duration_s() > 0 ? p.fast_duration_s() : p.duration_s();
+    const double t0 = rt.now();
+    run.trainer->begin_phase(i, p, t0, dur);
+    constexpr double kChunk = 0.5;
+    bool ended_early = false;
+    for (double d = 0; d < dur - 1e-9; d += kChunk) {
+      advance_with_spawns(rt, *run.spawns, std::min(kChunk, dur - d), std::min(kChunk, dur - d), 0.005);
+      if (o.progress && elapsed_budget + d >= next_progress) {
+        *o.progress << "\r[" << s.name() << "] robot time " << static_cast<long>(rt.now()) << " s, phase " << p.name()
+                    << ", learned " << run.reg->movers.size() << " mover models, " << run.reg->controllers.size()
+                    << " controllers, " << run.reg->actors.size() << " actors, " << run.reg->triggers.size() << " triggers   "
+                    << std::flush;
+        next_progress += total / 50;
+      }
+      if (until_met(p.until(), *run.reg)) {
+        ended_early = true;
+        break;
+      }
+    }
+    elapsed_budget += dur;
+    run.phase_spans.emplace_back(t0, rt.now());
+    phases.push_back({{"name", p.name()}, {"start_s", t0}, {"end_s", rt.now()}, {"ended_early", ended_early}});
+  }
+  if (o.progress) *o.progress << "\n";
+
+  nlohmann::json result;
+  result["scenario"] = s.name();
+  result["body"] = "kinematic";
+  result["seed"] = o.seed;
+  result["fast"] = o.fast;
+  result["robot_time_s"] = rt.now();
+  result["phases"] = phases;
+  nlohmann::json meas = nlohmann::json::object(), extra = nlohmann::json::object();
+  for (const auto& m : s.measurements()) {
+    const double v = measure(run, m, extra);
+    meas[m.name()] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+  }
+  result["measurements"] = meas;
+  result["counts"] = extra;
+  int rewards = 0;
+  for (const auto& e : run.trainer->events) rewards += e.kind == "reward";
+  result["learned"] = {{"mover_models", run.reg->movers.size()},
+                       {"controllers", run.reg->controllers.size()},
+                       {"actors", run.reg->actors.size()},
+                       {"triggers", run.reg->triggers.size()},
+                       {"rewards", rewards}};
+  result["spawn_errors"] = run.spawns->errors;
+  if (!o.db.empty()) save_db(rt, run, o.db, result);
+  if (!o.report_html.empty()) {
+    write_report(run, result, o.report_html);
+    result["report"] = o.report_html;
+  }
+  return result;
+}
+
+}  // namespace cog::pamet

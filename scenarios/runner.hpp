@@ -1,0 +1,40 @@
+#pragma once
+// Runs a trainer's scenario (scenarios/scenario.proto) on pamet's modules in a
+// deterministic Runtime (virtual robot time): boots the body stand-in, the trainer, the
+// movers, emo/happy, age and the proto-modules, plays the phases, and computes the
+// measurements the file names. Namespace cog::pamet (the scenarios are pamet's).
+#include <cstdint>
+#include <ostream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "scenarios/scenario.pb.h"
+
+namespace cog::pamet {
+
+/// Parses a scenario from Protobuf text; throws cog::InputError naming the file and the
+/// parser's complaint, or the first inconsistency (unknown group, empty posture, ...).
+scenario::Scenario parse_scenario(const std::string& text, const std::string& origin = "<text>");
+/// Reads and parses a file (InputError when unreadable).
+scenario::Scenario load_scenario(const std::string& path);
+/// Throws cog::InputError unless the scenario is usable.
+void validate(const scenario::Scenario& s);
+
+struct ScenarioOptions {
+  std::uint64_t seed = 1;
+  bool fast = false;           // use fast_duration_s and fast_params
+  std::string report_html;     // write the HTML report here (empty: none)
+  std::string db;              // save the model registry to this CheckpointStore dir (empty: none)
+  std::ostream* progress = nullptr;  // a progress line per 10 % of robot time
+};
+
+/// Runs the scenario. Returns {"scenario", "body": "kinematic", "seed", "fast",
+/// "robot_time_s", "measurements": {name: value, ...}, "learned": {...}, "phases": [...],
+/// "spawn_errors": [...]}.
+nlohmann::json run_scenario(const scenario::Scenario& s, const ScenarioOptions& opts);
+
+/// The source tree's scenarios folder ($COG_SOURCE_DIR/scenarios, else the compiled-in path).
+std::string scenarios_dir();
+
+}  // namespace cog::pamet

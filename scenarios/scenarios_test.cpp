@@ -1,0 +1,67 @@
+// The scenario runner: parsing and refusals, and the fast variants of chapter 7's
+// experiments through the real modules with their criteria.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "common/check.hpp"
+#include "scenarios/experiments.hpp"
+#include "scenarios/runner.hpp"
+
+namespace cog::pamet {
+namespace {
+
+ExperimentContext fast_ctx() {
+  ExperimentContext c;
+  c.fast = true;
+  c.seed = 1;
+  const char* bin = std::getenv("COG_BINARY_DIR");
+  c.out_dir = std::string(bin ? bin : std::filesystem::temp_directory_path().string()) + "/experiments-fast";
+  return c;
+}
+
+nlohmann::json run_fast(const std::string& name) {
+  ExperimentRegistry reg;
+  register_pamet_experiments(reg);
+  auto j = reg.get(name).run(fast_ctx());
+  std::cout << name << " (fast): " << j.dump() << "\n";
+  return j;
+}
+
+TEST(Scenario, BadInputIsRefusedWithAClearLine) {
+  EXPECT_THROW(parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 } bogus: 3"), InputError);
+  try {
+    parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 rules { guide { posture { group: \"leg\" } } } }", "f.textproto");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("f.textproto: phase 'p': posture group must be arm or hand, got 'leg'"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(parse_scenario("name: \"x\""), InputError);  // no phases
+  EXPECT_THROW(parse_scenario("name: \"x\" params { key: \"nobody.x\" value: \"1\" } phases { name: \"p\" duration_s: 1 }"),
+               InputError);
+  EXPECT_THROW(parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 rules { present { object: \"cat\" when: ACTION_ONSET } } }"),
+               InputError);
+  EXPECT_THROW(parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 } measurements { name: \"m\" phase: \"q\" count { what: \"rewards\" } }"),
+               InputError);
+  EXPECT_THROW(load_scenario("/nonexistent/x.textproto"), InputError);
+  // Every shipped scenario parses.
+  for (const auto& e : std::filesystem::directory_iterator(scenarios_dir()))
+    if (e.path().extension() == ".textproto") EXPECT_NO_THROW(load_scenario(e.path().string())) << e.path();
+}
+
+TEST(Experiments, MoversFast) {
+  const auto j = run_fast("movers");
+  SCOPED_TRACE(j.dump(2));
+  EXPECT_EQ(j["body"], "kinematic");
+  EXPECT_GE(j["precision"].get<double>(), 0.9);
+  EXPECT_GE(j["recall"].get<double>(), 0.9);
+  EXPECT_GE(j["elbow_r2"].get<double>(), 0.8);
+  EXPECT_LE(j["thumb_r2"].get<double>(), 0.1);
+  EXPECT_FALSE(j.contains("spawn_errors"));
+}
+
+}  // namespace
+}  // namespace cog::pamet

@@ -1,0 +1,189 @@
+#include "scenarios/trainer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/check.hpp"
+
+namespace cog::pamet {
+
+std::vector<double> object_features(const std::string& object) {
+  if (object == "none" || object.empty()) return {0, 0, 0, 0};
+  if (object == "red_ball") return {0.9, 0.1, 0.1, 0.5};
+  if (object == "green_tube") return {0.1, 0.9, 0.8, 0.4};
+  COG_REQUIRE(false, "unknown object '" << object << "' (red_ball, green_tube, none)");
+  return {};
+}
+
+bool near_posture(const scenario::Posture& p, const std::vector<double>& q) {
+  if (q.size() != static_cast<std::size_t>(p.joints_size())) return false;
+  const double tol = p.tolerance() > 0 ? p.tolerance() : 0.15;
+  for (int j = 0; j < p.joints_size(); ++j) {
+    bool counted = p.axes_size() == 0;
+    for (auto a : p.axes()) counted = counted || static_cast<int>(a) == j;
+    if (counted && std::fabs(q[static_cast<std::size_t>(j)] - p.joints(j)) >= tol) return false;
+  }
+  return true;
+}
+
+scenario::Posture lerp_posture(const scenario::Posture& a, const scenario::Posture& b, double f) {
+  scenario::Posture out = a;
+  if (b.joints_size() != a.joints_size()) return out;
+  f = std::clamp(f, 0.0, 1.0);
+  for (int j = 0; j < a.joints_size(); ++j) out.set_joints(j, a.joints(j) + f * (b.joints(j) - a.joints(j)));
+  return out;
+}
+
+void ScenarioTrainer::begin_phase(int index, const scenario::Phase& p, double t, double duration_s) {
+  phase_ = p;
+  index_ = index;
+  start_ = t;
+  duration_ = std::max(duration_s, 1e-9);
+  next_periodic_.assign(static_cast<std::size_t>(p.rules_size()), 0.0);
+  guide_next_.assign(static_cast<std::size_t>(p.rules_size()), 0.0);
+  for (int i = 0; i < p.rules_size(); ++i) {
+    const auto& r = p.rules(i);
+    if (r.has_periodic_touch()) next_periodic_[i] = t + r.periodic_touch().offset_s();
+    if (r.has_present() && r.present().when() == scenario::PresentObject::PERIODIC)
+      next_periodic_[i] = t + r.present().offset_s();
+    if (r.has_guide()) guide_next_[i] = t + 1.0;
+  }
+}
+
+void ScenarioTrainer::touch(const scenario::Touch& tc, bool reward, double now) {
+  const bool squeeze = tc.kind().empty() || tc.kind() == "squeeze";
+  Touching t;
+  t.channels = squeeze ? std::vector<std::size_t>{0, 2} : std::vector<std::size_t>{tc.channel()};
+  t.level = tc.level() > 0 ? tc.level() : (squeeze ? 1.0 : 0.6);
+  t.until = now + (tc.duration_s() > 0 ? tc.duration_s() : (squeeze ? 0.5 : 1.0));
+  touching_.push_back(t);
+  events.push_back({now, reward ? "reward" : (squeeze ? "touch" : "tap"), index_});
+  if (reward)
+    for (int i = 0; i < phase_.rules_size(); ++i) {
+      const auto& r = phase_.rules(i);
+      if (r.has_present() && r.present().when() == scenario::PresentObject::WITH_REWARD)
+        present(r.present().object(), now + r.present().delay_s(), r.present().duration_s());
+    }
+}
+
+void ScenarioTrainer::present(const std::string& object, double from, double duration) {
+  showing_.push_back({object, from, from + (duration > 0 ? duration : 1.5), false});
+}
+
+TrainerOutput ScenarioTrainer::step(const TrainerInput& in) {
+  const double t = in.t;
+  TrainerOutput out;
+  bool acting = false;
+  for (auto& [name, a] : reg_->actors) {
+    acting = acting || (a.active && !a.expired);
+    auto& g = goals[name];
+    if (g.version != a.version && !a.model.axes.empty()) {
+      const auto goal = goal_offset(a.model);
+      if (g.first.empty()) {
+        g.first = goal;
+        g.group = a.state_ref.find("hand") != std::string::npos ? "hand" : "arm";
+      }
+      g.last = goal;
+      g.last_t = t;
+      g.version = a.version;
+    }
+  }
+  if (acting) last_acting_t_ = t;
+  const bool onset = acting && !acting_prev_, end = !acting && acting_prev_;
+  acting_prev_ = acting;
+  if (index_ >= 0) {
+    const double f = (t - start_) / duration_;
+    for (int i = 0; i < phase_.rules_size(); ++i) {
+      const auto& r = phase_.rules(i);
+      if (r.has_reward_at_posture()) {
+        const auto& rp = r.reward_at_posture();
+        const auto target = rp.has_posture_end() ? lerp_posture(rp.posture(), rp.posture_end(), f) : rp.posture();
+        const auto& q = target.group() == "hand" ? in.hand : in.arm;
+        bool ok = t >= cooldown_until_ && near_posture(target, q);
+        if (ok && rp.only_when_acting()) ok = t - last_acting_t_ < 2.0;
+        if (ok && !rp.only_after().empty()) {
+          const double win = rp.cue_window_s() > 0 ? rp.cue_window_s() : 5.0;
+          bool shown = false;
+          for (const auto& s : showing_) shown = shown || (s.object == rp.only_after() && s.from <= t && s.from > t - win);
+          ok = shown;
+        }
+        if (ok) {
+          touch(rp.touch(), true, t);
+          cooldown_until_ = t + (rp.cooldown_s() > 0 ? rp.cooldown_s() : 5.0);
+        }
+      } else if (r.has_periodic_touch()) {
+        const auto& pt = r.periodic_touch();
+        if (pt.period_s() > 0 && t >= next_periodic_[i]) {
+          touch(pt.touch(), false, t);
+          next_periodic_[i] += pt.period_s();
+        }
+      } else if (r.has_guide()) {
+        const auto& g = r.guide();
+        const double every = g.every_s() > 0 ? g.every_s() : 20.0, move = g.move_s() > 0 ? g.move_s() : 2.0,
+                     hold = g.hold_s() > 0 ? g.hold_s() : 1.0;
+        const double c0 = guide_next_[i];
+        if (t >= c0 && t < c0 + move + hold) {
+          std::vector<double> target(8, 0.0), w(8, 0.0);
+          const std::size_t off = g.posture().group() == "hand" ? 6 : 0;
+          for (int j = 0; j < g.posture().joints_size(); ++j) {
+            target[off + static_cast<std::size_t>(j)] = g.posture().joints(j);
+            w[off + static_cast<std::size_t>(j)] = 1.0;
+          }
+          out.guide_target = target;
+          out.guide_weight = w;
+        }
+        if (t >= c0 + move + hold) {
+          events.push_back({t, "guide", index_});
+          touch(g.touch(), true, t);
+          guide_next_[i] = c0 + every;
+        }
+      } else if (r.has_present()) {
+        const auto& p = r.present();
+        switch (p.when()) {
+          case scenario::PresentObject::PERIODIC:
+            if (p.period_s() > 0 && t >= next_periodic_[i]) {
+              const double j = p.jitter_s() > 0 ? rng_.uniform(-p.jitter_s(), p.jitter_s()) : 0.0;
+              present(p.object(), t + std::max(0.0, j + p.jitter_s()), p.duration_s());
+              next_periodic_[i] += p.period_s();
+            }
+            break;
+          case scenario::PresentObject::ACTION_ONSET:
+            if (onset) present(p.object(), t + p.delay_s(), p.duration_s());
+            break;
+          case scenario::PresentObject::ACTION_END:
+            if (end) present(p.object(), t + p.delay_s(), p.duration_s());
+            break;
+          default:
+            break;
+        }
+      }
+    }
+  }
+  // Senses.
+  for (auto& v : out.tactile) v = 0.01 * rng_.uniform();
+  for (const auto& tc : touching_)
+    if (t < tc.until)
+      for (auto c : tc.channels) out.tactile[c] = std::max(out.tactile[c], tc.level);
+  touching_.erase(std::remove_if(touching_.begin(), touching_.end(), [&](const Touching& x) { return t >= x.until; }),
+                  touching_.end());
+  out.visual = object_features("none");
+  for (auto& s : showing_)
+    if (t >= s.from && t < s.until) {
+      out.visual = object_features(s.object);
+      if (!s.logged) {
+        events.push_back({t, "present:" + s.object, index_});
+        s.logged = true;
+      }
+    }
+  showing_.erase(std::remove_if(showing_.begin(), showing_.end(), [&](const Showing& x) { return t >= x.until + 10.0; }),
+                 showing_.end());
+  for (auto& v : out.visual) v += 0.02 * rng_.uniform();
+  if (index_ >= 0 && phase_.has_mover_rate_scale()) out.mover_rate_scale = phase_.mover_rate_scale();
+  if (t >= next_log_) {
+    samples.push_back({t, in.arm, in.hand, acting, index_});
+    next_log_ = t + 0.1;
+  }
+  return out;
+}
+
+}  // namespace cog::pamet
