@@ -1,11 +1,12 @@
 // The one place that knows every subsystem's module kinds and experiments.
 #include "actors/generic_kinds.hpp"
 #include "apps/commands.hpp"
+#include "devices/modules/devices_kinds.hpp"
 #include "meso/experiments.hpp"
 
 namespace cog::apps {
 
-void register_all_kinds(actors::KindRegistry& reg) { actors::register_generic_kinds(reg); }
+void register_all_kinds(actors::KindRegistry& reg) { actors::register_generic_kinds(reg); devices::register_body_kinds(reg); }
 
 void register_all_experiments(ExperimentRegistry& reg) { register_meso_experiments(reg); }
 
