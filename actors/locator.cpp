@@ -45,6 +45,14 @@ caf::behavior locator_fun(caf::event_based_actor* self) {
         for (auto& [name, e] : *reg) out.push_back(e.info.SerializeAsString());
         return out;
       },
+      [=](list_atom, const std::string& prefix) {
+        // Hierarchical names: "motor/" lists motor/msprings, motor/jlimits, ...
+        std::vector<std::string> out;
+        for (auto it = reg->lower_bound(prefix); it != reg->end() && it->first.compare(0, prefix.size(), prefix) == 0;
+             ++it)
+          out.push_back(it->second.info.SerializeAsString());
+        return out;
+      },
       [=](compat_atom, const std::string& type_bytes, bool want_inport) -> caf::result<std::vector<std::string>> {
         msg::PortType t;
         if (!t.ParseFromString(type_bytes)) return caf::make_error(caf::sec::invalid_argument, "malformed port type");

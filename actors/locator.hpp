@@ -9,6 +9,7 @@
 //   (unreg, name)                            → ok
 //   (lookup, name)                           → (ModuleInfo bytes, shell actor) | error
 //   (list)                                   → vector<string> of ModuleInfo bytes, by name
+//   (list, prefix)                           → the same for names under a prefix ("motor/")
 //   (compat, PortType bytes, want_inport)    → vector<string> "module:port" that can connect
 #include <caf/all.hpp>
 

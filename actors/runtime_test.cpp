@@ -362,6 +362,26 @@ TEST(Runtime, LocatorFindsCompatiblePorts) {
   rt.run();
   // Vector[3] can feed accumulator (any dim) but not age's CTL.adjust (Vector[1]).
   EXPECT_EQ(*out, std::vector<std::string>{"acc:STATE.in"});
+  // Hierarchical names: list what is under a prefix.
+  ASSERT_TRUE(rt.spawn("signal", "motor/a").ok());
+  ASSERT_TRUE(rt.spawn("signal", "motor/b").ok());
+  ASSERT_TRUE(rt.spawn("signal", "motorway").ok());
+  rt.run();
+  auto names = std::make_shared<std::vector<std::string>>();
+  rt.system().spawn([=](caf::event_based_actor* self) {
+    self->request(n, caf::infinite, locator_atom::value, query_atom::value).then([=](caf::actor loc) {
+      self->request(loc, caf::infinite, list_atom::value, std::string("motor/"))
+          .then([=](std::vector<std::string> v) {
+            for (auto& b : v) {
+              msg::ModuleInfo i;
+              i.ParseFromString(b);
+              names->push_back(i.spec().name());
+            }
+          });
+    });
+  });
+  rt.run();
+  EXPECT_EQ(*names, (std::vector<std::string>{"motor/a", "motor/b"}));
 }
 
 TEST(Runtime, AgeAdvancesWithRateAndAdjustments) {
