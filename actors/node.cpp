@@ -8,6 +8,9 @@
 #include "actors/arbitrator.hpp"
 #include "actors/atoms.hpp"
 #include "actors/checkpointing.hpp"
+#include "actors/cluster.hpp"
+#include <caf/io/all.hpp>
+#include <iostream>
 #include "actors/locator.hpp"
 #include "actors/shell.hpp"
 #include "actors/sup_tree.hpp"
@@ -37,7 +40,21 @@ struct NodeState {
   SupSharedPtr shared = std::make_shared<SupShared>();
   std::vector<msg::Connection> conns;  // every connection made, to re-make after a shell restart
   std::map<std::string, caf::response_promise> pending_kill;  // kill --shell answered once back
+  std::map<std::string, caf::actor> peers;                    // rack nodes reached, by name
+  std::map<std::string, msg::ModuleInfo> remote;              // modules on peers this node is connected with
+  std::vector<caf::response_promise> peer_waiters;            // (peer, query): answered when all are up
 };
+
+std::size_t peers_expected(const NodeState& st) {
+  return st.opts.rack ? static_cast<std::size_t>(st.opts.rack->nodes_size() - 1) : 0;
+}
+
+void note_remote(NodeState& st, const std::string& module) {
+  auto& m = st.remote[module];
+  m.mutable_spec()->set_name(module);
+  m.mutable_spec()->set_node(place(*st.opts.rack, module));
+  m.set_state("remote");
+}
 
 bool same(const msg::Connection& a, const msg::Connection& b) {
   return a.src_module() == b.src_module() && a.src_port() == b.src_port() && a.dst_module() == b.dst_module() &&
@@ -182,6 +199,57 @@ using Done = std::function<void(const std::string&)>;
 
 void do_connect(node_actor* self, const msg::Connection& c, Done done) {
   auto& st = self->state;
+  if (st.opts.rack && (!st.modules.count(c.src_module()) || !st.modules.count(c.dst_module()))) {
+    const bool src_here = st.modules.count(c.src_module()) != 0;
+    const auto far = place(*st.opts.rack, src_here ? c.dst_module() : c.src_module());
+    auto peer = st.peers.find(far);
+    if (far == st.ctx->node_name || peer == st.peers.end()) {
+      done(far == st.ctx->node_name ? "unknown module '" + (src_here ? c.dst_module() : c.src_module()) + "'"
+                                    : "node " + far + " is not reachable");
+      return;
+    }
+    if (!src_here) {  // the source's node makes the connection
+      msg::ControlRequest fwd;
+      fwd.set_op(msg::ControlRequest::CONNECT);
+      *fwd.mutable_connection() = c;
+      self->request(peer->second, std::chrono::seconds(10), control_atom::value, fwd.SerializeAsString())
+          .then(
+              [=](const std::string& bytes) {
+                msg::ControlReply r;
+                r.ParseFromString(bytes);
+                done(r.ok() ? std::string{} : r.error());
+              },
+              [=](const caf::error& e) { done("node " + far + ": " + err_text(e)); });
+      return;
+    }
+    const auto& e = st.modules[c.src_module()];
+    const auto* out = find_decl(e.decl, c.src_port(), false);
+    if (!out) {
+      done(c.src_module() + " has no outport '" + c.src_port() + "' (outports: " + port_list(e.decl, false) + ")");
+      return;
+    }
+    auto src = e.shell;
+    if (!src) {
+      done(c.src_module() + "'s shell is being restarted");
+      return;
+    }
+    const auto bytes = c.SerializeAsString();
+    self->request(peer->second, std::chrono::seconds(10), rconnect_atom::value, bytes, out->type().SerializeAsString())
+        .then(
+            [=](std::uint32_t dst_port, caf::actor dst) {
+              self->request(src, std::chrono::seconds(10), add_out_atom::value, bytes, dst, dst_port)
+                  .then(
+                      [=]() {
+                        note_conn(self->state, c);
+                        note_remote(self->state, c.dst_module());
+                        register_module(self, c.src_module());
+                        done({});
+                      },
+                      [=](const caf::error& err) { done(err_text(err)); });
+            },
+            [=](const caf::error& err) { done(err_text(err)); });
+    return;
+  }
   const auto problem = check_connection(st, c);
   if (!problem.empty()) {
     done(problem);
@@ -259,12 +327,14 @@ void do_ls(node_actor* self, caf::response_promise rp) {
   g->reply.set_ok(true);
   g->pending = st.modules.size();
   if (g->pending == 0) {
+    for (const auto& [n, m] : st.remote) *g->reply.add_modules() = m;
     rp.deliver(g->reply.SerializeAsString());
     return;
   }
   auto finish = [=]() mutable {
     if (--g->pending > 0) return;
     auto* mods = g->reply.mutable_modules();
+    for (const auto& [n, m] : self->state.remote) *mods->Add() = m;
     std::sort(mods->begin(), mods->end(),
               [](const msg::ModuleInfo& a, const msg::ModuleInfo& b) { return a.spec().name() < b.spec().name(); });
     rp.deliver(g->reply.SerializeAsString());
@@ -610,6 +680,51 @@ void quit_node(node_actor* self, const caf::error& reason) {
   self->quit(reason);
 }
 
+// ---------------------------------------------------------------- racks ----
+
+void try_peer(node_actor* self, const std::string& name) {
+  auto& st = self->state;
+  if (!st.opts.rack || st.peers.count(name)) return;
+  const auto& rn = rack_node(*st.opts.rack, name);
+  auto mm = self->home_system().middleman().actor_handle();
+  self->request(mm, std::chrono::seconds(5), caf::connect_atom::value, rn.host(), static_cast<std::uint16_t>(rn.port()))
+      .then(
+          [=](const caf::node_id&, caf::strong_actor_ptr& p, const std::set<std::string>&) {
+            auto& st = self->state;
+            auto a = caf::actor_cast<caf::actor>(p);
+            if (!a) {
+              self->delayed_send(self, std::chrono::seconds(1), peer_atom::value, name);
+              return;
+            }
+            st.peers[name] = a;
+            self->monitor(a);
+            for (auto& [n, m] : st.remote)
+              if (m.spec().node() == name && m.state() == "lost") m.set_state("remote");
+            std::cout << "peer " << name << " connected" << std::endl;
+            if (st.peers.size() >= peers_expected(st)) {
+              for (auto& w : st.peer_waiters) w.deliver(reply_ok("all peers connected"));
+              st.peer_waiters.clear();
+            }
+          },
+          [=](const caf::error&) { self->delayed_send(self, std::chrono::seconds(1), peer_atom::value, name); });
+}
+
+// A peer node went away: its modules are lost here; keep trying to reach it again.
+bool peer_down(node_actor* self, const caf::actor_addr& who) {
+  auto& st = self->state;
+  for (auto it = st.peers.begin(); it != st.peers.end(); ++it)
+    if (it->second.address() == who) {
+      const auto name = it->first;
+      st.peers.erase(it);
+      for (auto& [n, m] : st.remote)
+        if (m.spec().node() == name) m.set_state("lost");
+      std::cout << "peer " << name << " lost" << std::endl;
+      self->delayed_send(self, std::chrono::seconds(1), peer_atom::value, name);
+      return true;
+    }
+  return false;
+}
+
 void handle_control(node_actor* self, const msg::ControlRequest& req, caf::response_promise rp) {
   using Op = msg::ControlRequest;
   switch (req.op()) {
@@ -654,6 +769,7 @@ caf::behavior node_fun(node_actor* self, NodeContextPtr ctx, NodeOptions opts) {
   self->state.opts = opts;
   self->set_down_handler([=](caf::down_msg& dm) {
     auto& st = self->state;
+    if (peer_down(self, dm.source)) return;
     if (st.tree && dm.source == st.tree.address()) {
       std::fprintf(stderr, "cog node: the supervision tree gave up (%s); modules are no longer restarted\n",
                    caf::to_string(dm.reason).c_str());
@@ -683,6 +799,9 @@ caf::behavior node_fun(node_actor* self, NodeContextPtr ctx, NodeOptions opts) {
   self->state.tree = spawn_node_tree(self, self->state.ctx, self->state.shared);
   self->monitor(self->state.tree);
   schedule_checkpoint(self);
+  if (opts.rack)
+    for (const auto& n : opts.rack->nodes())
+      if (n.name() != self->state.ctx->node_name) self->send(self, peer_atom::value, n.name());
   // Modules and the locator leave with the node.
   self->set_exit_handler([=](caf::exit_msg& em) { quit_node(self, em.reason); });
   return {
@@ -708,6 +827,42 @@ caf::behavior node_fun(node_actor* self, NodeContextPtr ctx, NodeOptions opts) {
       },
       [=](locator_atom, caf::actor loc) { attach_locator(self, std::move(loc)); },
       [=](locator_atom, query_atom) { return self->state.locator; },
+      [=](peer_atom, const std::string& name) { try_peer(self, name); },
+      [=](peer_atom, query_atom) -> caf::result<std::string> {
+        auto& st = self->state;
+        if (st.peers.size() >= peers_expected(st)) return reply_ok("all peers connected");
+        st.peer_waiters.push_back(self->make_response_promise());
+        return caf::delegated<std::string>{};
+      },
+      [=](rconnect_atom, const std::string& cbytes, const std::string& type_bytes) -> caf::result<std::uint32_t, caf::actor> {
+        auto& st = self->state;
+        msg::Connection c;
+        msg::PortType src_type;
+        if (!c.ParseFromString(cbytes) || !src_type.ParseFromString(type_bytes))
+          return caf::make_error(caf::sec::invalid_argument, "malformed remote connection");
+        auto d = st.modules.find(c.dst_module());
+        if (d == st.modules.end() || !d->second.shell)
+          return caf::make_error(caf::sec::invalid_argument, "unknown module '" + c.dst_module() + "' on node " + st.ctx->node_name);
+        const auto* in = find_decl(d->second.decl, c.dst_port(), true);
+        if (!in)
+          return caf::make_error(caf::sec::invalid_argument, c.dst_module() + " has no inport '" + c.dst_port() +
+                                 "' (inports: " + port_list(d->second.decl, true) + ")");
+        if (!types_compatible(src_type, in->type()))
+          return caf::make_error(caf::sec::invalid_argument, "type mismatch: " + c.src_module() + ":" + c.src_port() +
+                                 " is " + describe_type(src_type) + " but " + c.dst_module() + ":" + c.dst_port() +
+                                 " is " + describe_type(in->type()));
+        auto rp = self->make_response_promise<std::uint32_t, caf::actor>();
+        auto dst = d->second.shell;
+        self->request(dst, std::chrono::seconds(10), add_in_atom::value, cbytes)
+            .then(
+                [=](std::uint32_t port) mutable {
+                  note_remote(self->state, c.src_module());
+                  register_module(self, c.dst_module());
+                  rp.deliver(port, dst);
+                },
+                [=](const caf::error& e) mutable { rp.deliver(e); });
+        return rp;
+      },
       [=](shell_up_atom, const std::string& name, caf::actor shell) { adopt_shell(self, name, std::move(shell)); },
       [=](ckpt_atom) {
         schedule_checkpoint(self);

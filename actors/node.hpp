@@ -17,6 +17,7 @@
 #include <caf/all.hpp>
 
 #include "actors/node_context.hpp"
+#include "messages/rack.pb.h"
 
 namespace cog::actors {
 
@@ -24,6 +25,7 @@ struct NodeOptions {
   bool own_locator = true;          // spawn and supervise a locator on this node
   double locator_restart_s = 1.0;   // respawn delay of an own locator that died
   std::string db_dir = "build/sok-db";  // checkpoint store used when a request names none
+  std::shared_ptr<const msg::Rack> rack;  // set: this node is one of a rack (see actors/cluster.hpp)
   double checkpoint_every_min = 0;  // periodic checkpoints every N robot-minutes into db_dir (0: off)
 };
 

@@ -12,6 +12,7 @@ void usage() {
                "                                                      run a node in real time\n"
                "  sok ls|connect|disconnect|spawn|kill [--shell|--hold [--for D]]|suspend|resume|exit|echo|\n"
                "      tree|dump [--db DIR]|restore [--db DIR] [--id ID]|shutdown ... [--node HOST:PORT]\n"
+               "  boot --rack FILE [--example]                        connect a rack's nodes and place modules\n"
                "  checkpoint ls|rm ID [--db DIR]                      list or remove checkpoints\n"
                "  sim --seed S --duration D [--digest]                the example network in virtual time\n"
                "  kinds                                               list module kinds\n"
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
     if (cmd == "node") return cog::apps::cmd_node(argc, argv);
     if (cmd == "sok") return cog::apps::cmd_sok(argc, argv);
     if (cmd == "checkpoint") return cog::apps::cmd_checkpoint(argc, argv);
+    if (cmd == "boot") return cog::apps::cmd_boot(argc, argv);
     if (cmd == "sim") return cog::apps::cmd_sim(argc, argv);
     if (cmd == "kinds") return cog::apps::cmd_kinds(argc, argv);
     if (cmd == "experiment") return cog::apps::cmd_experiment(argc, argv);

@@ -6,3 +6,5 @@ cog_test(checkpoint_runtime_test SOURCES checkpoint_runtime_test.cpp DEPS cog_ac
 cog_test(checkpoint_process_test SOURCES checkpoint_process_test.cpp DEPS cog_test_process nlohmann_json::nlohmann_json)
 add_dependencies(checkpoint_process_test cog)
 cog_test(supervision_runtime_test SOURCES supervision_runtime_test.cpp DEPS cog_actors)
+cog_test(rack_process_test SOURCES rack_process_test.cpp DEPS cog_test_process nlohmann_json::nlohmann_json)
+add_dependencies(rack_process_test cog)

@@ -106,6 +106,20 @@ Daemon::Daemon(const std::vector<std::string>& args, const std::string& ready_ma
   throw std::runtime_error("daemon exited before printing '" + ready_marker + "'");
 }
 
+std::string Daemon::wait_for(const std::string& marker) {
+  std::string line;
+  char c;
+  while (read(out_fd_, &c, 1) == 1) {
+    if (c != '\n') {
+      line += c;
+      continue;
+    }
+    if (line.find(marker) != std::string::npos) return line;
+    line.clear();
+  }
+  throw std::runtime_error("daemon exited before printing '" + marker + "'");
+}
+
 int Daemon::port() const {
   const auto pos = ready_line_.rfind(':');
   return pos == std::string::npos ? -1 : std::atoi(ready_line_.c_str() + pos + 1);

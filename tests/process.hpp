@@ -30,6 +30,9 @@ class Daemon {
   /// The port from a "listening on HOST:PORT" ready line.
   int port() const;
   int pid() const { return pid_; }
+  /// Reads the daemon's output until a line containing `marker`; returns that line
+  /// (throws if the daemon exits first).
+  std::string wait_for(const std::string& marker);
   /// Sends a signal and waits for exit; returns the exit status (waitpid form).
   int stop(int sig);
 
