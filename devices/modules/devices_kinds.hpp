@@ -13,7 +13,7 @@
 //   in  CTL.torque   cog.msg.Vector[17] joint torques (N·m), kTorqueJoints order; NaN/inf or
 //                    wrong size refused and counted; no good command for `timeout` s → zero torque
 //   out STATE.encoders cog.msg.Vector[3] torso encoders hip_a, hip_b, yoke (rad), at `rate`
-//   params: rate=500 timeout=0.01 (s)
+//   params: rate=500 timeout=0.015 (s, at most 0.018: with the 2 ms tick, zero within 20 ms)
 // glue/uei           the UEI A/D board
 //   out STATE.theta  cog.msg.Vector[14] arm/hand pots (rad), kTorqueJoints order, at `rate`
 //   out STATE.tactile cog.msg.Vector[6] raw FSR channels (V), kTactileChannels, at tactile_rate

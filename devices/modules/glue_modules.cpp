@@ -54,8 +54,8 @@ ModuleKind kind(std::string name, std::string desc, ModuleDecl (*declare)(const 
 // ------------------------------------------------------------------ glue/mei
 ModuleDecl declare_mei(const msg::ModuleSpec& s) {
   rate_param(s, "rate", 500, 5000);
-  const double timeout = param_double(s, "timeout", 0.01);
-  COG_REQUIRE(timeout > 0 && timeout <= 0.02, s.name() << ": timeout must be in (0, 0.02] s, got " << timeout);
+  const double timeout = param_double(s, "timeout", 0.015);
+  COG_REQUIRE(timeout > 0 && timeout <= 0.018, s.name() << ": timeout must be in (0, 0.018] s, got " << timeout);
   ModuleDecl d;
   d.ports.push_back(inport("CTL.torque", vector_type(kTorqueJoints.size(), labels(kTorqueJoints))));
   d.ports.push_back(outport("STATE.encoders", vector_type(3, labels(kTorqueJoints, kFirstEncoderJoint, 3))));
@@ -65,7 +65,7 @@ ModuleDecl declare_mei(const msg::ModuleSpec& s) {
 
 class MeiBody : public Body {
  public:
-  explicit MeiBody(const msg::ModuleSpec& s) : timeout_(param_double(s, "timeout", 0.01)) {}
+  explicit MeiBody(const msg::ModuleSpec& s) : timeout_(param_double(s, "timeout", 0.015)) {}
   void start(BodyContext& ctx) override {
     world_ = ctx.services().get<SimWorld>(kSimWorldService);
     in_ = ctx.port("CTL.torque");
@@ -82,7 +82,10 @@ class MeiBody : public Body {
     world_->torque_board().command_torques(v_);  // saturates at the limits
     ++applied_;
     last_ok_ = ctx.now();
-    zeroed_ = false;
+    if (zeroed_) {
+      zeroed_ = false;
+      report(ctx);
+    }
   }
   void on_tick(BodyContext& ctx) override {
     if (!zeroed_ && ctx.now() - last_ok_ > timeout_ + 1e-9) {

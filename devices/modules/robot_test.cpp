@@ -116,6 +116,19 @@ TEST(Robot, ElbowMuscleCommandMovesTheElbowTheRightWay) {
   EXPECT_LT(r.angle("r_elbow"), e1 - 0.2);
 }
 
+TEST(Robot, ComplexCouplingDrivesTheSameBody) {
+  RobotOptions o;
+  o.complex_coupling = true;
+  Robot r(o);
+  r.rt.advance(0.3);
+  const double e0 = r.angle("r_elbow");
+  r.cmd->make = [](double t) { return masked(t, 1u << kEl, 0.6, 10.0); };
+  r.rt.advance(1.0);
+  EXPECT_GT(r.angle("r_elbow") - e0, 0.3);
+  EXPECT_LT(std::abs(r.angle("hip_a")), 0.05);
+  EXPECT_LT(std::abs(r.angle("hip_b")), 0.05);
+}
+
 TEST(Robot, SilentMuscleGoesLimpAndTheForearmFalls) {
   RobotOptions o;
   o.hold = false;
@@ -163,16 +176,25 @@ TEST(Robot, MeiDrivesZeroTorqueWithin20msWhenMspringsStops) {
   // Kill the body and keep it down.
   ok(r.lifecycle(msg::ControlRequest::KILL, "motor/msprings", true));
   r.rt.advance(0.005);
-  EXPECT_GT(nonzero(), 0);  // within the 10 ms timeout the last command stands
+  EXPECT_GT(nonzero(), 0);  // within the 15 ms timeout the last command stands
   r.rt.advance(0.015);
   EXPECT_EQ(nonzero(), 0);
   EXPECT_NE(r.info("glue/mei").status().find("zero torque"), std::string::npos) << r.info("glue/mei").status();
   ok(r.lifecycle(msg::ControlRequest::RESUME, "motor/msprings"));
   r.rt.advance(0.5);
   ASSERT_GT(nonzero(), 0);
+  EXPECT_NE(r.info("glue/mei").status().find("driving"), std::string::npos) << r.info("glue/mei").status();
   ok(r.lifecycle(msg::ControlRequest::SUSPEND, "motor/msprings"));
-  r.rt.advance(0.02);
+  r.rt.advance(0.01);
+  EXPECT_GT(nonzero(), 0);
+  r.rt.advance(0.01);
   EXPECT_EQ(nonzero(), 0);
+  // Torque reaching the joints decays through the series-elastic lag (τ ≈ 5.8 ms).
+  r.rt.advance(0.04);
+  {
+    auto lk = r.world->lock();
+    EXPECT_LT(std::abs(delivered_torque(r.world->sim(), "hip_a")), 0.5);
+  }
   ok(r.lifecycle(msg::ControlRequest::RESUME, "motor/msprings"));
   r.rt.advance(0.5);
   EXPECT_GT(nonzero(), 0);
