@@ -24,6 +24,8 @@ nlohmann::json run_named(const std::string& name, const ExperimentContext& ctx,
   out["learned"] = r["learned"];
   out["counts"] = r["counts"];
   out["report"] = r["report"];
+  out["actors"] = r["actors"];
+  out["triggers"] = r["triggers"];
   if (!r["spawn_errors"].empty()) out["spawn_errors"] = r["spawn_errors"];
   nlohmann::json crit = nlohmann::json::object();
   for (const auto& [key, op, v] : criteria) {

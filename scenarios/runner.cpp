@@ -562,6 +562,18 @@ nlohmann::json run_scenario(const Scenario& s, const ScenarioOptions& o) {
                        {"actors", run.reg->actors.size()},
                        {"triggers", run.reg->triggers.size()},
                        {"rewards", rewards}};
+  nlohmann::json actors = nlohmann::json::array();
+  for (const auto& [n, a] : run.reg->actors) {
+    std::vector<std::size_t> ax = claimed_axes(a.model.axes);
+    actors.push_back({{"name", n}, {"state", a.state_ref}, {"axes", ax}, {"goal", goal_offset(a.model)},
+                      {"merges", a.model.merges}, {"activations", a.activations}, {"expired", a.expired}});
+  }
+  result["actors"] = actors;
+  nlohmann::json triggers = nlohmann::json::array();
+  for (const auto& [n, t] : run.reg->triggers)
+    triggers.push_back({{"name", n}, {"actor", t.actor}, {"stimulus", t.stimulus_ref}, {"axes", claimed_axes(t.model.axes)},
+                        {"lag_s", t.model.lag_s}, {"firings", t.firings}});
+  result["triggers"] = triggers;
   result["spawn_errors"] = run.spawns->errors;
   if (!o.db.empty()) save_db(rt, run, o.db, result);
   if (!o.report_html.empty()) {

@@ -65,3 +65,16 @@ TEST(Experiments, MoversFast) {
 
 }  // namespace
 }  // namespace cog::pamet
+
+namespace cog::pamet {
+namespace {
+TEST(Experiments, PointingFast) {
+  const auto j = run_fast("pointing");
+  SCOPED_TRACE(j.dump(2));
+  EXPECT_GE(j["hit_rate"].get<double>(), 0.95);
+  EXPECT_LE(j["false_rate"].get<double>(), 0.05);
+  EXPECT_GT(j["rewards"].get<double>(), 0);
+  EXPECT_FALSE(j.contains("spawn_errors"));
+}
+}  // namespace
+}  // namespace cog::pamet

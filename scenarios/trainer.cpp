@@ -46,7 +46,7 @@ void ScenarioTrainer::begin_phase(int index, const scenario::Phase& p, double t,
     if (r.has_periodic_touch()) next_periodic_[i] = t + r.periodic_touch().offset_s();
     if (r.has_present() && r.present().when() == scenario::PresentObject::PERIODIC)
       next_periodic_[i] = t + r.present().offset_s();
-    if (r.has_guide()) guide_next_[i] = t + 1.0;
+    if (r.has_guide()) guide_next_[i] = t + (r.guide().offset_s() > 0 ? r.guide().offset_s() : 1.0);
   }
 }
 
@@ -126,8 +126,10 @@ TrainerOutput ScenarioTrainer::step(const TrainerInput& in) {
           std::vector<double> target(8, 0.0), w(8, 0.0);
           const std::size_t off = g.posture().group() == "hand" ? 6 : 0;
           for (int j = 0; j < g.posture().joints_size(); ++j) {
+            bool counted = g.posture().axes_size() == 0;  // only the posture's axes are guided
+            for (auto a : g.posture().axes()) counted = counted || static_cast<int>(a) == j;
             target[off + static_cast<std::size_t>(j)] = g.posture().joints(j);
-            w[off + static_cast<std::size_t>(j)] = 1.0;
+            w[off + static_cast<std::size_t>(j)] = counted ? 1.0 : 0.0;
           }
           out.guide_target = target;
           out.guide_weight = w;

@@ -375,12 +375,16 @@ ModuleDecl declare_mover_modeller(const msg::ModuleSpec& s) {
 class ProtoControllerBody : public ProtoBody {
  public:
   explicit ProtoControllerBody(const msg::ModuleSpec& s)
-      : ProtoBody(s, "proto-controller"), spec_(s), settle_s_(param_double(s, "settle_s", 30.0)) {}
+      : ProtoBody(s, "proto-controller"), spec_(s), settle_s_(param_double(s, "settle_s", 300.0)) {}
   void work(BodyContext& ctx, ModelRegistry& reg, SpawnService& sp) override {
     double last_model_t = -1e300;
     for (const auto& e : reg.events)
       if (e.what == "mover-model") last_model_t = std::max(last_model_t, e.t);
-    if (reg.movers.empty() || ctx.now() - last_model_t < settle_s_) return;
+    // Wait until every mover modeller has finished (a model or gave up), or settle_s
+    // has passed since the last model, so a controller covers a whole group at once.
+    bool all_done = !reg.mover_diag.empty();
+    for (const auto& [n, d] : reg.mover_diag) all_done = all_done && (d.found || d.gave_up);
+    if (reg.movers.empty() || (!all_done && ctx.now() - last_model_t < settle_s_)) return;
     std::vector<const RegisteredMover*> rm;
     std::vector<MoverModel> models;
     for (const auto& [n, m] : reg.movers) {
@@ -390,15 +394,20 @@ class ProtoControllerBody : public ProtoBody {
     for (const auto& g : group_mover_models(models)) {
       std::vector<std::string> ids;
       for (auto i : g) ids.push_back(rm[i]->mover_module + "/" + rm[i]->model.mover);
-      bool covered = false;
-      for (const auto& [cn, c] : reg.controllers)
-        for (const auto& id : ids)
-          covered = covered || std::find(c.movers.begin(), c.movers.end(), id) != c.movers.end();
-      if (covered) continue;
-      std::vector<std::string> sorted = ids;
-      std::sort(sorted.begin(), sorted.end());
+      std::sort(ids.begin(), ids.end());
+      // A controller over exactly this group exists: nothing to do. Controllers over part
+      // of it (made before the rest of its models arrived) are replaced by one over all.
+      bool exact = false;
+      std::vector<std::string> retire;
+      for (const auto& [cn, c] : reg.controllers) {
+        auto cm = c.movers;
+        std::sort(cm.begin(), cm.end());
+        if (cm == ids) exact = true;
+        else if (std::includes(ids.begin(), ids.end(), cm.begin(), cm.end())) retire.push_back(cn);
+      }
+      if (exact) continue;
       std::string csv;
-      for (const auto& id : sorted) csv += (csv.empty() ? "" : ",") + id;
+      for (const auto& id : ids) csv += (csv.empty() ? "" : ",") + id;
       const auto& state = rm[g[0]]->state_ref;
       const auto name = hashed_name(prefix::kController, controller_description(state, csv));
       auto params = child_params(spec_);
@@ -406,14 +415,26 @@ class ProtoControllerBody : public ProtoBody {
       for (auto i : g) hex += (hex.empty() ? "" : ",") + to_hex(to_bytes(rm[i]->model));
       params["models"] = hex;
       params["state"] = state;
+      for (const auto& old : retire) {
+        sp.exit(old);
+        reg.controllers.erase(old);
+        reg.log(ctx.now(), "controller-retired", old, "replaced by " + name);
+      }
       sp.spawn("pamet/controller", name, params);
       std::vector<bool> axes(models[g[0]].axes.size(), false);
+      std::vector<std::string> movers;
       for (std::size_t k = 0; k < g.size(); ++k) {
         const auto* r = rm[g[k]];
         sp.connect(name + ":ACT." + std::to_string(k), r->mover_module + ":ACT." + r->model.mover);
+        movers.push_back(r->mover_module + "/" + r->model.mover);
         for (std::size_t a = 0; a < axes.size(); ++a) axes[a] = axes[a] || r->model.axes[a];
       }
-      reg.controllers[name] = ModelRegistry::Controller{state, ids, axes};
+      for (auto& [an, a] : reg.actors)  // actors of a retired controller drive the new one
+        if (std::find(retire.begin(), retire.end(), a.controller) != retire.end() && !a.expired) {
+          sp.connect(an + ":VEL.out", name + ":VEL.in");
+          a.controller = name;
+        }
+      reg.controllers[name] = ModelRegistry::Controller{state, movers, axes};
       reg.log(ctx.now(), "controller", name, state + " with " + std::to_string(g.size()) + " movers");
     }
     ctx.set_status(std::to_string(reg.controllers.size()) + " controllers");
@@ -509,6 +530,8 @@ ActionModellerParams action_params(const msg::ModuleSpec& s) {
   p.batch_s = param_double(s, "batch_s", p.batch_s);
   p.window_s = param_double(s, "window_s", p.window_s);
   p.reward.rise_threshold = param_double(s, "rise_threshold", p.reward.rise_threshold);
+  p.var_floor = param_double(s, "var_floor", p.var_floor);
+  p.merge_sigma = param_double(s, "merge_sigma", p.merge_sigma);
   validate(p);
   return p;
 }
@@ -562,8 +585,16 @@ class ActionModellerBody : public Body {
       ctx.set_status(std::to_string(batches_) + " batches, " + std::to_string(st_.models.size()) + " models");
       return;
     }
-    const auto ci = reg.controllers.find(controller_);
-    const auto m = restrict_axes(*an.model, ci == reg.controllers.end() ? std::vector<bool>{} : ci->second.axes);
+    // The controller of this state now (a controller may have been replaced since spawn);
+    // the model keeps only the axes it can move.
+    std::vector<bool> controllable;
+    for (const auto& [cn, c] : reg.controllers)
+      if (c.state_ref == state_) {
+        controller_ = cn;
+        controllable.resize(c.axes.size(), false);
+        for (std::size_t a = 0; a < c.axes.size(); ++a) controllable[a] = controllable[a] || c.axes[a];
+      }
+    const auto m = restrict_axes(*an.model, controllable);
     if (!m) return;
     const auto d = incorporate(p_, st_, *m);
     const auto name = actor_name(d.id);
