@@ -10,6 +10,8 @@
 //   out STATE.torque    cog.msg.Vector[17]  joint torques (N·m) every step, to glue/mei
 //   out STATE.length / STATE.force / STATE.discomfort / STATE.efficiency  Vector[18] at 50 Hz
 //   out STATE.joints    cog.msg.Vector[17]  the joint angles used (rad), at 50 Hz
+//   out STATE.arm       cog.msg.Vector[6]   right arm r_sh_a … r_wr_b (rad), 50 Hz (pamet's STATE.arm)
+//   out STATE.hand      cog.msg.Vector[2]   r_paddle, r_thumb (rad), 50 Hz (pamet's STATE.hand order)
 //   params: rate=500 out_rate=50 complex=0|1 hold=0|1 torso_k=100 torso_p_avail=25
 //           vel_tau=0.01 (s, low-pass of the differenced joint velocity)
 //   Bad commands (NaN/inf, out of range, wrong sizes) are refused whole and counted in

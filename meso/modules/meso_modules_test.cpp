@@ -102,9 +102,16 @@ const int kEl = 3, kElbow = 3;
 TEST(MspringsModule, ElbowCommandGivesSpringTorqueThenGoesLimpOnSilence) {
   Rig rig(std::map<std::string, std::string>{{"torso_k", "0"}});
   rig.theta[kElbow] = 0.3;
+  rig.theta[12] = 0.2;  // r_thumb
   auto tau = rig.sink("motor/msprings:STATE.torque", 17);
+  auto arm = rig.sink("motor/msprings:STATE.arm", 6);
+  auto hand = rig.sink("motor/msprings:STATE.hand", 2);
   rig.rt.advance(0.1);
   EXPECT_EQ(last(*tau, kElbow), 0.0);  // limp before any command
+  EXPECT_NEAR(arm->got.size(), 5, 1);  // 50 Hz
+  EXPECT_EQ(last(*arm, kElbow), 0.3);
+  EXPECT_EQ(last(*hand, 0), 0.0);  // r_paddle
+  EXPECT_EQ(last(*hand, 1), 0.2);  // r_thumb
   rig.cmd->make = [](double t) { return masked(t, 1u << kEl, -0.5, 10.0); };  // shorten El: flex less
   rig.rt.advance(1.0);
   // l0 fell about 0.5 units below l = 0.3: the spring pulls the elbow toward straight.

@@ -45,6 +45,9 @@ ModuleDecl declare(const msg::ModuleSpec& s) {
   for (const char* n : {"STATE.length", "STATE.force", "STATE.discomfort", "STATE.efficiency"})
     d.ports.push_back(outport(n, vector_type(kCogMuscles, muscle_labels())));
   d.ports.push_back(outport("STATE.joints", vector_type(kCogJoints, joint_labels())));
+  const auto j = joint_labels();
+  d.ports.push_back(outport("STATE.arm", vector_type(6, {j.begin(), j.begin() + 6})));
+  d.ports.push_back(outport("STATE.hand", vector_type(2, {"r_paddle", "r_thumb"})));
   d.rate_hz = c.rate;
   return d;
 }
@@ -55,7 +58,8 @@ class MspringsBody : public Body {
 
   void start(BodyContext& ctx) override {
     for (const char* n : {"STATE.theta", "STATE.torso", "VEL.muscles", "CTL.damping", "CTL.bias", "STATE.torque",
-                          "STATE.length", "STATE.force", "STATE.discomfort", "STATE.efficiency", "STATE.joints"})
+                          "STATE.length", "STATE.force", "STATE.discomfort", "STATE.efficiency", "STATE.joints",
+                          "STATE.arm", "STATE.hand"})
       port_.push_back(ctx.port(n));
     ctx.set_status("waiting for STATE.theta and STATE.torso");
   }
@@ -119,6 +123,10 @@ class MspringsBody : public Body {
       ctx.emit(port_[8], vector_payload(now, body_muscles_discomfort(c_.muscles, s_)));
       ctx.emit(port_[9], vector_payload(now, body_muscles_efficiency(c_.muscles, s_)));
       ctx.emit(port_[10], vector_payload(now, th));
+      ctx.emit(port_[11], vector_payload(now, th.head(6)));
+      Eigen::VectorXd hand(2);
+      hand << th[cog_joint("r_paddle")], th[cog_joint("r_thumb")];  // pamet's hand order (Paddle, Thumb)
+      ctx.emit(port_[12], vector_payload(now, hand));
       report(ctx);
     }
   }
