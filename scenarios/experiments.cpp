@@ -1,6 +1,8 @@
 #include "scenarios/experiments.hpp"
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include "scenarios/runner.hpp"
 
@@ -26,6 +28,10 @@ nlohmann::json run_named(const std::string& name, const ExperimentContext& ctx,
   out["report"] = r["report"];
   out["actors"] = r["actors"];
   out["triggers"] = r["triggers"];
+  if (const char* trace = std::getenv("COG_SCENARIO_TRACE")) {
+    std::ofstream f(std::string(trace) + "/" + name + ".json");
+    f << r.dump(1);
+  }
   if (!r["spawn_errors"].empty()) out["spawn_errors"] = r["spawn_errors"];
   nlohmann::json crit = nlohmann::json::object();
   for (const auto& [key, op, v] : criteria) {

@@ -574,6 +574,9 @@ nlohmann::json run_scenario(const Scenario& s, const ScenarioOptions& o) {
     triggers.push_back({{"name", n}, {"actor", t.actor}, {"stimulus", t.stimulus_ref}, {"axes", claimed_axes(t.model.axes)},
                         {"lag_s", t.model.lag_s}, {"firings", t.firings}});
   result["triggers"] = triggers;
+  nlohmann::json ev = nlohmann::json::array();
+  for (const auto& e : run.trainer->events) ev.push_back({{"t", e.t}, {"what", e.kind}, {"phase", s.phases(std::max(0, e.phase)).name()}});
+  result["trainer_events"] = ev;
   result["spawn_errors"] = run.spawns->errors;
   if (!o.db.empty()) save_db(rt, run, o.db, result);
   if (!o.report_html.empty()) {

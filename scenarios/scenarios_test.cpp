@@ -78,3 +78,27 @@ TEST(Experiments, PointingFast) {
 }
 }  // namespace
 }  // namespace cog::pamet
+
+namespace cog::pamet {
+namespace {
+TEST(Experiments, VisualTriggersFast) {
+  const auto j = run_fast("visual-triggers");
+  SCOPED_TRACE(j.dump(2));
+  EXPECT_GE(j["correct_rate"].get<double>(), 0.9);
+  EXPECT_LE(j["wrong_rate"].get<double>(), 0.05);
+  EXPECT_GT(j["counts"]["correct_rate_n"].get<int>(), 5);
+}
+TEST(Experiments, PosturesFast) {
+  const auto j = run_fast("postures");
+  SCOPED_TRACE(j.dump(2));
+  EXPECT_GE(j["actors_near_forward"].get<double>(), 1);
+  EXPECT_GE(j["actors_near_up"].get<double>(), 1);
+}
+TEST(Experiments, ShapingFast) {
+  const auto j = run_fast("shaping");
+  SCOPED_TRACE(j.dump(2));
+  EXPECT_GT(j["raise_rad"].get<double>(), 0);
+  EXPECT_GT(j["triggered"].get<double>(), 0);
+}
+}  // namespace
+}  // namespace cog::pamet

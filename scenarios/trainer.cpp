@@ -90,6 +90,12 @@ TrainerOutput ScenarioTrainer::step(const TrainerInput& in) {
   }
   if (acting) last_acting_t_ = t;
   const bool onset = acting && !acting_prev_, end = !acting && acting_prev_;
+  if (onset) {
+    std::string who;
+    for (const auto& [name, a] : reg_->actors)
+      if (a.active && !a.expired) who += (who.empty() ? "" : "+") + name;
+    events.push_back({t, "onset:" + who, index_});
+  }
   acting_prev_ = acting;
   if (index_ >= 0) {
     const double f = (t - start_) / duration_;
