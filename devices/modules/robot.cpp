@@ -35,7 +35,10 @@ std::shared_ptr<SimWorld> boot_body(actors::Runtime& rt, const RobotOptions& opt
   };
   auto connect = [&](const std::string& a, const std::string& b) { require_ok(rt.connect(a, b), a + " -> " + b); };
   try {
-    spawn("sim/world", "sim/world", {{"render", opts.render ? "1" : "0"}, {"detached", real ? "1" : "0"}});
+    // Real mode: its own thread, and sim time slips when it falls behind; deterministic
+    // mode: it always catches up (a caller may advance in ticks coarser than 1 ms).
+    spawn("sim/world", "sim/world",
+          {{"render", opts.render ? "1" : "0"}, {"detached", real ? "1" : "0"}, {"max_catchup", real ? "50" : "10000"}});
     spawn("glue/mei", "glue/mei");
     spawn("glue/uei", "glue/uei");
     spawn("glue/head", "glue/head");

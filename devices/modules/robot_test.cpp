@@ -273,6 +273,13 @@ TEST(Robot, FramegrabbersPublishRenderedFrames) {
   EXPECT_EQ(m->data().size(), 128u * 128u * 3u);
 }
 
+TEST(Robot, SimTimeFollowsRobotTimeAtCoarseTicks) {
+  Robot r;
+  r.rt.advance(0.5, 0.1);  // 100 ms ticks: the world catches up 100 steps at a time
+  auto lk = r.world->lock();
+  EXPECT_NEAR(sim_time(r.world->sim()), r.rt.now(), 1e-9);
+}
+
 TEST(Robot, BootTwiceOrWithoutKindsIsRefused) {
   Robot r;
   EXPECT_THROW(boot_body(r.rt, {}), InputError);
