@@ -332,12 +332,30 @@ struct Looker {
   HeadControllerState hs;
   bool use_left = false;
   bool move_head = true;  ///< false: vision only, the head holds still
+  /// Motion gating (thesis §4.2.4: "the motion detection algorithm is useless when the eyes
+  /// are moving"): while the head turned the image centre by more than this many pixels
+  /// since the last frame, the motion filter's attention weight is 0 for the frame (our
+  /// reading of the gate; 0 = no gating). Without it the robot's own small eye movements
+  /// make edge flicker everywhere, which wins attention at weight 2.
+  double motion_gate_px = 0.5;
+  bool has_last = false;
+  HeadPose last_pose{};
+  long gated_frames = 0;
   cv::Mat last_rgb;
 
   VisionOutput frame(Rig& rig) {
     last_rgb = rig.render("right_wide");
     const cv::Mat left = use_left ? rig.render("left_wide") : cv::Mat();
     const HeadPose pose = rig.head_pose();
+    if (motion_gate_px > 0) {
+      const cv::Point2d centre(0.5 * (vp.width - 1), 0.5 * (vp.height - 1));
+      const bool moving = has_last && cv::norm(expected_pixel_shift(vp.camera, last_pose, pose, Eye::kRight, centre)) > motion_gate_px;
+      const auto m = static_cast<std::size_t>(Filter::kMotion);
+      set_weight(vp.attention, vs.attention, Filter::kMotion, moving ? 0.0 : vp.attention.initial_weights[m]);
+      if (moving) ++gated_frames;
+    }
+    last_pose = pose;
+    has_last = true;
     const VisionOutput o = vision_step(vp, vs, last_rgb, pose, left);
     if (!move_head) return o;
     HeadControllerInput in;
@@ -479,6 +497,8 @@ nlohmann::json tracking_experiment(const ExperimentContext& ctx) {
   rig.set_head(table_pose());
   Looker look;
   look.use_left = true;
+  // No motion gating here: the carried toy is found by its motion (and the trainer's hand).
+  look.motion_gate_px = 0;
   // The trainer carries the red ball up from the table to places left and right of the
   // head, holds it, and puts it back; each trip passes through the view.
   struct Trip {
