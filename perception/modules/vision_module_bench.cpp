@@ -124,10 +124,9 @@ void BM_VisionModule(benchmark::State& st) {
   };
   const long before = processed();
   for (auto _ : st) rt.advance(1.0 / 30, 1.0 / 30);  // one frame period of virtual time
-  st.PauseTiming();
-  rt.advance(1.0, 1.0 / 30);  // the status line is refreshed every 30 frames
+  // (Timing has stopped once the loop ends.) The status line is refreshed every 30 frames.
+  rt.advance(1.0, 1.0 / 30);
   const long done = processed() - before - 30;
-  st.ResumeTiming();
   // Items are frames the module actually processed (about one per iteration).
   st.SetItemsProcessed(done);
   st.counters["frames_per_iteration"] = static_cast<double>(done) / static_cast<double>(st.iterations());
