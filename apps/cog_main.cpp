@@ -17,7 +17,8 @@ void usage() {
                "  sim --seed S --duration D [--digest]                the example network in virtual time\n"
                "  kinds                                               list module kinds\n"
                "  experiment NAME [--seed S] [--json]                 run a reproduction of the thesis\n"
-               "  demo                                                the main job\n";
+               "  demo                                                the main job\n"
+               "  scenario run FILE [--seed S] [--json] [--fast] [--db DIR]  a trainer's scenario in virtual time\n";
 }
 }  // namespace
 
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
     if (cmd == "kinds") return cog::apps::cmd_kinds(argc, argv);
     if (cmd == "experiment") return cog::apps::cmd_experiment(argc, argv);
     if (cmd == "demo") return cog::apps::cmd_demo(argc, argv);
+    if (cmd == "scenario") return cog::apps::cmd_scenario(argc, argv);
     std::cerr << "cog: unknown command '" << cmd << "'\n";
     usage();
     return 2;

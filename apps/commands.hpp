@@ -19,5 +19,6 @@ int cmd_sim(int argc, char** argv);
 int cmd_kinds(int argc, char** argv);
 int cmd_experiment(int argc, char** argv);
 int cmd_demo(int argc, char** argv);
+int cmd_scenario(int argc, char** argv);
 
 }  // namespace cog::apps

@@ -43,27 +43,35 @@ nlohmann::json run_named(const std::string& name, const ExperimentContext& ctx,
   return out;
 }
 
+using Criteria = std::vector<std::tuple<std::string, std::string, double>>;
+
+// name, description, criteria (the brief's checks, reported under "criteria").
+const std::vector<std::tuple<std::string, std::string, Criteria>>& table() {
+  static const std::vector<std::tuple<std::string, std::string, Criteria>> t{
+      {"movers", "§7.1: mover modellers find which joints each Table 7.1 mover drives (precision, recall, R²)",
+       {{"precision", ">=", 0.9}, {"recall", ">=", 0.9}, {"elbow_r2", ">=", 0.8}, {"thumb_r2", "<=", 0.1}}},
+      {"pointing", "§7.2: learning to point at a red ball: action model, actor, trigger (hit and false rates)",
+       {{"hit_rate", ">=", 0.95}, {"false_rate", "<=", 0.05}, {"rewards", ">", 0}}},
+      {"visual-triggers", "§7.2-7.3: a red ball triggers the action, a green tube does not",
+       {{"correct_rate", ">=", 0.9}, {"wrong_rate", "<=", 0.05}}},
+      {"postures", "§7.3: two guided-and-rewarded postures become two action models and actors",
+       {{"actors_near_forward", ">=", 1}, {"actors_near_up", ">=", 1}}},
+      {"shaping", "§7.3, Fig. 7-20: a rewarded posture moved a little at a time raises the learned goal",
+       {{"raise_rad", ">", 0}, {"triggered", ">", 0}}},
+  };
+  return t;
+}
+
 }  // namespace
 
 void register_pamet_experiments(ExperimentRegistry& reg) {
-  reg.add({"movers", "§7.1: mover modellers find which joints each Table 7.1 mover drives (precision, recall, R²)",
+  for (const auto& [name, desc, crit] : table())
+    reg.add({name, desc, [name = name, crit = crit](const ExperimentContext& c) { return run_named(name, c, crit); }});
+  reg.add({"curriculum", "chapter 7 in order: movers, pointing, visual-triggers, postures, shaping (each a fresh robot)",
            [](const ExperimentContext& c) {
-             return run_named("movers", c, {{"precision", ">=", 0.9}, {"recall", ">=", 0.9}, {"elbow_r2", ">=", 0.8},
-                                            {"thumb_r2", "<=", 0.1}});
-           }});
-  reg.add({"pointing", "§7.2: learning to point at a red ball: action model, actor, trigger (hit and false rates)",
-           [](const ExperimentContext& c) {
-             return run_named("pointing", c, {{"hit_rate", ">=", 0.95}, {"false_rate", "<=", 0.05}, {"rewards", ">", 0}});
-           }});
-  reg.add({"postures", "§7.3: two guided-and-rewarded postures become two action models and actors",
-           [](const ExperimentContext& c) { return run_named("postures", c, {{"actors_near_forward", ">=", 1}, {"actors_near_up", ">=", 1}}); }});
-  reg.add({"visual-triggers", "§7.2-7.3: a red ball triggers the action, a green tube does not",
-           [](const ExperimentContext& c) {
-             return run_named("visual-triggers", c, {{"correct_rate", ">=", 0.9}, {"wrong_rate", "<=", 0.05}});
-           }});
-  reg.add({"shaping", "§7.3, Fig. 7-20: a rewarded posture moved a little at a time raises the learned goal",
-           [](const ExperimentContext& c) {
-             return run_named("shaping", c, {{"raise_rad", ">", 0}, {"triggered", ">", 0}});
+             nlohmann::json out = nlohmann::json::object();
+             for (const auto& [name, desc, crit] : table()) out[name] = run_named(name, c, crit);
+             return out;
            }});
 }
 

@@ -513,7 +513,6 @@ nlohmann::json run_scenario(const Scenario& s, const ScenarioOptions& o) {
   for (const auto& p : s.phases()) total += o.fast && p.fast_duration_s() > 0 ? p.fast_duration_s() : p.duration_s();
   nlohmann::json phases = nlohmann::json::array();
   double next_progress = 0;
-  double elapsed_budget = 0;
   for (int i = 0; i < s.phases_size(); ++i) {
     const auto& p = s.phases(i);
     const double dur = o.fast && p.fast_duration_s() > 0 ? p.fast_duration_s() : p.duration_s();
@@ -523,19 +522,18 @@ nlohmann::json run_scenario(const Scenario& s, const ScenarioOptions& o) {
     bool ended_early = false;
     for (double d = 0; d < dur - 1e-9; d += kChunk) {
       advance_with_spawns(rt, *run.spawns, std::min(kChunk, dur - d), std::min(kChunk, dur - d), 0.005);
-      if (o.progress && elapsed_budget + d >= next_progress) {
+      if (o.progress && rt.now() >= next_progress) {
         *o.progress << "\r[" << s.name() << "] robot time " << static_cast<long>(rt.now()) << " s, phase " << p.name()
                     << ", learned " << run.reg->movers.size() << " mover models, " << run.reg->controllers.size()
                     << " controllers, " << run.reg->actors.size() << " actors, " << run.reg->triggers.size() << " triggers   "
                     << std::flush;
-        next_progress += total / 50;
+        next_progress = rt.now() + total / 20;
       }
       if (until_met(p.until(), *run.reg)) {
         ended_early = true;
         break;
       }
     }
-    elapsed_budget += dur;
     run.phase_spans.emplace_back(t0, rt.now());
     phases.push_back({{"name", p.name()}, {"start_s", t0}, {"end_s", rt.now()}, {"ended_early", ended_early}});
   }

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <unistd.h>
 
 #include "common/check.hpp"
 #include "scenarios/experiments.hpp"
@@ -99,6 +100,46 @@ TEST(Experiments, ShapingFast) {
   SCOPED_TRACE(j.dump(2));
   EXPECT_GT(j["raise_rad"].get<double>(), 0);
   EXPECT_GT(j["triggered"].get<double>(), 0);
+}
+}  // namespace
+}  // namespace cog::pamet
+
+#include "persistence/checkpoint_store.hpp"
+
+namespace cog::pamet {
+namespace {
+// A short hand-only run: the report and a --db checkpoint are written, the run is
+// deterministic per seed.
+TEST(Scenario, ReportAndCheckpointAndDeterminism) {
+  const auto s = parse_scenario(R"(
+    name: "tiny" groups: "hand"
+    params { key: "movers.base_rate" value: "0.5" }
+    params { key: "proto-mover-modeller.child.batch_s" value: "15" }
+    phases { name: "explore" duration_s: 80 until: "mover_models>=2" }
+    phases { name: "touch" duration_s: 10 rules { periodic_touch { touch { kind: "tap" channel: 3 } period_s: 2 } } }
+    measurements { name: "models" count { what: "mover_models" } }
+    measurements { name: "taps" phase: "touch" count { what: "rewards" } }
+  )");
+  const auto dir = std::filesystem::temp_directory_path() / ("cog-scenario-test-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  ScenarioOptions o;
+  o.seed = 3;
+  o.report_html = (dir / "tiny.html").string();
+  o.db = (dir / "db").string();
+  std::filesystem::create_directories(dir);
+  const auto r = run_scenario(s, o);
+  EXPECT_EQ(r["measurements"]["models"].get<double>(), 2.0) << r.dump(1);
+  EXPECT_EQ(r["measurements"]["taps"].get<double>(), 0.0);  // taps are not rewards
+  EXPECT_TRUE(std::filesystem::exists(dir / "tiny.html"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "tiny_figures" / "joints.svg"));
+  ASSERT_TRUE(r.contains("db")) << r.dump(1);
+  EXPECT_FALSE(persistence::CheckpointStore::open(o.db).list().empty()) << r["db"].dump();
+  ScenarioOptions o2;
+  o2.seed = 3;
+  const auto r2 = run_scenario(s, o2);
+  EXPECT_EQ(r2["trainer_events"], r["trainer_events"]);
+  EXPECT_EQ(r2["robot_time_s"], r["robot_time_s"]);
+  std::filesystem::remove_all(dir);
 }
 }  // namespace
 }  // namespace cog::pamet
