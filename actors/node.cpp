@@ -36,6 +36,7 @@ struct NodeState {
   std::map<std::string, ModuleEntry> modules;
   caf::actor locator;
   bool dumping = false;  // a checkpoint is being gathered
+  caf::error quit_reason;  // set while the node waits for its tree to stop
   caf::actor tree;       // the root supervisor
   SupSharedPtr shared = std::make_shared<SupShared>();
   std::vector<msg::Connection> conns;  // every connection made, to re-make after a shell restart
@@ -43,7 +44,13 @@ struct NodeState {
   std::map<std::string, caf::actor> peers;                    // rack nodes reached, by name
   std::map<std::string, msg::ModuleInfo> remote;              // modules on peers this node is connected with
   std::vector<caf::response_promise> peer_waiters;            // (peer, query): answered when all are up
+  std::vector<msg::Connection> pending;                       // restored connections to peers not yet reached
 };
+
+// In a rack: is `module` placed on another node?
+bool elsewhere(const NodeState& st, const std::string& module) {
+  return st.opts.rack && place(*st.opts.rack, module) != st.ctx->node_name;
+}
 
 std::size_t peers_expected(const NodeState& st) {
   return st.opts.rack ? static_cast<std::size_t>(st.opts.rack->nodes_size() - 1) : 0;
@@ -464,7 +471,7 @@ std::string check_restore(const NodeState& st, const persistence::Checkpoint& cp
   try {
     persistence::require_restorable(
         cp, [&](const std::string& k) { return st.ctx->kinds->has(k); },
-        [&](const std::string& n) { return st.modules.count(n) != 0; });
+        [&](const std::string& n) { return st.modules.count(n) != 0 || elsewhere(st, n); });
   } catch (const std::exception& e) {
     return e.what();
   }
@@ -489,6 +496,7 @@ std::string check_restore(const NodeState& st, const persistence::Checkpoint& cp
     for (const auto& c : r.connections()) {
       const auto* sd = decl_of(c.src_module());
       const auto* dd = decl_of(c.dst_module());
+      if (!dd && elsewhere(st, c.dst_module())) continue;  // checked by the far node when connecting
       const auto* out = sd ? find_decl(*sd, c.src_port(), false) : nullptr;
       const auto* in = dd ? find_decl(*dd, c.dst_port(), true) : nullptr;
       if (!out || !in) return "checkpoint connection " + describe(c) + " names a port that does not exist";
@@ -539,7 +547,12 @@ void do_restore(node_actor* self, const msg::ControlRequest& req, caf::response_
     rp.deliver(reply_ok(done_text));
     return;
   }
-  for (const auto& c : conns)
+  for (const auto& c : conns) {
+    if (elsewhere(st, c.dst_module()) && !st.peers.count(place(*st.opts.rack, c.dst_module()))) {
+      st.pending.push_back(c);  // made when that node is reached (try_peer)
+      if (--p->left == 0) rp.deliver(reply_ok(done_text));
+      continue;
+    }
     do_connect(self, c, Done([=](const std::string& err) mutable {
                  if (!err.empty()) p->errors.push_back(describe(c) + ": " + err);
                  if (--p->left > 0) return;
@@ -548,6 +561,7 @@ void do_restore(node_actor* self, const msg::ControlRequest& req, caf::response_
                  else
                    rp.deliver(reply_error("restored modules but not every connection: " + names_line(p->errors)));
                }));
+  }
 }
 
 void schedule_checkpoint(node_actor* self) {
@@ -673,38 +687,73 @@ void to_shell(node_actor* self, const std::string& module, caf::response_promise
 }
 
 void quit_node(node_actor* self, const caf::error& reason) {
+  // The tree stops every shell it supervises, in order; the node leaves once the tree is
+  // down (its down message), so nothing of it outlives the node.
+  if (self->state.tree) {
+    if (self->state.quit_reason) return;  // already leaving
+    self->state.quit_reason = reason ? reason : caf::error{caf::exit_reason::user_shutdown};
+    self->send_exit(self->state.tree, self->state.quit_reason);
+    if (self->state.locator && self->state.opts.own_locator) self->send_exit(self->state.locator, reason);
+    return;
+  }
   for (auto& [name, e] : self->state.modules)
     if (e.shell) self->send_exit(e.shell, reason);
-  if (self->state.tree) self->send_exit(self->state.tree, reason);
   if (self->state.locator && self->state.opts.own_locator) self->send_exit(self->state.locator, reason);
   self->quit(reason);
 }
 
 // ---------------------------------------------------------------- racks ----
 
+void peer_up(node_actor* self, const std::string& name, caf::actor a) {
+  auto& st = self->state;
+  if (st.peers.count(name)) return;
+  st.peers[name] = a;
+  self->monitor(a);
+  for (auto& [n, m] : st.remote)
+    if (m.spec().node() == name && m.state() == "lost") m.set_state("remote");
+  std::cout << "peer " << name << " connected" << std::endl;
+  // Connections into the peer: restored ones waiting for it, and those it lost
+  // when it went down (drop the stale route to its old shell first).
+  std::vector<msg::Connection> redo;
+  for (auto it = st.pending.begin(); it != st.pending.end();)
+    if (place(*st.opts.rack, it->dst_module()) == name) {
+      redo.push_back(*it);
+      it = st.pending.erase(it);
+    } else {
+      ++it;
+    }
+  for (const auto& c : st.conns)
+    if (st.modules.count(c.src_module()) && place(*st.opts.rack, c.dst_module()) == name) {
+      if (auto src = st.modules[c.src_module()].shell) self->send(src, del_out_atom::value, c.SerializeAsString());
+      redo.push_back(c);
+    }
+  for (const auto& c : redo)
+    do_connect(self, c, Done([=](const std::string& err) {
+                 if (!err.empty()) std::cerr << "cog node: " << describe(c) << ": " << err << std::endl;
+               }));
+  if (st.peers.size() >= peers_expected(st)) {
+    for (auto& w : st.peer_waiters) w.deliver(reply_ok("all peers connected"));
+    st.peer_waiters.clear();
+  }
+}
+
+// One TCP connection per pair of nodes (two would race, and CAF drops one): the node
+// whose name sorts first connects and introduces itself; the other waits to be called.
 void try_peer(node_actor* self, const std::string& name) {
   auto& st = self->state;
-  if (!st.opts.rack || st.peers.count(name)) return;
+  if (!st.opts.rack || st.peers.count(name) || !(st.ctx->node_name < name)) return;
   const auto& rn = rack_node(*st.opts.rack, name);
   auto mm = self->home_system().middleman().actor_handle();
   self->request(mm, std::chrono::seconds(5), caf::connect_atom::value, rn.host(), static_cast<std::uint16_t>(rn.port()))
       .then(
           [=](const caf::node_id&, caf::strong_actor_ptr& p, const std::set<std::string>&) {
-            auto& st = self->state;
             auto a = caf::actor_cast<caf::actor>(p);
             if (!a) {
               self->delayed_send(self, std::chrono::seconds(1), peer_atom::value, name);
               return;
             }
-            st.peers[name] = a;
-            self->monitor(a);
-            for (auto& [n, m] : st.remote)
-              if (m.spec().node() == name && m.state() == "lost") m.set_state("remote");
-            std::cout << "peer " << name << " connected" << std::endl;
-            if (st.peers.size() >= peers_expected(st)) {
-              for (auto& w : st.peer_waiters) w.deliver(reply_ok("all peers connected"));
-              st.peer_waiters.clear();
-            }
+            self->send(a, peer_atom::value, self->state.ctx->node_name, caf::actor_cast<caf::actor>(self));
+            peer_up(self, name, a);
           },
           [=](const caf::error&) { self->delayed_send(self, std::chrono::seconds(1), peer_atom::value, name); });
 }
@@ -770,6 +819,11 @@ caf::behavior node_fun(node_actor* self, NodeContextPtr ctx, NodeOptions opts) {
   self->set_down_handler([=](caf::down_msg& dm) {
     auto& st = self->state;
     if (peer_down(self, dm.source)) return;
+    if (st.tree && dm.source == st.tree.address() && st.quit_reason) {
+      st.tree = caf::actor{};
+      self->quit(st.quit_reason);
+      return;
+    }
     if (st.tree && dm.source == st.tree.address()) {
       std::fprintf(stderr, "cog node: the supervision tree gave up (%s); modules are no longer restarted\n",
                    caf::to_string(dm.reason).c_str());
@@ -795,10 +849,25 @@ caf::behavior node_fun(node_actor* self, NodeContextPtr ctx, NodeOptions opts) {
         return;
       }
   });
+  // Shells answer the node's fire-and-forget clean-ups (del_in/del_out of a half that
+  // is gone already) with an error message; the node must not quit on those.
+  self->set_error_handler([](caf::scheduled_actor*, caf::error&) {});
   if (opts.own_locator) spawn_own_locator(self);
   self->state.tree = spawn_node_tree(self, self->state.ctx, self->state.shared);
   self->monitor(self->state.tree);
   schedule_checkpoint(self);
+  if (opts.restore_on_start) {
+    msg::ControlRequest r;
+    r.set_op(msg::ControlRequest::RESTORE);
+    self->request(caf::actor_cast<caf::actor>(self), caf::infinite, control_atom::value, r.SerializeAsString()).then([](const std::string& bytes) {
+      msg::ControlReply rep;
+      rep.ParseFromString(bytes);
+      if (rep.ok())
+        std::cout << rep.text() << std::endl;
+      else
+        std::cerr << "cog node: " << rep.error() << std::endl;
+    });
+  }
   if (opts.rack)
     for (const auto& n : opts.rack->nodes())
       if (n.name() != self->state.ctx->node_name) self->send(self, peer_atom::value, n.name());
@@ -828,6 +897,9 @@ caf::behavior node_fun(node_actor* self, NodeContextPtr ctx, NodeOptions opts) {
       [=](locator_atom, caf::actor loc) { attach_locator(self, std::move(loc)); },
       [=](locator_atom, query_atom) { return self->state.locator; },
       [=](peer_atom, const std::string& name) { try_peer(self, name); },
+      [=](peer_atom, const std::string& name, caf::actor a) {
+        if (self->state.opts.rack && rack_node(*self->state.opts.rack, name).name() == name) peer_up(self, name, a);
+      },
       [=](peer_atom, query_atom) -> caf::result<std::string> {
         auto& st = self->state;
         if (st.peers.size() >= peers_expected(st)) return reply_ok("all peers connected");
@@ -853,6 +925,7 @@ caf::behavior node_fun(node_actor* self, NodeContextPtr ctx, NodeOptions opts) {
                                  " is " + describe_type(in->type()));
         auto rp = self->make_response_promise<std::uint32_t, caf::actor>();
         auto dst = d->second.shell;
+        self->send(dst, del_in_atom::value, cbytes);  // a returning source: forget its old half
         self->request(dst, std::chrono::seconds(10), add_in_atom::value, cbytes)
             .then(
                 [=](std::uint32_t port) mutable {

@@ -26,6 +26,7 @@ struct NodeOptions {
   double locator_restart_s = 1.0;   // respawn delay of an own locator that died
   std::string db_dir = "build/sok-db";  // checkpoint store used when a request names none
   std::shared_ptr<const msg::Rack> rack;  // set: this node is one of a rack (see actors/cluster.hpp)
+  bool restore_on_start = false;    // restore the latest checkpoint of db_dir at start (a node that returns)
   double checkpoint_every_min = 0;  // periodic checkpoints every N robot-minutes into db_dir (0: off)
 };
 

@@ -160,6 +160,11 @@ caf::behavior body_fun(caf::event_based_actor* self, caf::actor shell, NodeConte
     if (period.count() > 0) self->delayed_send(self, period, tick_atom::value, *gen);
   };
   rt->set_shell(shell);  // parameter memory and status go to the shell
+  // A body never outlives its shell (a shell killed outright cannot tell it to stop).
+  self->monitor(shell);
+  self->set_down_handler([=](caf::down_msg& dm) {
+    if (dm.source == shell.address()) self->quit(dm.reason);
+  });
   body->start(*rt);
   rt->flush();
   if (*running) start_loop();

@@ -22,7 +22,7 @@ std::string subsystem_of(const std::string& kind) {
 caf::actor SupShared::subsystem(const std::string& name) {
   std::lock_guard<std::mutex> g(m);
   auto it = subsystems.find(name);
-  return it == subsystems.end() ? caf::actor{} : it->second;
+  return it == subsystems.end() ? caf::actor{} : caf::actor_cast<caf::actor>(it->second);
 }
 
 supervision::ChildSpec module_child(NodeContextPtr ctx, caf::actor_addr node, const msg::ModuleSpec& spec,
@@ -65,7 +65,7 @@ supervision::ChildSpec subsystem_child(const std::string& sub, NodeContextPtr ct
     f.period_s = ctx->restart_window_s;
     auto s = supervision::spawn_supervisor(parent, f, std::move(kids));
     std::lock_guard<std::mutex> g(shared->m);
-    shared->subsystems[sub] = s;
+    shared->subsystems[sub] = s.address();
     return s;
   };
   return c;

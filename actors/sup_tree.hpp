@@ -42,7 +42,7 @@ struct SupShared {
   };
   std::mutex m;
   std::map<std::string, Module> modules;          // modules placed in the tree
-  std::map<std::string, caf::actor> subsystems;   // current subsystem supervisors
+  std::map<std::string, caf::actor_addr> subsystems;  // current subsystem supervisors (weak: no cycle)
   caf::actor subsystem(const std::string& name);
 };
 using SupSharedPtr = std::shared_ptr<SupShared>;

@@ -15,7 +15,7 @@
 namespace cog::apps {
 
 int cmd_node(int argc, char** argv) {
-  Args args(argc, argv, 2, {"example"}, {"name", "listen", "seed", "threads", "db", "checkpoint-every", "rack"});
+  Args args(argc, argv, 2, {"example", "restore"}, {"name", "listen", "seed", "threads", "db", "checkpoint-every", "rack"});
   std::shared_ptr<const msg::Rack> rack;
   std::string listen = args.get("listen", "127.0.0.1:4242");
   if (args.has("rack")) {  // one node of a rack: its name picks its address and its peers
@@ -42,6 +42,7 @@ int cmd_node(int argc, char** argv) {
   opts.threads = static_cast<int>(args.get_int("threads", 0));
   opts.node.db_dir = args.get("db", opts.node.db_dir);
   opts.node.rack = rack;
+  opts.node.restore_on_start = args.flag("restore");  // --restore: come back from the latest checkpoint in --db
   // --checkpoint-every N: a periodic checkpoint into --db every N robot-minutes.
   opts.node.checkpoint_every_min = args.get_double("checkpoint-every", 0);
   COG_REQUIRE(std::isfinite(opts.node.checkpoint_every_min) && opts.node.checkpoint_every_min >= 0,

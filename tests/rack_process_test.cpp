@@ -77,6 +77,13 @@ TEST(RackProcess, BootPlacesModulesAcrossNodesAndALostNodeIsMarkedLost) {
   auto bad = run_cog({"sok", "connect", "example/sine:STATE.out", "example/sumx:STATE.in", "--node", a1});
   EXPECT_NE(bad.exit_code, 0);
 
+  // n1 takes a checkpoint of its own modules (their connections to n2 included).
+  const auto db = (fs::path(rack.file).parent_path() / "rack_n1_db").string();
+  fs::remove_all(db);
+  auto dump = run_cog({"sok", "dump", "--db", db, "--node", a1});
+  ASSERT_EQ(dump.exit_code, 0) << dump.err;
+  EXPECT_NE(dump.out.find("4 modules"), std::string::npos) << dump.out;
+
   // n1 dies: n2 runs on, n1's modules are lost there.
   n1.stop(SIGKILL);
   n2.wait_for("peer n1 lost");
@@ -86,6 +93,20 @@ TEST(RackProcess, BootPlacesModulesAcrossNodesAndALostNodeIsMarkedLost) {
   EXPECT_EQ((*module(after, "example/sum"))["state"], "running");
   // n2 still answers the control plane and takes new work.
   EXPECT_EQ(run_cog({"sok", "spawn", "accumulator", "late", "--node", a2}).exit_code, 0);
+
+  // n1 returns from its latest checkpoint; its modules reconnect to example/sum on n2.
+  Daemon back({"node", "--rack", rack.file, "--name", "n1", "--db", db, "--restore"}, "listening on");
+  EXPECT_NE(back.wait_for("restored checkpoint").find("4 modules, 3 connections"), std::string::npos);
+  n2.wait_for("peer n1 connected");
+  back.wait_for("peer n2 connected");
+  auto echo2 = run_cog({"sok", "echo", "example/sum:STATE.sum", "--count", "5", "--node", a2});
+  ASSERT_EQ(echo2.exit_code, 0) << echo2.err;
+  auto again = ls_json(a2);
+  EXPECT_EQ((*module(again, "example/noise"))["state"], "remote");
+  EXPECT_EQ((*module(again, "example/sum"))["connections"].size(), 2u);
+  const auto n1ls = ls_json(a1);
+  ASSERT_NE(module(n1ls, "example/smooth"), nullptr);
+  EXPECT_EQ((*module(n1ls, "example/smooth"))["connections"].size(), 2u);
 }
 
 TEST(RackProcess, BadRackFilesAreRefusedInOneLine) {
