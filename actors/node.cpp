@@ -828,6 +828,9 @@ caf::behavior node_fun(node_actor* self, NodeContextPtr ctx, NodeOptions opts) {
       std::fprintf(stderr, "cog node: the supervision tree gave up (%s); modules are no longer restarted\n",
                    caf::to_string(dm.reason).c_str());
       st.tree = caf::actor{};
+      for (auto& [name, rp] : st.pending_kill)
+        rp.deliver(reply_error(name + "'s shell was killed and its supervisors gave up restarting it"));
+      st.pending_kill.clear();
       return;
     }
     if (st.locator && dm.source == st.locator.address()) {
