@@ -105,7 +105,7 @@ void validate(const Scenario& s) {
       COG_REQUIRE(ok.count(m.count().what()), "measurement " << m.name() << ": unknown count '" << m.count().what() << "'");
     } else if (m.has_mover_r2()) {
       COG_REQUIRE(m.mover_r2().state() == "arm" || m.mover_r2().state() == "hand", "measurement " << m.name() << ": state arm or hand");
-    } else if (!m.has_goal_shift()) {
+    } else if (!m.has_goal_shift() && !m.has_onsets()) {
       COG_REQUIRE(false, "measurement " << m.name() << ": no kind");
     }
   }
@@ -237,6 +237,33 @@ double measure(const Run& run, const scenario::Measurement& m, nlohmann::json& e
       hits += std::any_of(ent.begin(), ent.end(), [&](double x) { return x >= e.t && x <= e.t + within; });
     }
     extra[m.name() + "_n"] = n;
+    return n ? static_cast<double>(hits) / n : 0.0;
+  }
+  if (m.has_onsets()) {
+    const double within = m.onsets().within_s() > 0 ? m.onsets().within_s() : 5.0;
+    int n = 0, hits = 0;
+    for (const auto& e : tr.events) {
+      if (!in_phase(e) || !stimulus_match(e.kind, m.onsets().stimulus())) continue;
+      ++n;
+      hits += std::any_of(tr.events.begin(), tr.events.end(), [&](const TrainerEvent& o) {
+        return o.kind.rfind("onset:", 0) == 0 && o.t >= e.t && o.t <= e.t + within;
+      });
+    }
+    extra[m.name() + "_n"] = n;
+    // Baseline: the same fraction for stimulus-free windows of within_s in the phase.
+    std::vector<double> stim, ons;
+    for (const auto& e : tr.events) {
+      if (!in_phase(e)) continue;
+      if (e.kind.rfind("present:", 0) == 0 || e.kind == "tap") stim.push_back(e.t);
+      if (e.kind.rfind("onset:", 0) == 0) ons.push_back(e.t);
+    }
+    int windows = 0, with_onset = 0;
+    for (double w = t0; w + within <= std::min(t1, run.phase_spans.back().second); w += within) {
+      if (std::any_of(stim.begin(), stim.end(), [&](double x) { return x >= w - 2 * within && x < w + within; })) continue;
+      ++windows;
+      with_onset += std::any_of(ons.begin(), ons.end(), [&](double x) { return x >= w && x < w + within; });
+    }
+    extra[m.name() + "_baseline"] = windows ? static_cast<double>(with_onset) / windows : 0.0;
     return n ? static_cast<double>(hits) / n : 0.0;
   }
   if (m.has_spontaneous()) {

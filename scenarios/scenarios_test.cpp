@@ -100,6 +100,8 @@ TEST(Experiments, ShapingFast) {
   SCOPED_TRACE(j.dump(2));
   EXPECT_GT(j["raise_rad"].get<double>(), 0);
   EXPECT_GT(j["triggered"].get<double>(), 0);
+  // The ball starts actions more often than the actors' own random onsets do.
+  EXPECT_GT(j["triggered"].get<double>(), j["counts"]["triggered_baseline"].get<double>() + 0.2);
 }
 }  // namespace
 }  // namespace cog::pamet

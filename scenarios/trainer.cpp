@@ -90,11 +90,10 @@ TrainerOutput ScenarioTrainer::step(const TrainerInput& in) {
   }
   if (acting) last_acting_t_ = t;
   const bool onset = acting && !acting_prev_, end = !acting && acting_prev_;
-  if (onset) {
-    std::string who;
-    for (const auto& [name, a] : reg_->actors)
-      if (a.active && !a.expired) who += (who.empty() ? "" : "+") + name;
-    events.push_back({t, "onset:" + who, index_});
+  for (const auto& [name, a] : reg_->actors) {  // each actor's onsets (others may be active)
+    bool& was = actor_active_[name];
+    if (a.active && !a.expired && !was) events.push_back({t, "onset:" + name, index_});
+    was = a.active && !a.expired;
   }
   acting_prev_ = acting;
   if (index_ >= 0) {

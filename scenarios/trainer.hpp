@@ -65,6 +65,7 @@ class ScenarioTrainer : public TrainerHook {
   // guide state per rule: cycle start
   std::vector<double> guide_next_;
   double next_log_ = 0;
+  std::map<std::string, bool> actor_active_;
 };
 
 }  // namespace cog::pamet
