@@ -223,6 +223,59 @@ TEST(PametModules, ControllerGrabsTheFirstActiveVelocitySource) {
   EXPECT_GT(last_t, 4.0);
 }
 
+// emo/happy at 40 Hz: a steady touch x on one channel settles at R ≈ x (τ = 2 s).
+class VectorSourceBody : public Body {
+ public:
+  void on_tick(BodyContext& ctx) override {
+    msg::Vector v;
+    v.set_t(ctx.now());
+    for (int i = 0; i < 6; ++i) v.add_v(i == 3 ? 0.6 : 0.0);
+    ctx.emit("OUT", actors::make_payload(std::move(v)));
+  }
+};
+class RewardProbeBody : public Body {
+ public:
+  void on_input(BodyContext& ctx, std::size_t port) override {
+    double t;
+    std::vector<double> v;
+    actors::payload_values(ctx.take(port), t, v);
+    auto& log = ctx.services().get<ProbeLog>("probe")->entries;
+    log.push_back({t, "reward", 0, v});
+  }
+};
+
+TEST(PametModules, HappySettlesAtTheSteadyTouchWithATwoSecondTimeConstant) {
+  actors::KindRegistry r;
+  register_pamet_kinds(r);
+  r.add({"test/touch", "", [](const msg::ModuleSpec&) {
+           actors::ModuleDecl d;
+           d.ports.push_back(actors::outport("OUT", actors::vector_type(6)));
+           d.rate_hz = 50;
+           return d;
+         },
+         [](const msg::ModuleSpec&) { return std::make_unique<VectorSourceBody>(); }});
+  r.add({"test/reward", "", [](const msg::ModuleSpec&) {
+           actors::ModuleDecl d;
+           d.ports.push_back(actors::inport("IN", actors::vector_type(1)));
+           return d;
+         },
+         [](const msg::ModuleSpec&) { return std::make_unique<RewardProbeBody>(); }});
+  actors::Runtime rt(Fixture::opts(1), r);
+  auto probe = std::make_shared<ProbeLog>();
+  rt.services().put("probe", probe);
+  ASSERT_TRUE(rt.spawn("test/touch", "touch").ok());
+  ASSERT_TRUE(rt.spawn("emo/happy", "emo/happy").ok());
+  ASSERT_TRUE(rt.spawn("test/reward", "rew").ok());
+  ASSERT_TRUE(rt.connect("touch:OUT", "emo/happy:STATE.tactile").ok());
+  ASSERT_TRUE(rt.connect("emo/happy:STATE.reward", "rew:IN").ok());
+  rt.advance(20.0, 0.005);
+  const auto& e = probe->entries;
+  ASSERT_NEAR(static_cast<double>(e.size()), 800.0, 2.0);  // 40 Hz for 20 s
+  // After one τ (2 s = 80 steps) R ≈ 0.6·(1 − e^−1) = 0.379; after 20 s ≈ 0.6.
+  EXPECT_NEAR(e[80].v[0], 0.6 * (1 - std::exp(-1.0)), 0.02);
+  EXPECT_NEAR(e.back().v[0], 0.6, 0.01);
+}
+
 TEST(PametModules, BadParametersAreRefusedAndChangeNothing) {
   Fixture f;
   EXPECT_FALSE(f.rt.spawn("pamet/movers", "m", {{"group", "left_leg"}}).ok());
