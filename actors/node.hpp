@@ -14,6 +14,16 @@
 // one error, dangling connections, names already running, bad parameters, mismatched
 // port types: nothing is spawned), then spawns every module by kind with its parameter
 // memory and restart count and re-makes every connection.
+// Supervision (actors/sup_tree.hpp): every shell is a transient worker of its subsystem's
+// supervisor under the node's root supervisor. KILL with shell=true kills the shell
+// outright; the reply comes once the supervisor's new shell is back with its parameter
+// memory (the last the shell reported) and its connections (the node's records). TREE
+// answers the rendered supervision tree with restart counts. The node leaves after its
+// tree has stopped every shell.
+// Racks (actors/cluster.hpp): with NodeOptions::rack set, connections whose ends are on
+// different nodes are made by the source's node (rconnect to the destination's node);
+// peers are watched and their modules listed as "remote" or "lost"; restore_on_start
+// brings a returning node's modules back from its latest checkpoint and reconnects them.
 #include <caf/all.hpp>
 
 #include "actors/node_context.hpp"
