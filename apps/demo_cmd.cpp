@@ -2,6 +2,7 @@
 // experiment "curriculum"); before that, it boots a node with the example network in
 // virtual time, prints sok space, and runs the meso reproductions.
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 
@@ -40,6 +41,35 @@ int example_demo(std::uint64_t seed) {
   return 0;
 }
 
+// One row per curriculum stage: its criteria, rewards given, robot time, report.
+void print_summary(const nlohmann::json& j) {
+  std::cout << "\nchapter-7 curriculum summary\n";
+  std::printf("  %-16s %-10s %8s %10s  %s\n", "stage", "criteria", "rewards", "robot_s", "metrics");
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (!it->is_object()) continue;
+    const auto& st = *it;
+    int pass = 0, total = 0;
+    if (st.contains("criteria"))
+      for (auto c = st["criteria"].begin(); c != st["criteria"].end(); ++c) {
+        ++total;
+        pass += c->get<bool>() ? 1 : 0;
+      }
+    std::string metrics;
+    for (const char* k : {"precision", "recall", "elbow_r2", "thumb_r2", "hit_rate", "false_rate", "correct_rate",
+                          "wrong_rate", "raise_rad", "triggered"})
+      if (st.contains(k) && st[k].is_number()) {
+        char buf[48];
+        std::snprintf(buf, sizeof buf, "%s%s=%.3g", metrics.empty() ? "" : " ", k, st[k].get<double>());
+        metrics += buf;
+      }
+    const double rewards = st.contains("rewards") && st["rewards"].is_number() ? st["rewards"].get<double>() : 0;
+    const double robot_s = st.contains("robot_time_s") ? st["robot_time_s"].get<double>() : 0;
+    std::printf("  %-16s %3d/%-6d %8.0f %10.0f  %s\n", it.key().c_str(), pass, total, rewards, robot_s,
+                metrics.c_str());
+    if (st.contains("report")) std::cout << "  " << std::string(16, ' ') << " report: " << st["report"].get<std::string>() << "\n";
+  }
+}
+
 }  // namespace
 
 int cmd_demo(int argc, char** argv) {
@@ -54,8 +84,17 @@ int cmd_demo(int argc, char** argv) {
   ctx.out_dir = args.get("out", std::string(bin ? bin : "build") + "/experiments");
   const auto names = reg.names();
   if (std::find(names.begin(), names.end(), "curriculum") != names.end()) {
-    const auto j = reg.get("curriculum").run(ctx);
-    std::cout << j.dump(2) << "\n";
+    // The curriculum's stages, one by one with a progress line each.
+    nlohmann::json j = nlohmann::json::object();
+    for (const char* stage : {"movers", "pointing", "visual-triggers", "postures", "shaping"}) {
+      const auto s0 = std::chrono::steady_clock::now();
+      std::cout << "[demo] " << stage << ": " << reg.get(stage).description << " ..." << std::flush;
+      j[stage] = reg.get(stage).run(ctx);
+      std::cout << " done in " << std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count()
+                << " s (robot time " << j[stage].value("robot_time_s", 0.0) << " s)" << std::endl;
+    }
+    if (args.flag("json")) std::cout << j.dump(2) << "\n";
+    print_summary(j);
   } else {
     example_demo(seed);
     std::cout << "\nthesis reproductions:\n";
