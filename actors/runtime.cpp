@@ -1,5 +1,7 @@
 #include "actors/runtime.hpp"
 
+#include <cstdio>
+
 #include "actors/atoms.hpp"
 #include "actors/payload_inspect.hpp"
 #include "common/check.hpp"
@@ -58,9 +60,17 @@ Runtime::Runtime(RuntimeOptions opts, const KindRegistry& kinds) : opts_(std::mo
 }
 
 Runtime::~Runtime() {
-  if (node_) caf::anon_send_exit(node_, caf::exit_reason::user_shutdown);
   if (opts_.deterministic) {
+    if (node_) caf::anon_send_exit(node_, caf::exit_reason::user_shutdown);
     run();
+  } else if (node_) {
+    // Real mode: wait (bounded) for the node, which leaves after its supervision tree.
+    caf::scoped_actor self{*sys_};
+    self->monitor(node_);
+    self->send_exit(node_, caf::exit_reason::user_shutdown);
+    bool down = false;
+    self->receive([&](const caf::down_msg&) { down = true; }, caf::after(std::chrono::seconds(10)) >> [] {});
+    if (!down) std::fprintf(stderr, "cog: the node did not stop within 10 s\n");
   }
   node_ = caf::actor{};
 }

@@ -4,6 +4,8 @@
 #include <benchmark/benchmark.h>
 
 #include <atomic>
+#include <cstdio>
+#include <cstdlib>
 #include <condition_variable>
 #include <fstream>
 #include <mutex>
@@ -118,20 +120,24 @@ RuntimeOptions real_opts() {
   return o;
 }
 
-// Sends one Vector to a module's inport from outside (a "go" signal).
-void poke(Runtime& rt, const std::string& module, std::uint32_t port_index) {
-  auto info = rt.ls();
-  (void)info;
+// Sends one Vector to a module's inport from outside (a "go" signal). Registration at
+// the locator is asynchronous, so the lookup is retried until the module is there.
+caf::actor find_shell(Runtime& rt, const std::string& module) {
   caf::scoped_actor self{rt.system()};
-  // Look up the shell via a tap-less path: the node's module table is private, so ask
-  // the locator for the shell handle.
-  caf::actor loc;
-  self->request(rt.node(), caf::infinite, locator_atom::value, query_atom::value)
-      .receive([&](caf::actor a) { loc = a; }, [](caf::error&) {});
   caf::actor shell;
-  self->request(loc, caf::infinite, lookup_atom::value, module)
-      .receive([&](const std::string&, caf::actor s) { shell = s; }, [](caf::error&) {});
-  self->send(shell, data_atom::value, port_index, std::uint64_t{1}, sample_payload());
+  for (int attempt = 0; attempt < 10000 && !shell; ++attempt) {
+    caf::actor loc;
+    self->request(rt.node(), caf::infinite, locator_atom::value, query_atom::value)
+        .receive([&](caf::actor a) { loc = a; }, [](caf::error&) {});
+    if (!loc) continue;
+    self->request(loc, caf::infinite, lookup_atom::value, module)
+        .receive([&](const std::string&, caf::actor s) { shell = s; }, [](caf::error&) {});
+  }
+  if (!shell) throw std::runtime_error("bench: " + module + " never registered at the locator");
+  return shell;
+}
+void poke(const caf::actor& shell, std::uint32_t port_index) {
+  caf::anon_send(shell, data_atom::value, port_index, std::uint64_t{1}, sample_payload());
 }
 
 // ------------------------------------------------------------ throughput ----
@@ -163,16 +169,20 @@ void BM_RawCafThroughput(benchmark::State& state) {
 BENCHMARK(BM_RawCafThroughput)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void port_throughput(benchmark::State& state, const std::string& arb) {
-  auto kinds = bench_kinds();
-  Runtime rt(real_opts(), kinds);
+  // Real-mode Runtime teardown can stall in CAF's actor_system destructor (an open
+  // issue noted in docs/benchmarks.md); the benchmark leaks its runtimes and the
+  // process ends with _Exit.
+  static auto* kinds = new KindRegistry(bench_kinds());
+  auto& rt = *new Runtime(real_opts(), *kinds);
   auto latch = std::make_shared<Latch>();
   rt.services().put("bench.latch", latch);
   rt.spawn("bench/burst", "src");
   rt.spawn("bench/sink", "dst", {{"arb", arb}});
   rt.connect("src:STATE.out", "dst:STATE.in");
+  const auto src = find_shell(rt, "src");
   for (auto _ : state) {
     latch->arm(kBurst);
-    poke(rt, "src", 0);
+    poke(src, 0);
     latch->wait();
   }
   state.SetItemsProcessed(state.iterations() * kBurst);
@@ -220,17 +230,18 @@ void BM_RawCafRoundTrip(benchmark::State& state) {
 BENCHMARK(BM_RawCafRoundTrip)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_PortRoundTrip(benchmark::State& state) {
-  auto kinds = bench_kinds();
-  Runtime rt(real_opts(), kinds);
+  static auto* kinds = new KindRegistry(bench_kinds());
+  auto& rt = *new Runtime(real_opts(), *kinds);  // leaked: see port_throughput
   auto latch = std::make_shared<Latch>();
   rt.services().put("bench.latch", latch);
   rt.spawn("bench/ping", "ping");
   rt.spawn("bench/echo", "echo");
   rt.connect("ping:STATE.out", "echo:STATE.in");
   rt.connect("echo:STATE.out", "ping:STATE.in");
+  const auto ping = find_shell(rt, "ping");
   for (auto _ : state) {
     latch->arm(kRounds);
-    poke(rt, "ping", 0);
+    poke(ping, 0);
     latch->wait();
     rt.control([] {
       msg::ControlRequest r;
@@ -274,7 +285,7 @@ void BM_SpawnIdleModules(benchmark::State& state) {
     rt->ls();  // every shell has answered: all bodies exist
     state.PauseTiming();
     bytes_per_module = static_cast<double>(rss_bytes() - before) / n;
-    rt.reset();
+    rt.release();  // leaked: see port_throughput
     state.ResumeTiming();
   }
   state.SetItemsProcessed(state.iterations() * n);
@@ -285,4 +296,11 @@ BENCHMARK(BM_SpawnIdleModules)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRe
 }  // namespace
 }  // namespace cog::actors
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  std::fflush(stdout);
+  std::fflush(stderr);
+  std::_Exit(0);  // the leaked runtimes are not torn down
+}

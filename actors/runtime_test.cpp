@@ -50,6 +50,14 @@ class ProbeBody : public Body {
   int n_ = 0;
 };
 
+// A body that emits three copies of every input in one callback (a batch).
+class TripleBody : public Body {
+ public:
+  void on_input(BodyContext& ctx, std::size_t port) override {
+    for (int i = 0; i < 3; ++i) ctx.emit(ctx.port("STATE.out"), ctx.take(port));
+  }
+};
+
 KindRegistry& kinds() {
   static KindRegistry reg = [] {
     KindRegistry r;
@@ -61,6 +69,14 @@ KindRegistry& kinds() {
                        return d;
                      },
                      [](const msg::ModuleSpec&) { return std::make_unique<FragileBody>(); }});
+    r.add(ModuleKind{"test/triple", "emits three copies of each input in one callback",
+                     [](const msg::ModuleSpec&) {
+                       ModuleDecl d;
+                       d.ports.push_back(inport("STATE.in", vector_type(0)));
+                       d.ports.push_back(outport("STATE.out", vector_type(0)));
+                       return d;
+                     },
+                     [](const msg::ModuleSpec&) { return std::make_unique<TripleBody>(); }});
     r.add(ModuleKind{"test/probe", "reports what arrives",
                      [](const msg::ModuleSpec& s) {
                        ModuleDecl d;
@@ -153,6 +169,20 @@ TEST(Runtime, MismatchedTypesAreRefusedNamingBoth) {
   EXPECT_FALSE(rt.spawn("signal", "bad", {{"rate", "NaN"}}).ok());
   EXPECT_THROW(rt.connect("nocolon", "age:CTL.adjust"), InputError);
   EXPECT_EQ(rt.ls().modules_size(), 3);
+}
+
+TEST(Runtime, ABatchOfEmissionsArrivesWhole) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("signal", "src", {{"shape", "constant"}, {"rate", "10"}}).ok());
+  ASSERT_TRUE(rt.spawn("test/triple", "x3").ok());
+  ASSERT_TRUE(rt.spawn("accumulator", "acc").ok());
+  ASSERT_TRUE(rt.spawn("accumulator", "acc2").ok());
+  ASSERT_TRUE(rt.connect("src:STATE.out", "x3:STATE.in").ok());
+  ASSERT_TRUE(rt.connect("x3:STATE.out", "acc:STATE.in").ok());
+  ASSERT_TRUE(rt.connect("x3:STATE.out", "acc2:STATE.in").ok());
+  rt.advance(1.0);
+  EXPECT_DOUBLE_EQ(sum_of(rt.ls(), "acc"), 30.0);  // 10 inputs × 3 copies each
+  EXPECT_DOUBLE_EQ(sum_of(rt.ls(), "acc2"), 30.0);
 }
 
 TEST(Runtime, OutportFansOutToEveryConnection) {
