@@ -101,6 +101,22 @@ void body_muscles_set_damping(const BodyMusclesParams& p, BodyMusclesState& s, c
   s.postural.damping = part(p, b, true);
 }
 
+void body_muscles_set_coupling(BodyMusclesParams& p, BodyMusclesState& s, bool complex, const Eigen::VectorXd& theta) {
+  std::shared_ptr<const SkeletalModel> model;
+  if (complex)
+    model = cog_complex_coupling();
+  else
+    model = cog_simple_coupling();
+  MspringsParams main = p.main, postural = p.postural;
+  MspringsState ms = s.main, ps = s.postural;
+  msprings_set_skeleton(main, ms, model, theta);
+  msprings_set_skeleton(postural, ps, model, theta);
+  p.main = std::move(main);
+  p.postural = std::move(postural);
+  s.main = std::move(ms);
+  s.postural = std::move(ps);
+}
+
 void body_muscles_set_bias(const BodyMusclesParams& p, BodyMusclesState& s, const Eigen::VectorXd& f0) {
   msprings_set_bias(p.main, s.main, f0);
   s.main.bias = part(p, f0, false);

@@ -59,6 +59,11 @@ bool body_muscles_command(const BodyMusclesParams& p, BodyMusclesState& s, Maske
 void body_muscles_set_damping(const BodyMusclesParams& p, BodyMusclesState& s, const Eigen::VectorXd& b);
 void body_muscles_set_bias(const BodyMusclesParams& p, BodyMusclesState& s, const Eigen::VectorXd& f0);
 
+/// Swaps the skeletal model at run time (complex: Appendix A geometry; else pulleys),
+/// keeping each muscle's deflection at θ (17 rad) so torques do not jump. All or
+/// nothing: throws cog::InputError and changes nothing on a bad θ.
+void body_muscles_set_coupling(BodyMusclesParams& p, BodyMusclesState& s, bool complex, const Eigen::VectorXd& theta);
+
 /// One 500 Hz step at time t (s), length dt (s), angles θ (rad) and velocities θ̇ (rad/s):
 /// issues the tonic and hold commands, steps both aggregates and returns the joint
 /// torques (N·m) clamped to the motors' limits. Throws like msprings_step.

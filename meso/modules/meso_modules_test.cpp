@@ -126,6 +126,32 @@ TEST(MspringsModule, ElbowCommandGivesSpringTorqueThenGoesLimpOnSilence) {
       << rig.info("motor/msprings").status();
 }
 
+TEST(MspringsModule, SkeletalModelSwitchesAtRunTimeWithoutATorqueJump) {
+  Rig rig({{"torso_k", "0"}, {"hold", "1"}});
+  rig.theta[kElbow] = 0.6;
+  auto coup = std::make_shared<Source>();
+  rig.rt.services().put("coup", coup);
+  Rig::ok(rig.rt.spawn("test/source", "coup", {{"channel", "coup"}, {"dim", "1"}, {"rate", "10"}}));
+  Rig::ok(rig.rt.connect("coup:OUT", "motor/msprings:CTL.coupling"));
+  auto tau = rig.sink("motor/msprings:STATE.torque", 17);
+  rig.cmd->make = [](double t) { return masked(t, 1u << kEl, t < 0.5 ? -0.5 : 0.0, 10.0); };
+  rig.rt.advance(1.0);
+  const double before = last(*tau, kElbow);
+  ASSERT_LT(before, -1.0);
+  EXPECT_NE(rig.info("motor/msprings").status().find("coupling=simple"), std::string::npos);
+  coup->make = [](double t) { return vec(t, {1.0}); };
+  rig.rt.advance(0.2);
+  EXPECT_NE(rig.info("motor/msprings").status().find("coupling=complex"), std::string::npos)
+      << rig.info("motor/msprings").status();
+  // The deflection is kept: the elbow torque changes only by the models' moment arms.
+  EXPECT_LT(std::abs(last(*tau, kElbow) - before), 0.5 * std::abs(before));
+  EXPECT_LT(last(*tau, kElbow), 0.0);
+  coup->make = [](double t) { return vec(t, {0.5}); };  // neither model: refused, counted
+  rig.rt.advance(0.2);
+  EXPECT_NE(rig.info("motor/msprings").status().find("CTL.coupling takes 0"), std::string::npos);
+  EXPECT_NE(rig.info("motor/msprings").status().find("coupling=complex"), std::string::npos);
+}
+
 TEST(MspringsModule, HoldKeepsTheElbowSpringWhenTheStreamStops) {
   Rig rig({{"torso_k", "0"}, {"hold", "1"}});
   rig.theta[kElbow] = 0.3;

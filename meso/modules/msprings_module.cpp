@@ -41,6 +41,7 @@ ModuleDecl declare(const msg::ModuleSpec& s) {
   d.ports.push_back(inport("VEL.muscles", type_of("cog.msg.MaskedCommand"), "masked_merge"));
   d.ports.push_back(inport("CTL.damping", vector_type(kCogMuscles, muscle_labels())));
   d.ports.push_back(inport("CTL.bias", vector_type(kCogMuscles, muscle_labels())));
+  d.ports.push_back(inport("CTL.coupling", vector_type(1, {"complex"})));  // 0 pulleys, 1 Appendix A
   d.ports.push_back(outport("STATE.torque", vector_type(kCogJoints, joint_labels())));
   for (const char* n : {"STATE.length", "STATE.force", "STATE.discomfort", "STATE.efficiency"})
     d.ports.push_back(outport(n, vector_type(kCogMuscles, muscle_labels())));
@@ -54,12 +55,12 @@ ModuleDecl declare(const msg::ModuleSpec& s) {
 
 class MspringsBody : public Body {
  public:
-  explicit MspringsBody(const msg::ModuleSpec& s) : c_(config(s)) {}
+  explicit MspringsBody(const msg::ModuleSpec& s) : c_(config(s)), complex_(param_int(s, "complex", 0) == 1) {}
 
   void start(BodyContext& ctx) override {
     for (const char* n : {"STATE.theta", "STATE.torso", "VEL.muscles", "CTL.damping", "CTL.bias", "STATE.torque",
                           "STATE.length", "STATE.force", "STATE.discomfort", "STATE.efficiency", "STATE.joints",
-                          "STATE.arm", "STATE.hand"})
+                          "STATE.arm", "STATE.hand", "CTL.coupling"})
       port_.push_back(ctx.port(n));
     ctx.set_status("waiting for STATE.theta and STATE.torso");
   }
@@ -77,6 +78,17 @@ class MspringsBody : public Body {
       cmd.velocity = Eigen::Map<const Eigen::VectorXd>(m->velocity().data(), m->velocity_size());
       cmd.stiffness = Eigen::Map<const Eigen::VectorXd>(m->stiffness().data(), m->stiffness_size());
       body_muscles_command(c_.muscles, s_, cmd, ctx.now());
+    } else if (port == port_[13]) {  // switch the skeletal model at run time
+      const auto* v = ctx.take(port).as<msg::Vector>();
+      if (!ready_ || !v || v->v_size() != 1 || (v->v(0) != 0.0 && v->v(0) != 1.0)) {
+        ++s_.rejected;
+        s_.last_rejection = "CTL.coupling takes 0 (simple) or 1 (complex)";
+        return;
+      }
+      const bool complex = v->v(0) == 1.0;
+      if (complex == complex_) return;
+      body_muscles_set_coupling(c_.muscles, s_, complex, th_prev_);
+      complex_ = complex;
     } else if (port == port_[3] || port == port_[4]) {
       const auto* v = ctx.take(port).as<msg::Vector>();
       if (!ready_ || !v) return;
@@ -148,7 +160,8 @@ class MspringsBody : public Body {
     int active = 0;
     for (int i = 0; i < k.size(); ++i) active += k[i] > 1e-3;
     char buf[96];
-    std::snprintf(buf, sizeof buf, "stiff=%d accepted=%llu rejected=%llu", active,
+    std::snprintf(buf, sizeof buf, "coupling=%s stiff=%d accepted=%llu rejected=%llu", complex_ ? "complex" : "simple",
+                  active,
                   static_cast<unsigned long long>(s_.accepted), static_cast<unsigned long long>(s_.rejected));
     std::string st = buf;
     if (ignored_) st += " ignored=" + std::to_string(ignored_);
@@ -157,6 +170,7 @@ class MspringsBody : public Body {
   }
 
   MspringsConfig c_;
+  bool complex_;
   BodyMusclesState s_;
   std::vector<std::size_t> port_;
   bool ready_ = false;
