@@ -1,6 +1,8 @@
 // `cog node`: runs a node in real time until SIGINT/SIGTERM or `cog sok` asks it to stop.
 #include <cmath>
 #include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <thread>
 
@@ -68,7 +70,11 @@ int cmd_node(int argc, char** argv) {
   pthread_kill(waiter.native_handle(), SIGTERM);
   waiter.join();
   std::cout << "node " << opts.node_name << " stopped" << std::endl;
-  return 0;
+  // The node and its supervision tree are down and every checkpoint write was synced
+  // (persistence is SIGKILL-safe), so the process ends here: CAF's actor_system
+  // destructor can wait forever on a utility actor after a busy shutdown (seen in CI).
+  std::fflush(nullptr);
+  std::_Exit(0);
 }
 
 }  // namespace cog::apps
