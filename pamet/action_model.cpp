@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "common/check.hpp"
+#include "pamet/merge_models.hpp"
 
 namespace cog::pamet {
 
@@ -149,26 +150,9 @@ void merge_into(ActionModel& a, const ActionModel& b) {
 MergeDecision incorporate(const ActionModellerParams& p, ActionModellerState& st, const ActionModel& m) {
   validate(p);
   validate(m);
-  COG_CHECK(st.models.size() == st.ids.size(), "action modeller: ids out of step with models");
-  double best = std::numeric_limits<double>::infinity();
-  std::size_t bi = 0;
-  for (std::size_t i = 0; i < st.models.size(); ++i) {
-    const double d = model_distance(st.models[i], m);
-    if (d < best) { best = d; bi = i; }
-  }
-  MergeDecision dec;
-  if (best < p.merge_sigma) {
-    merge_into(st.models[bi], m);
-    dec.merged = true;
-    dec.index = bi;
-    dec.id = st.ids[bi];
-    return dec;
-  }
-  st.models.push_back(m);
-  st.ids.push_back(st.next_id++);
-  dec.index = st.models.size() - 1;
-  dec.id = st.ids.back();
-  return dec;
+  return merge_or_register(st.models, st.ids, st.next_id, m, p.merge_sigma,
+                           [](const auto& a, const auto& b) { return model_distance(a, b); },
+                           [](auto& into, const auto& from) { merge_into(into, from); });
 }
 
 bool record_action_sample(const ActionModellerParams& p, ActionBatch& b, const std::vector<double>& s,

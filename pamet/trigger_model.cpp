@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "common/check.hpp"
+#include "pamet/merge_models.hpp"
 
 namespace cog::pamet {
 
@@ -231,26 +232,9 @@ void merge_into(TriggerModel& a, const TriggerModel& b) {
 MergeDecision incorporate(const TriggerModellerParams& p, TriggerModellerState& st, const TriggerModel& m) {
   validate(p);
   validate(m);
-  COG_CHECK(st.models.size() == st.ids.size(), "trigger modeller: ids out of step with models");
-  double best = std::numeric_limits<double>::infinity();
-  std::size_t bi = 0;
-  for (std::size_t i = 0; i < st.models.size(); ++i) {
-    const double dist = model_distance(st.models[i], m);
-    if (dist < best) { best = dist; bi = i; }
-  }
-  MergeDecision dec;
-  if (best < p.merge_sigma) {
-    merge_into(st.models[bi], m);
-    dec.merged = true;
-    dec.index = bi;
-    dec.id = st.ids[bi];
-    return dec;
-  }
-  st.models.push_back(m);
-  st.ids.push_back(st.next_id++);
-  dec.index = st.models.size() - 1;
-  dec.id = st.ids.back();
-  return dec;
+  return merge_or_register(st.models, st.ids, st.next_id, m, p.merge_sigma,
+                           [](const auto& a, const auto& b) { return model_distance(a, b); },
+                           [](auto& into, const auto& from) { merge_into(into, from); });
 }
 
 void validate(const TriggerParams& p) {
