@@ -743,7 +743,7 @@ void try_peer(node_actor* self, const std::string& name) {
   auto& st = self->state;
   if (!st.opts.rack || st.peers.count(name) || !(st.ctx->node_name < name)) return;
   const auto& rn = rack_node(*st.opts.rack, name);
-  auto mm = self->home_system().middleman().actor_handle();
+  auto mm = connector(self->home_system());  // TLS when the node has certificates
   self->request(mm, std::chrono::seconds(5), caf::connect_atom::value, rn.host(), static_cast<std::uint16_t>(rn.port()))
       .then(
           [=](const caf::node_id&, caf::strong_actor_ptr& p, const std::set<std::string>&) {

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "actors/cluster.hpp"
 #include "actors/node.hpp"
 #include "messages/control.pb.h"
 
@@ -19,6 +20,7 @@ struct RuntimeOptions {
   std::uint64_t seed = 1;
   bool deterministic = false;  // test_coordinator + virtual time
   bool network = false;        // load CAF's middleman (TCP)
+  NetOptions net;              // with network: TLS files and tuning (actors/cluster.hpp)
   bool digest = false;         // hash every delivered message
   NodeOptions node;
   int threads = 0;             // real mode: scheduler threads (0 = CAF default)

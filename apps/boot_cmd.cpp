@@ -17,19 +17,19 @@
 namespace cog::apps {
 
 int cmd_boot(int argc, char** argv) {
-  Args args(argc, argv, 2, {"example"}, {"rack"});
-  COG_REQUIRE(args.has("rack") && args.positional().empty(), "usage: cog boot --rack FILE [--example]");
+  Args args(argc, argv, 2, {"example"}, {"rack", "certs"});
+  COG_REQUIRE(args.has("rack") && args.positional().empty(), "usage: cog boot --rack FILE [--example] [--certs DIR]");
   const auto rack = actors::load_rack(args.get("rack", ""));
   caf::actor_system_config cfg;
   actors::add_cog_types(cfg);
-  cfg.load<caf::io::middleman>();
+  actors::configure_network(cfg, tool_net(args));
   cfg.set("logger.verbosity", caf::atom("quiet"));
   caf::actor_system sys{cfg};
   std::map<std::string, caf::actor> nodes;
   for (const auto& n : rack.nodes()) {
-    auto a = sys.middleman().remote_actor(n.host(), static_cast<std::uint16_t>(n.port()));
+    auto a = actors::reach_node(sys, n.host(), static_cast<std::uint16_t>(n.port()));
     COG_REQUIRE(a, "node " << n.name() << " at " << n.host() << ":" << n.port() << " is not reachable: "
-                           << sys.render(a.error()));
+                           << actors::reach_error(sys, a.error()));
     nodes[n.name()] = *a;
   }
   caf::scoped_actor self{sys};

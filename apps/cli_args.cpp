@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 
 #include "common/check.hpp"
 
@@ -78,6 +79,14 @@ std::pair<std::string, std::uint16_t> parse_host_port(const std::string& s) {
   }
   COG_REQUIRE(p >= 0 && p <= 65535, "bad port in '" << s << "'");
   return {host, static_cast<std::uint16_t>(p)};
+}
+
+actors::NetOptions tool_net(const Args& args) {
+  actors::NetOptions net;
+  const char* env = std::getenv("COG_CERTS");
+  const std::string dir = args.has("certs") ? args.get("certs", "") : env && *env ? std::string(env) : std::string();
+  if (!dir.empty()) net.tls = actors::load_tls(dir, "client");
+  return net;
 }
 
 double parse_duration_s(const std::string& s) {

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "actors/cluster.hpp"
+
 namespace cog::apps {
 
 class Args {
@@ -29,6 +31,10 @@ class Args {
 
 /// Splits "HOST:PORT"; throws cog::InputError when malformed.
 std::pair<std::string, std::uint16_t> parse_host_port(const std::string& s);
+
+/// The network options of a tool (`cog sok`, `cog boot`): TLS with the client identity
+/// of the cluster directory in --certs, else of $COG_CERTS, else plain TCP.
+actors::NetOptions tool_net(const Args& args);
 
 /// Parses a duration like "90", "90s", "1.5m", "2h", "250ms" into seconds.
 double parse_duration_s(const std::string& s);

@@ -8,11 +8,12 @@
 namespace {
 void usage() {
   std::cerr << "usage: cog <command> [options]\n"
-               "  node [--name N] [--listen HOST:PORT] [--example] [--db DIR] [--checkpoint-every MIN]\n"
-               "                                                      run a node in real time\n"
+               "  node (--certs DIR | --insecure) [--name N] [--listen HOST:PORT] [--example] [--db DIR]\n"
+               "       [--checkpoint-every MIN] [--rack FILE [--restore]]  run a node in real time\n"
                "  sok ls|connect|disconnect|spawn|kill [--shell|--hold [--for D]]|suspend|resume|exit|echo|\n"
-               "      tree|dump [--db DIR]|restore [--db DIR] [--id ID]|shutdown ... [--node HOST:PORT]\n"
-               "  boot --rack FILE [--example]                        connect a rack's nodes and place modules\n"
+               "      tree|dump [--db DIR]|restore [--db DIR] [--id ID]|shutdown ... [--node HOST:PORT] [--certs DIR]\n"
+               "  boot --rack FILE [--example] [--certs DIR]          connect a rack's nodes and place modules\n"
+               "  cluster init DIR [--rack FILE] [--days N]           make a cluster CA and node/tool certificates\n"
                "  checkpoint ls|rm ID [--db DIR]                      list or remove checkpoints\n"
                "  sim --seed S --duration D [--digest]                the example network in virtual time\n"
                "  kinds                                               list module kinds\n"
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
     if (cmd == "sok") return cog::apps::cmd_sok(argc, argv);
     if (cmd == "checkpoint") return cog::apps::cmd_checkpoint(argc, argv);
     if (cmd == "boot") return cog::apps::cmd_boot(argc, argv);
+    if (cmd == "cluster") return cog::apps::cmd_cluster(argc, argv);
     if (cmd == "sim") return cog::apps::cmd_sim(argc, argv);
     if (cmd == "kinds") return cog::apps::cmd_kinds(argc, argv);
     if (cmd == "experiment") return cog::apps::cmd_experiment(argc, argv);

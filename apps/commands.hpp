@@ -15,6 +15,7 @@ int cmd_node(int argc, char** argv);
 int cmd_sok(int argc, char** argv);
 int cmd_checkpoint(int argc, char** argv);
 int cmd_boot(int argc, char** argv);
+int cmd_cluster(int argc, char** argv);
 int cmd_sim(int argc, char** argv);
 int cmd_kinds(int argc, char** argv);
 int cmd_experiment(int argc, char** argv);

@@ -17,7 +17,13 @@
 namespace cog::apps {
 
 int cmd_node(int argc, char** argv) {
-  Args args(argc, argv, 2, {"example", "restore"}, {"name", "listen", "seed", "threads", "db", "checkpoint-every", "rack"});
+  Args args(argc, argv, 2, {"example", "restore", "insecure"},
+            {"name", "listen", "seed", "threads", "db", "checkpoint-every", "rack", "certs"});
+  // Only cluster members get in: TLS with the node's certificate, or an explicit --insecure.
+  COG_REQUIRE(!(args.has("certs") && args.flag("insecure")), "--certs and --insecure exclude each other");
+  COG_REQUIRE(args.has("certs") || args.flag("insecure"),
+              "a node needs --certs DIR (a cluster directory made by `cog cluster init`), or --insecure for a "
+              "development rack on loopback");
   std::shared_ptr<const msg::Rack> rack;
   std::string listen = args.get("listen", "127.0.0.1:4242");
   if (args.has("rack")) {  // one node of a rack: its name picks its address and its peers
@@ -28,6 +34,8 @@ int cmd_node(int argc, char** argv) {
     listen = me.host() + ":" + std::to_string(me.port());
   }
   const auto [host, port] = parse_host_port(listen);
+  actors::NetOptions net;
+  if (args.has("certs")) net.tls = actors::load_tls(args.get("certs", ""), args.get("name", "node"));
   // Signals are taken by one thread with sigwait, so no handler runs inside CAF's threads.
   sigset_t set;
   sigemptyset(&set);
@@ -41,6 +49,7 @@ int cmd_node(int argc, char** argv) {
   opts.node_name = args.get("name", "node");
   opts.seed = static_cast<std::uint64_t>(args.get_int("seed", 1));
   opts.network = true;
+  opts.net = net;
   opts.threads = static_cast<int>(args.get_int("threads", 0));
   opts.node.db_dir = args.get("db", opts.node.db_dir);
   opts.node.rack = rack;
@@ -50,11 +59,12 @@ int cmd_node(int argc, char** argv) {
   COG_REQUIRE(std::isfinite(opts.node.checkpoint_every_min) && opts.node.checkpoint_every_min >= 0,
               "--checkpoint-every takes robot minutes > 0");
   actors::Runtime rt(opts, kinds);
-  auto bound = rt.system().middleman().publish(rt.node(), port, host.c_str(), true);
+  auto bound = actors::publish_node(rt.system(), rt.node(), host, port);
   COG_REQUIRE(bound, "cannot listen on " << host << ":" << port << ": " << rt.system().render(bound.error()));
   if (args.flag("example")) {
     rt.build(actors::example_network_modules(), actors::example_network_connections());
   }
+  if (!net.tls) std::cerr << "cog node: --insecure: no TLS, any process that reaches " << host << " can join" << std::endl;
   std::cout << "node " << opts.node_name << " listening on " << host << ":" << *bound << std::endl;
   std::thread waiter([&] {
     int sig = 0;

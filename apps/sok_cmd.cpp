@@ -23,14 +23,14 @@ struct Client {
   std::unique_ptr<caf::actor_system> sys;
   caf::actor node;
 
-  explicit Client(const std::string& where) {
+  Client(const std::string& where, const actors::NetOptions& net) {
+    const auto [host, port] = parse_host_port(where);
     actors::add_cog_types(cfg);
-    cfg.load<caf::io::middleman>();
+    actors::configure_network(cfg, net);
     cfg.set("logger.verbosity", caf::atom("quiet"));
     sys = std::make_unique<caf::actor_system>(cfg);
-    const auto [host, port] = parse_host_port(where);
-    auto n = sys->middleman().remote_actor(host, port);
-    COG_REQUIRE(n, "cannot reach a node at " << where << ": " << sys->render(n.error()));
+    auto n = actors::reach_node(*sys, host, port);
+    COG_REQUIRE(n, "cannot reach a node at " << where << ": " << actors::reach_error(*sys, n.error()));
     node = *n;
   }
 
@@ -127,13 +127,14 @@ int echo(Client& client, const std::string& ref, long count) {
 }  // namespace
 
 int cmd_sok(int argc, char** argv) {
-  Args args(argc, argv, 2, {"json", "hold", "shell"}, {"node", "count", "for", "db", "id"});
+  Args args(argc, argv, 2, {"json", "hold", "shell"}, {"node", "count", "for", "db", "id", "certs"});
   const auto& pos = args.positional();
   COG_REQUIRE(!pos.empty(),
               "usage: cog sok ls|connect|disconnect|spawn|kill|suspend|resume|exit|echo|tree|dump|restore|shutdown ... "
               "[--node HOST:PORT]");
   const std::string verb = pos[0];
   const std::string where = args.get("node", "127.0.0.1:4242");
+  const auto net = tool_net(args);
   msg::ControlRequest req;
   using Op = msg::ControlRequest;
   auto need_module = [&]() {
@@ -185,12 +186,12 @@ int cmd_sok(int argc, char** argv) {
     req.set_op(Op::SHUTDOWN);
   } else if (verb == "echo") {
     COG_REQUIRE(pos.size() == 2, "usage: cog sok echo MODULE:PORT [--count N]");
-    Client client(where);
+    Client client(where, net);
     return echo(client, pos[1], args.get_int("count", 0));
   } else {
     throw InputError("unknown sok command '" + verb + "'");
   }
-  Client client(where);  // after the request is parsed: bad input is refused without a node
+  Client client(where, net);  // after the request is parsed: bad input is refused without a node
   const auto reply = client.call(req);
   if (!reply.ok()) throw InputError(reply.error().empty() ? "the node refused the request" : reply.error());
   if (verb == "ls") {

@@ -63,7 +63,7 @@ TEST(CheckpointProcess, DumpKillFreshNodeRestore) {
   nlohmann::json before;
   double frozen = 0;
   {
-    Daemon node({"node", "--name", "n1", "--listen", "127.0.0.1:0", "--example", "--db", db}, "listening on");
+    Daemon node({"node", "--insecure", "--name", "n1", "--listen", "127.0.0.1:0", "--example", "--db", db}, "listening on");
     const auto addr = addr_of(node);
     ASSERT_EQ(run_cog({"sok", "spawn", "signal", "one", "shape=constant", "rate=100", "--node", addr}).exit_code, 0);
     ASSERT_EQ(run_cog({"sok", "spawn", "accumulator", "mine", "--node", addr}).exit_code, 0);
@@ -85,7 +85,7 @@ TEST(CheckpointProcess, DumpKillFreshNodeRestore) {
   EXPECT_EQ(ls.out.rfind("1  robot_time=", 0), 0u) << ls.out;
   EXPECT_NE(ls.out.find("modules=7"), std::string::npos) << ls.out;
 
-  Daemon fresh({"node", "--name", "n1", "--listen", "127.0.0.1:0"}, "listening on");
+  Daemon fresh({"node", "--insecure", "--name", "n1", "--listen", "127.0.0.1:0"}, "listening on");
   const auto addr = addr_of(fresh);
   EXPECT_EQ(ls_json(addr).size(), 0u);
   auto r = run_cog({"sok", "restore", "--db", db, "--node", addr});
@@ -113,7 +113,7 @@ TEST(CheckpointProcess, DumpKillFreshNodeRestore) {
 TEST(CheckpointProcess, BadStoresGiveOneClearLine) {
   const auto garbage = scratch("garbage");
   { std::ofstream(garbage + "/CURRENT") << "junk\n"; }
-  Daemon node({"node", "--name", "n1", "--listen", "127.0.0.1:0", "--example"}, "listening on");
+  Daemon node({"node", "--insecure", "--name", "n1", "--listen", "127.0.0.1:0", "--example"}, "listening on");
   const auto addr = addr_of(node);
   const auto before = ls_json(addr);
   for (const auto& args : std::vector<std::vector<std::string>>{
@@ -131,7 +131,7 @@ TEST(CheckpointProcess, BadStoresGiveOneClearLine) {
 }
 
 TEST(CheckpointProcess, HeldBodyIsEndedByResume) {
-  Daemon node({"node", "--name", "n1", "--listen", "127.0.0.1:0", "--example"}, "listening on");
+  Daemon node({"node", "--insecure", "--name", "n1", "--listen", "127.0.0.1:0", "--example"}, "listening on");
   const auto addr = addr_of(node);
   ASSERT_EQ(run_cog({"sok", "kill", "example/sum", "--hold", "--node", addr}).exit_code, 0);
   EXPECT_EQ((*module(ls_json(addr), "example/sum"))["state"], "held");
@@ -142,7 +142,7 @@ TEST(CheckpointProcess, HeldBodyIsEndedByResume) {
 }
 
 TEST(CheckpointProcess, KilledShellIsRestoredByItsSupervisor) {
-  Daemon node({"node", "--name", "n1", "--listen", "127.0.0.1:0", "--example"}, "listening on");
+  Daemon node({"node", "--insecure", "--name", "n1", "--listen", "127.0.0.1:0", "--example"}, "listening on");
   const auto addr = addr_of(node);
   ASSERT_EQ(run_cog({"sok", "echo", "example/sum:STATE.sum", "--count", "5", "--node", addr}).exit_code, 0);
   const auto before = ls_json(addr);

@@ -29,7 +29,7 @@ double first_sum(const nlohmann::json& m) {
 }
 
 TEST(NodeProcess, SokDrivesARealNode) {
-  Daemon node({"node", "--name", "n1", "--listen", "127.0.0.1:0", "--example"}, "listening on");
+  Daemon node({"node", "--insecure", "--name", "n1", "--listen", "127.0.0.1:0", "--example"}, "listening on");
   ASSERT_GT(node.port(), 0) << node.ready_line();
   const std::string addr = "127.0.0.1:" + std::to_string(node.port());
 

@@ -46,6 +46,7 @@ Run run_cog(const std::vector<std::string>& args) {
     close(out[0]);
     close(err[0]);
     auto v = argv_of(bin, args);
+    unsetenv("COG_CERTS");  // tests name their certificates explicitly
     execv(bin.c_str(), v.data());
     _exit(127);
   }
@@ -85,6 +86,7 @@ Daemon::Daemon(const std::vector<std::string>& args, const std::string& ready_ma
     dup2(out[1], 1);
     close(out[0]);
     auto v = argv_of(bin, args);
+    unsetenv("COG_CERTS");  // tests name their certificates explicitly
     execv(bin.c_str(), v.data());
     _exit(127);
   }

@@ -52,8 +52,8 @@ Rack write_rack() {
 
 TEST(RackProcess, BootPlacesModulesAcrossNodesAndALostNodeIsMarkedLost) {
   const auto rack = write_rack();
-  Daemon n1({"node", "--rack", rack.file, "--name", "n1"}, "listening on");
-  Daemon n2({"node", "--rack", rack.file, "--name", "n2"}, "listening on");
+  Daemon n1({"node", "--insecure", "--rack", rack.file, "--name", "n1"}, "listening on");
+  Daemon n2({"node", "--insecure", "--rack", rack.file, "--name", "n2"}, "listening on");
   const auto a1 = "127.0.0.1:" + std::to_string(rack.p1);
   const auto a2 = "127.0.0.1:" + std::to_string(rack.p2);
   auto boot = run_cog({"boot", "--rack", rack.file, "--example"});
@@ -95,7 +95,7 @@ TEST(RackProcess, BootPlacesModulesAcrossNodesAndALostNodeIsMarkedLost) {
   EXPECT_EQ(run_cog({"sok", "spawn", "accumulator", "late", "--node", a2}).exit_code, 0);
 
   // n1 returns from its latest checkpoint; its modules reconnect to example/sum on n2.
-  Daemon back({"node", "--rack", rack.file, "--name", "n1", "--db", db, "--restore"}, "listening on");
+  Daemon back({"node", "--insecure", "--rack", rack.file, "--name", "n1", "--db", db, "--restore"}, "listening on");
   EXPECT_NE(back.wait_for("restored checkpoint").find("4 modules, 3 connections"), std::string::npos);
   n2.wait_for("peer n1 connected");
   back.wait_for("peer n2 connected");
@@ -117,12 +117,12 @@ TEST(RackProcess, BadRackFilesAreRefusedInOneLine) {
                                   std::string("nodes { name: \"a\" host: \"h\" port: 1 } nodes { name: \"a\" host: \"h\" port: 2 }"),
                                   std::string("nodes { name: \"a\" host: \"h\" port: 1 } placements { prefix: \"x\" node: \"b\" }")}) {
     std::ofstream(f) << text;
-    auto r = run_cog({"node", "--rack", f.string(), "--name", "a"});
+    auto r = run_cog({"node", "--insecure", "--rack", f.string(), "--name", "a"});
     EXPECT_NE(r.exit_code, 0) << text;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
   std::ofstream(f) << "nodes { name: \"a\" host: \"127.0.0.1\" port: 1 }";
-  auto r = run_cog({"node", "--rack", f.string(), "--name", "zz"});
+  auto r = run_cog({"node", "--insecure", "--rack", f.string(), "--name", "zz"});
   EXPECT_NE(r.err.find("no node 'zz' in the rack (nodes: a)"), std::string::npos) << r.err;
 }
 
