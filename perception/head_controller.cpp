@@ -22,7 +22,11 @@ HeadVelocities head_controller_step(const HeadControllerParams& p, HeadControlle
               "head controller: target pixel must be finite");
   // centering_step checks the pose and dt; work on a copy of the state so a refusal changes nothing.
   CenteringState next = s.centering;
-  const CenteringCommand c = centering_step(p.centering, next, in.pose, in.dt);
+  CenteringCommand c = centering_step(p.centering, next, in.pose, in.dt);
+  if (!in.target_valid && p.still_without_target) {
+    next = CenteringState{};
+    c = CenteringCommand{};
+  }
   const EyeVelocity servo = in.target_valid ? eye_servo(p.servo, camera, in.target_pixel) : EyeVelocity{};
   const EyeVelocity vor = vor_step(p.vor, in.gyro, c.neck_pan, c.neck_tilt);
   s.centering = next;

@@ -20,6 +20,11 @@ struct HeadControllerParams {
   EyeServoParams servo;
   CenteringParams centering;
   VorParams vor;
+  /// Thesis §4.2.4: "the eyes and head are stationary for a few moments before a new
+  /// target is acquired". When true, a period without a target pauses the centering
+  /// reflex too (its timers restart), so the head holds still until the tracker has a new
+  /// target; the VOR still runs. False: centering goes on without a target.
+  bool still_without_target = true;
 };
 
 /// State of the composed controller (the centering reflex's timers).
@@ -41,7 +46,8 @@ struct HeadControllerInput {
 void validate(const HeadControllerParams& p);
 
 /// One period: neck pan/tilt from centering; eye pans = servo + counter-rotation + VOR
-/// (left eye + vergence); eye tilt likewise; neck roll and lean 0. Bad input ->
+/// (left eye + vergence); eye tilt likewise; neck roll and lean 0. Without a target (and
+/// still_without_target) only the VOR moves the eyes. Bad input ->
 /// cog::InputError, state unchanged.
 HeadVelocities head_controller_step(const HeadControllerParams& p, HeadControllerState& s, const CameraModel& camera,
                                     const HeadControllerInput& in);

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <iomanip>
 #include <memory>
 #include <string>
 #include <vector>
@@ -321,7 +323,10 @@ SceneResult attention_scene(Rig& rig, const std::string& dir, const std::string&
 /// full 3 s while the trainer waves a toy in view.
 VisionParams loop_vision_params() {
   VisionParams p = make_vision_params();
-  p.switch_saliency_ratio = 0.5;
+  p.switch_saliency_ratio = 0.8;
+  p.tracker.min_patch_std = 6;
+  p.tracker.max_relative_error = 0.8;
+  p.attention.initial_weights[static_cast<std::size_t>(Filter::kVividness)] = 2.0;
   return p;
 }
 
@@ -332,30 +337,12 @@ struct Looker {
   HeadControllerState hs;
   bool use_left = false;
   bool move_head = true;  ///< false: vision only, the head holds still
-  /// Motion gating (thesis §4.2.4: "the motion detection algorithm is useless when the eyes
-  /// are moving"): while the head turned the image centre by more than this many pixels
-  /// since the last frame, the motion filter's attention weight is 0 for the frame (our
-  /// reading of the gate; 0 = no gating). Without it the robot's own small eye movements
-  /// make edge flicker everywhere, which wins attention at weight 2.
-  double motion_gate_px = 0.5;
-  bool has_last = false;
-  HeadPose last_pose{};
-  long gated_frames = 0;
   cv::Mat last_rgb;
 
   VisionOutput frame(Rig& rig) {
     last_rgb = rig.render("right_wide");
     const cv::Mat left = use_left ? rig.render("left_wide") : cv::Mat();
     const HeadPose pose = rig.head_pose();
-    if (motion_gate_px > 0) {
-      const cv::Point2d centre(0.5 * (vp.width - 1), 0.5 * (vp.height - 1));
-      const bool moving = has_last && cv::norm(expected_pixel_shift(vp.camera, last_pose, pose, Eye::kRight, centre)) > motion_gate_px;
-      const auto m = static_cast<std::size_t>(Filter::kMotion);
-      set_weight(vp.attention, vs.attention, Filter::kMotion, moving ? 0.0 : vp.attention.initial_weights[m]);
-      if (moving) ++gated_frames;
-    }
-    last_pose = pose;
-    has_last = true;
     const VisionOutput o = vision_step(vp, vs, last_rgb, pose, left);
     if (!move_head) return o;
     HeadControllerInput in;
@@ -497,8 +484,6 @@ nlohmann::json tracking_experiment(const ExperimentContext& ctx) {
   rig.set_head(table_pose());
   Looker look;
   look.use_left = true;
-  // No motion gating here: the carried toy is found by its motion (and the trainer's hand).
-  look.motion_gate_px = 0;
   // The trainer carries the red ball up from the table to places left and right of the
   // head, holds it, and puts it back; each trip passes through the view.
   struct Trip {
@@ -521,24 +506,36 @@ nlohmann::json tracking_experiment(const ExperimentContext& ctx) {
   long frames = 0, on_ball = 0, on_carried = 0;
   std::vector<double> distances;
   int saved = 0;
+  // Per-frame truth beside what the tracker did (every frame, carried or not).
+  std::ofstream csv(dir + "/trace.csv");
+  csv << "t_s,carried,ball_x_px,ball_y_px,ball_r_px,target_valid,target_x_px,target_y_px,acquired,lost,switched,"
+         "on_ball,on_hand,gaze_error_deg\n"
+      << std::fixed << std::setprecision(3);
   rig.run_until(t_end, [&](double now) {
     const VisionOutput o = look.frame(rig);
     const bool carried = rig.world(ball).z() > table_top + 0.1;  // off the table, in the trainer's hand
+    // The ball's true image (projected from the sim) against the tracker's target pixel.
+    const bool hit_ball = o.target_valid && lands_on(rig, geom_probes(rig, ball), o.tracker.position, 1.0);
+    const bool hit_hand = o.target_valid && lands_on(rig, geom_probes(rig, hand), o.tracker.position, 1.0);
+    GazeSample g;
+    g.time_s = now;
+    g.gaze = rig.camera_gaze();
+    g.target = rig.true_gaze(rig.world(ball));
+    cv::Point2d ball_px(-1, -1);
+    double ball_r = 0;
+    rig.project(rig.world(ball), 0.035, ball_px, ball_r);
+    csv << now << ',' << carried << ',' << ball_px.x << ',' << ball_px.y << ',' << ball_r << ',' << o.target_valid << ','
+        << o.tracker.position.x << ',' << o.tracker.position.y << ',' << o.tracker.acquired << ',' << o.tracker.lost << ','
+        << o.switched << ',' << hit_ball << ',' << hit_hand << ',' << angle_between(g.gaze, g.target) * kDeg << '\n';
     if (!carried) return;
     if (saved < 4 && frames % 30 == 0) {
       write_filter_frames(dir, "t" + std::to_string(saved), look.last_rgb, look.vs, o);
       ++saved;
     }
     ++frames;
-    if (o.target_valid && lands_on(rig, geom_probes(rig, ball), o.tracker.position, 1.0)) ++on_ball;
-    if (o.target_valid && (lands_on(rig, geom_probes(rig, ball), o.tracker.position, 1.0) ||
-                           lands_on(rig, geom_probes(rig, hand), o.tracker.position, 1.0)))
-      ++on_carried;
+    if (hit_ball) ++on_ball;
+    if (hit_ball || hit_hand) ++on_carried;
     if (o.target_distance_m > 0 && std::isfinite(o.target_distance_m)) distances.push_back(o.target_distance_m);
-    GazeSample g;
-    g.time_s = now;
-    g.gaze = rig.camera_gaze();
-    g.target = rig.true_gaze(rig.world(ball));
     trace.push_back(g);
     gaze.points.emplace_back(now, g.gaze.pan * kDeg);
     truth.points.emplace_back(now, g.target.pan * kDeg);
@@ -555,10 +552,9 @@ nlohmann::json tracking_experiment(const ExperimentContext& ctx) {
   chart.write(dir + "/tracking.svg");
   nlohmann::json j;
   // time_on_target: fraction of the frames with the ball in the trainer's hand whose tracker
-  // target lies on the ball or on the hand carrying it (at 0.3 m the ball is ~9 px across
-  // and the skin-toned hand just below it is part of the same salient blob).
-  j["time_on_target"] = frames ? static_cast<double>(on_carried) / frames : 0.0;
-  j["time_on_ball"] = frames ? static_cast<double>(on_ball) / frames : 0.0;
+  // target lies on the ball's true image (projected from the sim, + 1 px), not on the hand.
+  j["time_on_target"] = frames ? static_cast<double>(on_ball) / frames : 0.0;
+  j["time_on_ball_or_hand"] = frames ? static_cast<double>(on_carried) / frames : 0.0;
   j["rms_error_deg"] = sc.rms_error_rad * kDeg;
   j["max_error_deg"] = sc.max_error_rad * kDeg;
   j["gaze_within_tolerance"] = sc.fraction_on_target;
@@ -569,6 +565,7 @@ nlohmann::json tracking_experiment(const ExperimentContext& ctx) {
     j["median_target_distance_m"] = distances[distances.size() / 2];
   }
   j["figure"] = dir + "/tracking.svg";
+  j["trace"] = dir + "/trace.csv";
   return j;
 }
 

@@ -19,6 +19,10 @@ void validate(const TrackerParams& p) {
   COG_REQUIRE(std::isfinite(p.max_rms_error) && p.max_rms_error > 0,
               "TrackerParams.max_rms_error must be > 0, got " << p.max_rms_error);
   COG_REQUIRE(p.max_frames_tracked >= 0, "TrackerParams.max_frames_tracked must be >= 0");
+  COG_REQUIRE(std::isfinite(p.min_patch_std) && p.min_patch_std >= 0 && p.min_patch_std < 128,
+              "TrackerParams.min_patch_std must be in [0, 128), got " << p.min_patch_std);
+  COG_REQUIRE(std::isfinite(p.max_relative_error) && p.max_relative_error >= 0 && p.max_relative_error <= 10,
+              "TrackerParams.max_relative_error must be in [0, 10], got " << p.max_relative_error);
 }
 
 cv::Rect patch_rect(const TrackerParams& p, cv::Point position) {
@@ -26,6 +30,12 @@ cv::Rect patch_rect(const TrackerParams& p, cv::Point position) {
   const int x = std::clamp(position.x - h, 0, p.width - p.patch_size);
   const int y = std::clamp(position.y - h, 0, p.height - p.patch_size);
   return {x, y, p.patch_size, p.patch_size};
+}
+
+double patch_std(const cv::Mat& patch) {
+  cv::Scalar mean, sd;
+  cv::meanStdDev(patch, mean, sd);
+  return (sd[0] + sd[1] + sd[2]) / 3.0;
 }
 
 void tracker_release(TrackerState& s) {
@@ -80,11 +90,13 @@ TrackerOutput tracker_step(const TrackerParams& p, TrackerState& s, const cv::Ma
       const int ddx = loc.x - pred_in_result.x, ddy = loc.y - pred_in_result.y;
       const double ssd = best - 0.01 * (ddx * ddx + ddy * ddy);  // remove the tie-break term
       out.rms_error = std::sqrt(std::max(0.0, ssd) / (p.patch_size * p.patch_size * 3.0));
-      if (out.rms_error <= p.max_rms_error) {
+      const cv::Point tl = area.tl() + loc;
+      const cv::Mat match = rgb(cv::Rect(tl.x, tl.y, p.patch_size, p.patch_size));
+      const double worst = std::max(p.max_rms_error, p.max_relative_error > 0 ? p.max_relative_error * patch_std(s.patch) : 0.0);
+      if (out.rms_error <= worst && (p.min_patch_std <= 0 || patch_std(match) >= p.min_patch_std)) {
         found = true;
-        const cv::Point tl = area.tl() + loc;
         s.position = tl + cv::Point(p.patch_size / 2, p.patch_size / 2);
-        rgb(cv::Rect(tl.x, tl.y, p.patch_size, p.patch_size)).copyTo(s.patch);
+        match.copyTo(s.patch);
         ++s.frames_tracked;
       }
     }
@@ -95,6 +107,11 @@ TrackerOutput tracker_step(const TrackerParams& p, TrackerState& s, const cv::Ma
   }
   if (!s.tracking && attention_valid) {
     const cv::Rect r = patch_rect(p, attention_centre);
+    if (p.min_patch_std > 0 && patch_std(rgb(r)) < p.min_patch_std) {
+      out.refused = true;
+      out.tracking = false;
+      return out;
+    }
     rgb(r).copyTo(s.patch);
     s.position = r.tl() + cv::Point(p.patch_size / 2, p.patch_size / 2);
     s.tracking = true;

@@ -26,6 +26,18 @@ struct TrackerParams {
   /// limit). Our choice, 3 s at 30 Hz, after the thesis' "a new target will usually get
   /// its attention every few seconds"; it keeps the tracker from holding a blank patch forever.
   long max_frames_tracked = 90;
+  /// Texture floor (grey levels, 0..255): a patch whose standard deviation, averaged over
+  /// its three channels, is below this is textureless. Such a patch is not acquired, and a
+  /// match onto one counts as a loss: a blank patch matches itself anywhere on a blank
+  /// surface, so it does not locate anything. 0 = off (the thesis' tracker has no such
+  /// test; ours, for noise-free rendered frames with large flat floors and walls).
+  double min_patch_std = 0;
+  /// Contrast-relative loss threshold: a match is also good enough when its RMS error is at
+  /// most this times the old patch's standard deviation (patch_std). A small high-contrast
+  /// target (a red ball on the blue floor) that moves by a fraction of a pixel changes its
+  /// edge pixels by half its contrast, far above max_rms_error, while a patch that lands on
+  /// a plain background errs by more than its whole contrast. 0 = off (absolute test only).
+  double max_relative_error = 0;
 };
 
 /// The current target.
@@ -45,6 +57,7 @@ struct TrackerOutput {
   bool lost = false;           ///< the previous target was lost this step
   bool acquired = false;       ///< a new target was taken from attention this step
   bool expired = false;        ///< the previous target was dropped after max_frames_tracked
+  bool refused = false;        ///< attention's centre was textureless (see min_patch_std), nothing acquired
   double rms_error = 0;        ///< RMS error of this step's match (grey levels); 0 on acquisition
 };
 
@@ -59,6 +72,9 @@ cv::Rect patch_rect(const TrackerParams& p, cv::Point position);
 /// when `attention_valid`. Bad frame or non-finite shift -> cog::InputError, state unchanged.
 TrackerOutput tracker_step(const TrackerParams& p, TrackerState& s, const cv::Mat& rgb, cv::Point attention_centre,
                            bool attention_valid, cv::Point2f expected_shift);
+
+/// Mean over the channels of the standard deviation of a CV_8UC3 patch (grey levels).
+double patch_std(const cv::Mat& patch);
 
 /// Drops the current target (e.g. when higher levels want a new one).
 void tracker_release(TrackerState& s);

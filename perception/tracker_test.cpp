@@ -1,5 +1,7 @@
 #include "perception/tracker.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "common/check.hpp"
@@ -99,7 +101,75 @@ TEST(Tracker, PatchIsKeptInsideTheFrame) {
   EXPECT_EQ(patch_rect(p, {50, 50}), cv::Rect(47, 47, 6, 6));
 }
 
+TEST(Tracker, TexturelessPatchIsNotAcquiredAndMatchingOntoOneIsALoss) {
+  TrackerParams p;
+  p.min_patch_std = 6;
+  TrackerState s;
+  const cv::Mat grey = testing::flat_frame({128, 128, 128});
+  // Hand-computed: a 6x6 patch, left half 100 and right half 140 in every channel: sd 20.
+  cv::Mat half(6, 6, CV_8UC3, cv::Scalar(100, 100, 100));
+  half(cv::Rect(3, 0, 3, 6)).setTo(cv::Scalar(140, 140, 140));
+  EXPECT_NEAR(patch_std(half), 20.0, 1e-9);
+  EXPECT_EQ(patch_std(grey(cv::Rect(0, 0, 6, 6))), 0.0);
+  TrackerOutput o = tracker_step(p, s, grey, {64, 64}, true, {0, 0});
+  EXPECT_TRUE(o.refused);
+  EXPECT_FALSE(o.acquired);
+  EXPECT_FALSE(s.tracking);
+  const cv::Point c(40, 40);
+  o = tracker_step(p, s, object_frame(c), c, true, {0, 0});
+  ASSERT_TRUE(o.acquired);
+  EXPECT_FALSE(o.refused);
+  // The object is covered by a patch of plain grey close to its mean: still within
+  // max_rms_error? No matter: a match onto a blank patch is a loss whatever its error.
+  p.max_rms_error = 200;
+  o = tracker_step(p, s, grey, {64, 64}, false, {0, 0});
+  EXPECT_TRUE(o.lost);
+  EXPECT_FALSE(o.tracking);
+  // With the test off the same blank match is kept.
+  p.min_patch_std = 0;
+  TrackerState t;
+  tracker_step(p, t, object_frame(c), c, true, {0, 0});
+  o = tracker_step(p, t, grey, {64, 64}, false, {0, 0});
+  EXPECT_FALSE(o.lost);
+}
+
+TEST(Tracker, RelativeErrorKeepsAHighContrastTargetThatMovesBySubpixels) {
+  // A red disc of radius 2.5 on blue, moved by half a pixel right and down (drawn with sub-pixel precision):
+  // its edge pixels change by about half the red/blue contrast.
+  auto frame = [](double x) {
+    cv::Mat f = testing::flat_frame({40, 70, 200});
+    cv::circle(f, cv::Point(cvRound(x * 16), cvRound(x * 16)), 40, cv::Scalar(255, 16, 16), cv::FILLED, cv::LINE_AA, 4);
+    return f;
+  };
+  TrackerParams p;
+  TrackerState abs_only, rel;
+  tracker_step(p, abs_only, frame(50.0), {50, 50}, true, {0, 0});
+  const double sd = patch_std(abs_only.patch);
+  EXPECT_GT(sd, 40.0);
+  p.max_relative_error = 0.8;
+  tracker_step(p, rel, frame(50.0), {50, 50}, true, {0, 0});
+  p.max_relative_error = 0;
+  const TrackerOutput a = tracker_step(p, abs_only, frame(50.5), {50, 50}, false, {0, 0});
+  p.max_relative_error = 0.8;
+  const TrackerOutput b = tracker_step(p, rel, frame(50.5), {50, 50}, false, {0, 0});
+  EXPECT_GT(b.rms_error, 30.0);  // above the absolute limit...
+  EXPECT_LT(b.rms_error, 0.8 * sd);  // ...but well inside the patch's own contrast
+  EXPECT_TRUE(a.lost);
+  EXPECT_FALSE(b.lost);
+  // Onto the plain blue floor: an error above the whole contrast, lost either way.
+  const TrackerOutput c = tracker_step(p, rel, testing::flat_frame({40, 70, 200}), {50, 50}, false, {0, 0});
+  EXPECT_TRUE(c.lost);
+}
+
 TEST(Tracker, BadInputIsRefusedAndStateKept) {
+  {
+    TrackerParams bad;
+    bad.min_patch_std = -1;
+    EXPECT_THROW(validate(bad), InputError);
+    bad.min_patch_std = 0;
+    bad.max_relative_error = NAN;
+    EXPECT_THROW(validate(bad), InputError);
+  }
   TrackerParams p;
   TrackerState s;
   const cv::Point c(30, 40);

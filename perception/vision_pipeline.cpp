@@ -42,6 +42,10 @@ void validate(const VisionParams& p) {
   validate(p.camera);
   validate(p.vergence);
   if (p.log_polar_fovea) validate(p.log_polar);
+  COG_REQUIRE(std::isfinite(p.still_shift_px) && p.still_shift_px >= 0,
+              "VisionParams.still_shift_px must be >= 0, got " << p.still_shift_px);
+  COG_REQUIRE(p.acquire_still_frames >= 0 && p.acquire_still_frames <= 300,
+              "VisionParams.acquire_still_frames must be in [0, 300], got " << p.acquire_still_frames);
   COG_REQUIRE(std::isfinite(p.switch_saliency_ratio) && p.switch_saliency_ratio >= 0 && p.switch_saliency_ratio <= 1,
               "VisionParams.switch_saliency_ratio must be in [0, 1], got " << p.switch_saliency_ratio);
   auto same = [&](int w, int h, const char* what) {
@@ -57,6 +61,13 @@ void validate(const VisionParams& p) {
   same(p.vergence.width, p.vergence.height, "vergence");
 }
 
+double target_saliency(const VisionParams& p, const VisionState& s) {
+  COG_REQUIRE(s.tracker.tracking && !s.attention.map.empty(), "target_saliency: no target or no attention map yet");
+  double best = 0;
+  cv::minMaxLoc(s.attention.map(patch_rect(p.tracker, s.tracker.position)), nullptr, &best);
+  return best;
+}
+
 VisionOutput vision_step(const VisionParams& p, VisionState& s, const cv::Mat& rgb, const HeadPose& pose,
                          const cv::Mat& left) {
   // Validate everything first, so no stage is left half-updated by bad input.
@@ -67,20 +78,32 @@ VisionOutput vision_step(const VisionParams& p, VisionState& s, const cv::Mat& r
     COG_REQUIRE(std::isfinite(pose[i]), "vision: head joint " << kHeadJointNames[i] << " is not finite");
 
   VisionOutput out;
+  if (s.has_pose) {
+    const cv::Point2d centre(0.5 * (p.width - 1), 0.5 * (p.height - 1));
+    out.head_still = cv::norm(expected_pixel_shift(p.camera, s.last_pose, pose, Eye::kRight, centre)) <= p.still_shift_px;
+  }
+  if (!s.has_pose) s.still_frames = p.acquire_still_frames;  // before the first frame the head counts as having been still
+  s.still_frames = out.head_still ? s.still_frames + 1 : 0;
+  out.may_acquire = s.still_frames >= p.acquire_still_frames;
   out.regions[static_cast<std::size_t>(Filter::kVividness)] = vividness_step(p.vividness, s.vividness, rgb);
   out.regions[static_cast<std::size_t>(Filter::kSkin)] = skin_step(p.skin, s.skin, rgb);
   out.regions[static_cast<std::size_t>(Filter::kMotion)] = motion_step(p.motion, s.motion, rgb);
   out.motion_suppressed = s.motion.suppressed;
+  if (p.gate_motion && !out.head_still) {
+    out.regions[static_cast<std::size_t>(Filter::kMotion)].clear();
+    out.motion_gated = true;
+  }
   out.attention = attention_step(p.attention, s.attention, out.regions);
 
   if (s.tracker.tracking && out.attention.valid && p.switch_saliency_ratio > 0 &&
-      s.attention.map.at<float>(s.tracker.position) < p.switch_saliency_ratio * out.attention.value) {
+      target_saliency(p, s) < p.switch_saliency_ratio * out.attention.value) {
     tracker_release(s.tracker);
     out.switched = true;
   }
   if (s.has_pose && s.tracker.tracking)
     out.expected_shift = expected_pixel_shift(p.camera, s.last_pose, pose, Eye::kRight, s.tracker.position);
-  out.tracker = tracker_step(p.tracker, s.tracker, rgb, out.attention.centre, out.attention.valid, out.expected_shift);
+  out.tracker = tracker_step(p.tracker, s.tracker, rgb, out.attention.centre, out.attention.valid && out.may_acquire,
+                             out.expected_shift);
   s.last_pose = pose;
   s.has_pose = true;
 

@@ -32,10 +32,21 @@ struct VisionParams {
   FeatureParams features;
   VergenceParams vergence;        ///< used when a left wide frame is given
   CameraModel camera;             ///< the right (and left) wide camera
-  /// A held target whose saliency has fallen below this fraction of the attention maximum
-  /// is dropped and a new one taken (0 = never). Our addition: without it the tracker can
+  /// A held target whose saliency (target_saliency) has fallen below this fraction of the
+  /// attention maximum is dropped and a new one taken (0 = never). Our addition: without it the tracker can
   /// hold a blank patch where an object used to be (a blank patch always matches itself).
   double switch_saliency_ratio = 0.1;
+  /// The head counts as still in a frame when its motion since the last frame shifted the
+  /// image centre by at most this (pixels, from the two head poses; see expected_pixel_shift).
+  double still_shift_px = 0.5;
+  /// Thesis §4.2.4: "the motion detection algorithm is useless when the eyes are moving".
+  /// When true, in a frame where the head was not still the motion filter's regions are
+  /// dropped (not added to attention, not reported); the filter still sees the frame.
+  bool gate_motion = true;
+  /// Thesis §4.2.4: "the eyes and head are stationary for a few moments before a new target
+  /// is acquired". A new target is taken from attention only once the head has been still
+  /// for this many consecutive frames (0 = at once). 3 frames = 0.1 s at 30 Hz, our choice.
+  int acquire_still_frames = 3;
   bool log_polar_fovea = false;   ///< also produce a log-polar view around the target
   LogPolarParams log_polar;
 };
@@ -63,6 +74,7 @@ struct VisionState {
   TrackerState tracker;
   bool has_pose = false;
   HeadPose last_pose{};
+  long still_frames = 0;  ///< consecutive frames, up to this one, in which the head was still (before the first frame it counts as having been still long enough)
   long frames = 0;
 };
 
@@ -71,6 +83,9 @@ struct VisionOutput {
   FilterRegions regions;                                ///< per filter (Filter order), strongest first
   std::array<std::vector<GazeRegion>, kFilterCount> region_gaze;  ///< regions as shoulder-frame gaze, same order
   bool motion_suppressed = false;                       ///< the motion filter saw too much motion
+  bool head_still = true;                               ///< the head was still since the last frame (see still_shift_px)
+  bool motion_gated = false;                            ///< motion regions were dropped: the head moved (gate_motion)
+  bool may_acquire = true;                              ///< the head was still long enough to take a new target
   AttentionOutput attention;                            ///< the centre of attention (pixels)
   TrackerOutput tracker;                                ///< the tracked target (pixels)
   bool switched = false;                                ///< the held target was dropped as no longer salient
@@ -86,6 +101,11 @@ struct VisionOutput {
 
 /// Checks every stage's parameters and that their frame sizes agree; throws cog::InputError.
 void validate(const VisionParams& p);
+
+/// Saliency of the held target: the attention map's maximum over the target's patch
+/// (saliency units). The patch, not its centre pixel: the tracker often sits on the edge of
+/// a small object, just outside the object's box. Throws cog::InputError without a target.
+double target_saliency(const VisionParams& p, const VisionState& s);
 
 /// Processes one right wide RGB frame seen at head pose `pose` (rad); with a left wide
 /// frame (same size) also the target's disparity, the left eye's vergence velocity and

@@ -114,8 +114,8 @@ TEST(VisionPipeline, AnticipatesImageMotionFromHeadMotion) {
   cv::Mat texture(12, 12, CV_8UC3);
   for (int y = 0; y < 12; ++y)
     for (int x = 0; x < 12; ++x)
-      texture.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<unsigned char>(rng.below(256)), 30,
-                                               static_cast<unsigned char>(rng.below(256)));
+      texture.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<unsigned char>(150 + rng.below(106)), 30,
+                                               static_cast<unsigned char>(30 + rng.below(20)));  // reds of random brightness
   auto frame_at = [&](cv::Point c) {
     cv::Mat f = testing::flat_frame({128, 128, 128});
     texture.copyTo(f(cv::Rect(c.x - 6, c.y - 6, 12, 12)));
@@ -140,6 +140,60 @@ TEST(VisionPipeline, AnticipatesImageMotionFromHeadMotion) {
     EXPECT_FALSE(o.tracker.lost) << "frame " << i;
     EXPECT_LE(dist(o.tracker.position - start, c - cv::Point(30, 64)), 1.0) << "frame " << i;
   }
+}
+
+// Thesis §4.2.4: motion is ignored while the head moves, and a new target is taken only
+// after the head has been still for acquire_still_frames frames.
+TEST(VisionPipeline, MotionIsGatedAndAcquisitionWaitsWhileTheHeadMoves) {
+  VisionParams p = make_vision_params();
+  p.attention.initial_weights = {0.0, 0.0, 2.0};  // motion only
+  VisionState s;
+  HeadPose q = still();
+  cv::Point c(40, 64);
+  VisionOutput o = vision_step(p, s, disc_frame(c, 8, {200, 200, 200}), q);
+  EXPECT_TRUE(o.head_still);
+  // The head turns by 0.05 rad a frame (about 2 px at the centre): the moving disc's
+  // motion regions are dropped and nothing is acquired.
+  for (int i = 0; i < 4; ++i) {
+    q[static_cast<std::size_t>(HeadJoint::kEyeRightPan)] += 0.05;
+    c.x += 3;
+    o = vision_step(p, s, disc_frame(c, 8, {200, 200, 200}), q);
+    EXPECT_FALSE(o.head_still);
+    EXPECT_TRUE(o.motion_gated);
+    EXPECT_TRUE(o.regions[static_cast<std::size_t>(Filter::kMotion)].empty());
+    EXPECT_FALSE(o.may_acquire);
+    EXPECT_FALSE(o.target_valid);
+  }
+  // The head stops; the disc keeps moving. Motion counts again at once, but the target is
+  // acquired only on the third still frame.
+  for (int i = 1; i <= p.acquire_still_frames; ++i) {
+    c.x += 3;
+    o = vision_step(p, s, disc_frame(c, 8, {200, 200, 200}), q);
+    EXPECT_TRUE(o.head_still);
+    EXPECT_FALSE(o.motion_gated);
+    EXPECT_FALSE(o.regions[static_cast<std::size_t>(Filter::kMotion)].empty());
+    EXPECT_EQ(o.may_acquire, i == p.acquire_still_frames) << "still frame " << i;
+    EXPECT_EQ(o.target_valid, i == p.acquire_still_frames) << "still frame " << i;
+  }
+  // Without the gate the same head motion leaves the motion regions in.
+  p.gate_motion = false;
+  q[static_cast<std::size_t>(HeadJoint::kEyeRightPan)] += 0.05;
+  o = vision_step(p, s, disc_frame(c + cv::Point(3, 0), 8, {200, 200, 200}), q);
+  EXPECT_FALSE(o.motion_gated);
+}
+
+TEST(VisionPipeline, TargetSaliencyIsTheMapMaximumOverThePatch) {
+  VisionParams p = make_vision_params();
+  VisionState s;
+  for (int i = 0; i < 3; ++i) vision_step(p, s, disc_frame({40, 90}, 10, {220, 20, 20}), still());
+  ASSERT_TRUE(s.tracker.tracking);
+  s.attention.map.setTo(0);
+  const cv::Rect r = patch_rect(p.tracker, s.tracker.position);
+  s.attention.map.at<float>(r.y + r.height - 1, r.x) = 0.7f;  // a corner of the patch
+  s.attention.map.at<float>(r.y + r.height, r.x) = 5.0f;      // just outside it
+  EXPECT_FLOAT_EQ(target_saliency(p, s), 0.7f);
+  tracker_release(s.tracker);
+  EXPECT_THROW(target_saliency(p, s), InputError);
 }
 
 TEST(VisionPipeline, LeftFrameGivesDisparityVergenceAndDistance) {
@@ -249,6 +303,12 @@ TEST(VisionPipeline, BadInputIsRefusedBeforeAnyStateChanges) {
   p = make_vision_params();
   p.tracker.max_rms_error = -1;  // a late stage's bad parameter must not let early stages run
   EXPECT_THROW(vision_step(p, s, disc_frame({80, 30}, 10, {20, 220, 20}), still()), InputError);
+  p = make_vision_params();
+  p.still_shift_px = -1;
+  EXPECT_THROW(vision_step(p, s, f, still()), InputError);
+  p = make_vision_params();
+  p.acquire_still_frames = -1;
+  EXPECT_THROW(vision_step(p, s, f, still()), InputError);
   EXPECT_EQ(s.frames, 1);
   EXPECT_EQ(cv::norm(map, s.attention.map, cv::NORM_INF), 0.0);
   EXPECT_EQ(s.vividness.regions.size(), 1u);

@@ -54,6 +54,39 @@ TEST(Vividness, GreyFrameHasNoRegionsAndSpeckleIsRemoved) {
   EXPECT_TRUE(vividness_step(p, s, f).empty());
 }
 
+TEST(Vividness, HueSectorsAreCentredOnRed) {
+  // OpenCV hue h is 2 degrees per unit; 12 sectors of 30 degrees, sector 0 = -15..15 degrees.
+  EXPECT_EQ(hue_sector(0, 12), 0);
+  EXPECT_EQ(hue_sector(7, 12), 0);    // 14 degrees
+  EXPECT_EQ(hue_sector(8, 12), 1);    // 16 degrees: orange
+  EXPECT_EQ(hue_sector(173, 12), 0);  // 346 degrees: red again
+  EXPECT_EQ(hue_sector(60, 12), 4);   // 120 degrees: green
+  EXPECT_EQ(hue_sector(120, 12), 8);  // 240 degrees: blue
+  EXPECT_EQ(hue_sector(100, 1), 0);
+}
+
+TEST(Vividness, ARedToyOnTheBlueFloorIsARegionOfItsOwn) {
+  const cv::Mat f = disc_frame({64, 40}, 5, {255, 16, 16}, {40, 70, 200});  // red ball on the blue floor
+  VividnessParams p;
+  VividnessState s;
+  const auto& by_hue = vividness_step(p, s, f);
+  ASSERT_EQ(by_hue.size(), 2u);
+  EXPECT_EQ(by_hue[0].box, cv::Rect(0, 0, 128, 128));  // the floor first (strongest)
+  EXPECT_NEAR(by_hue[1].centre.x, 64.0, 0.01);
+  EXPECT_NEAR(by_hue[1].centre.y, 40.0, 0.01);
+  EXPECT_LE(by_hue[1].box.width, 11);
+  p.hue_sectors = 1;  // all hues together: the ball is lost inside the floor's box
+  EXPECT_EQ(vividness_step(p, s, f).size(), 1u);
+}
+
+TEST(Vividness, SkinAndWoodAreNotVivid) {
+  // The trainer's hand (255, 215, 172) has chroma 83 and the table (171, 124, 78) 93: below 110.
+  VividnessParams p;
+  VividnessState s;
+  EXPECT_TRUE(vividness_step(p, s, disc_frame({64, 64}, 10, {255, 215, 172})).empty());
+  EXPECT_TRUE(vividness_step(p, s, disc_frame({64, 64}, 10, {171, 124, 78})).empty());
+}
+
 TEST(Vividness, BadFrameIsRefusedAndStateKept) {
   VividnessParams p;
   VividnessState s;
@@ -64,6 +97,9 @@ TEST(Vividness, BadFrameIsRefusedAndStateKept) {
   ASSERT_EQ(s.regions.size(), 1u);
   EXPECT_NEAR(s.regions[0].centre.x, 40.0, 0.01);
   p.chroma_threshold = 300;
+  EXPECT_THROW(vividness_step(p, s, flat_frame({0, 0, 0})), InputError);
+  p.chroma_threshold = 110;
+  p.hue_sectors = 0;
   EXPECT_THROW(vividness_step(p, s, flat_frame({0, 0, 0})), InputError);
   EXPECT_EQ(s.regions.size(), 1u);
 }
