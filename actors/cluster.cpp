@@ -137,7 +137,16 @@ void configure_network(caf::actor_system_config& cfg, const NetOptions& opts) {
     cfg.load<caf::openssl::manager>();
   }
   if (opts.low_latency) {
-    // See docs/cluster.md, "Round trip".
+    // See docs/cluster.md, "Round trip": idle scheduler threads block on a condition
+    // variable that every enqueue signals (work stealing polls with 50 µs sleeps), and
+    // the multiplexer thread deserializes incoming messages itself (no worker hop).
+    cfg.set("scheduler.policy", caf::atom("sharing"));
+    cfg.set("middleman.workers", 0);
+  }
+  for (const auto& [key, text] : opts.caf_settings) {
+    auto v = caf::config_value::parse(text);
+    COG_REQUIRE(v, "CAF setting " << key << "=" << text << " does not parse");
+    cfg.set(key, std::move(*v));
   }
 }
 

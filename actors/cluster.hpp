@@ -13,6 +13,7 @@
 #include <caf/io/all.hpp>
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -60,10 +61,12 @@ TlsFiles load_tls(const std::string& dir, const std::string& name);
 /// How a process reaches other nodes. Fields left unset keep CAF's defaults.
 struct NetOptions {
   std::optional<TlsFiles> tls;   // set: TLS with certificates (caf-openssl); else plain TCP
-  bool low_latency = false;      // tune for round trips (see docs/cluster.md, "Round trip")
+  bool low_latency = false;      // tune for round trips: sharing scheduler, no BASP workers (docs/cluster.md)
+  std::map<std::string, std::string> caf_settings;  // more CAF settings, "key" → value text (applied last)
 };
 
-/// Loads the middleman (and the openssl manager with `opts.tls`) into a config.
+/// Loads the middleman (and the openssl manager with `opts.tls`) into a config and applies
+/// the tuning; throws cog::InputError for a caf_settings value that does not parse.
 void configure_network(caf::actor_system_config& cfg, const NetOptions& opts);
 /// Publishes `who` on host:port (TLS when the system has the openssl manager); returns
 /// the bound port (port 0: one the OS picks).

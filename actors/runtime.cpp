@@ -42,6 +42,7 @@ Runtime::Runtime(RuntimeOptions opts, const KindRegistry& kinds) : opts_(std::mo
   if (opts_.deterministic) cfg_->set("scheduler.policy", caf::atom("testing"));
   if (opts_.threads > 0) cfg_->set("scheduler.max-threads", opts_.threads);
   cfg_->set("logger.verbosity", caf::atom("quiet"));
+  COG_REQUIRE(!opts_.deterministic || !opts_.network, "a deterministic runtime has no network");
   if (opts_.network) configure_network(*cfg_, opts_.net);
   sys_ = std::make_unique<caf::actor_system>(*cfg_);
   auto ctx = std::make_shared<NodeContext>();

@@ -83,6 +83,7 @@ std::pair<std::string, std::uint16_t> parse_host_port(const std::string& s) {
 
 actors::NetOptions tool_net(const Args& args) {
   actors::NetOptions net;
+  net.low_latency = true;
   const char* env = std::getenv("COG_CERTS");
   const std::string dir = args.has("certs") ? args.get("certs", "") : env && *env ? std::string(env) : std::string();
   if (!dir.empty()) net.tls = actors::load_tls(dir, "client");

@@ -17,7 +17,7 @@
 namespace cog::apps {
 
 int cmd_node(int argc, char** argv) {
-  Args args(argc, argv, 2, {"example", "restore", "insecure"},
+  Args args(argc, argv, 2, {"example", "restore", "insecure", "caf-defaults"},
             {"name", "listen", "seed", "threads", "db", "checkpoint-every", "rack", "certs"});
   // Only cluster members get in: TLS with the node's certificate, or an explicit --insecure.
   COG_REQUIRE(!(args.has("certs") && args.flag("insecure")), "--certs and --insecure exclude each other");
@@ -35,6 +35,7 @@ int cmd_node(int argc, char** argv) {
   }
   const auto [host, port] = parse_host_port(listen);
   actors::NetOptions net;
+  net.low_latency = !args.flag("caf-defaults");  // --caf-defaults: CAF's own scheduler and middleman settings
   if (args.has("certs")) net.tls = actors::load_tls(args.get("certs", ""), args.get("name", "node"));
   // Signals are taken by one thread with sigwait, so no handler runs inside CAF's threads.
   sigset_t set;
