@@ -11,9 +11,13 @@ cog_test(perception_test
           vision_pipeline_test.cpp experiments_test.cpp head_controller_test.cpp
   DEPS cog_perception)
 
+# What perception_bench and perception_modules_bench share (frames, baseline, JSON output).
+cog_library(cog_perception_bench_support SOURCES bench_frames.cpp
+  DEPS cog_perception benchmark::benchmark nlohmann_json::nlohmann_json)
+
 cog_bench(perception_bench
   SOURCES vision_bench.cpp
-  DEPS cog_perception nlohmann_json::nlohmann_json)
+  DEPS cog_perception_bench_support)
 
 add_subdirectory(modules)
 

@@ -56,31 +56,35 @@ TEST(HeadController, ClosedLoopFixatesAndCentres) {
   EXPECT_LT(std::abs(in.pose[idx(HeadJoint::kEyeRightPan)]), 0.03);
 }
 
+/// Both eyes panned by `eye_pan` (rad), a target at the image centre, nothing else moving.
+HeadControllerInput eyes_off_centre(double eye_pan) {
+  HeadControllerInput in;
+  in.pose.fill(0.0);
+  in.pose[idx(HeadJoint::kEyeLeftPan)] = in.pose[idx(HeadJoint::kEyeRightPan)] = eye_pan;
+  in.target_valid = true;
+  in.target_pixel = {63.5, 63.5};
+  return in;
+}
+
 TEST(HeadController, WithoutATargetTheHeadHoldsStill) {
   // Thesis §4.2.4: the eyes and head are stationary before a new target is acquired.
   HeadControllerParams p;
   p.centering.delay_s = 0.0;
   HeadControllerState s;
-  CameraModel cam;
-  HeadControllerInput in;
-  in.pose.fill(0.0);
-  in.pose[idx(HeadJoint::kEyeLeftPan)] = 0.3;
-  in.pose[idx(HeadJoint::kEyeRightPan)] = 0.3;  // eyes off-centre
-  in.target_valid = true;
-  in.target_pixel = {63.5, 63.5};
-  HeadVelocities v = head_controller_step(p, s, cam, in);
-  EXPECT_NEAR(v[idx(HeadJoint::kNeckPan)], 0.6, 1e-12);  // centering with a target
+  HeadControllerInput in = eyes_off_centre(0.3);
+  HeadVelocities v = head_controller_step(p, s, CameraModel{}, in);
+  EXPECT_NEAR(v[idx(HeadJoint::kNeckPan)], 0.6, 1e-12);  // centering (2 /s x 0.3 rad) with a target
   in.target_valid = false;
-  v = head_controller_step(p, s, cam, in);
+  v = head_controller_step(p, s, CameraModel{}, in);
   for (std::size_t j = 0; j < kHeadJoints; ++j) EXPECT_EQ(v[j], 0.0) << kHeadJointNames[j];
   EXPECT_EQ(s.centering.off_centre_pan_s, 0.0);  // the reflex starts over with the next target
   in.gyro = {0, 0, 0.5};  // the VOR still works
-  v = head_controller_step(p, s, cam, in);
+  v = head_controller_step(p, s, CameraModel{}, in);
   EXPECT_NEAR(v[idx(HeadJoint::kEyeRightPan)], -0.5, 1e-12);
   EXPECT_EQ(v[idx(HeadJoint::kNeckPan)], 0.0);
-  p.still_without_target = false;  // the old behaviour: centering goes on
+  p.still_without_target = false;  // the other reading: centering goes on without a target
   in.gyro = {0, 0, 0};
-  v = head_controller_step(p, s, cam, in);
+  v = head_controller_step(p, s, CameraModel{}, in);
   EXPECT_NEAR(v[idx(HeadJoint::kNeckPan)], 0.6, 1e-12);
 }
 

@@ -326,6 +326,7 @@ VisionParams loop_vision_params() {
   p.switch_saliency_ratio = 0.8;
   p.tracker.min_patch_std = 6;
   p.tracker.max_relative_error = 0.8;
+  p.acquire_still_frames = 2;
   p.attention.initial_weights[static_cast<std::size_t>(Filter::kVividness)] = 2.0;
   return p;
 }

@@ -37,6 +37,16 @@ TEST(RenderedExperiments, TrackingHoldsTheToyMostOfTheTime) {
   EXPECT_GT(j.at("frames").get<long>(), 50) << j.dump();
   EXPECT_GT(j.at("time_on_target").get<double>(), 0.5) << j.dump();
   EXPECT_LT(j.at("rms_error_deg").get<double>(), 30.0) << j.dump();
+  // time_on_target counts the ball's own image only; with the carrying hand it can only grow.
+  EXPECT_GE(j.at("time_on_ball_or_hand").get<double>(), j.at("time_on_target").get<double>());
+  EXPECT_TRUE(std::filesystem::exists(j.at("trace").get<std::string>()));
+}
+
+TEST(RenderedExperiments, TrackingIsDeterministic) {
+  ExperimentContext c = fast_ctx();
+  c.seed = 2;
+  const auto a = tracking_experiment(c), b = tracking_experiment(c);
+  EXPECT_EQ(a.dump(), b.dump());
 }
 
 TEST(RenderedExperiments, FeaturesSeparateTheRedBallAndTheGreenTubeInRedAndGreen) {

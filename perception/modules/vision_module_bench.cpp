@@ -7,22 +7,18 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "actors/generic_kinds.hpp"
 #include "actors/runtime.hpp"
-#include "common/rng.hpp"
 #include "messages/payloads.pb.h"
 #include "perception/modules/perception_kinds.hpp"
+#include "perception/bench_frames.hpp"
 #include "perception/vision_pipeline.hpp"
 
 namespace cp = cog::perception;
@@ -30,28 +26,7 @@ namespace ca = cog::actors;
 
 namespace {
 
-// The perception_bench sequence: textured background, a red ball and a skin-toned "hand".
-const std::vector<cv::Mat>& frames() {
-  static const std::vector<cv::Mat> seq = [] {
-    cog::Rng rng(2003);
-    cv::Mat background(128, 128, CV_8UC3);
-    for (int y = 0; y < 128; ++y)
-      for (int x = 0; x < 128; ++x) {
-        const auto v = static_cast<unsigned char>(90 + rng.below(40));
-        background.at<cv::Vec3b>(y, x) = cv::Vec3b(v, v, static_cast<unsigned char>(v + 10));
-      }
-    std::vector<cv::Mat> out;
-    for (int i = 0; i < 64; ++i) {
-      cv::Mat f = background.clone();
-      const int t = i < 32 ? i : 63 - i;
-      cv::circle(f, cv::Point(20 + 2 * t, 50 + t / 2), 10, cv::Scalar(220, 25, 20), cv::FILLED);
-      cv::rectangle(f, cv::Rect(100 - t, 80, 14, 20), cv::Scalar(200, 150, 120), cv::FILLED);
-      out.push_back(f);
-    }
-    return out;
-  }();
-  return seq;
-}
+const std::vector<cv::Mat>& frames() { return cp::bench_frames(); }
 
 // Emits the sequence as cog.msg.Image, one frame per tick.
 class FrameSource : public ca::Body {
@@ -90,16 +65,7 @@ ca::KindRegistry& registry() {
   return reg;
 }
 
-void BM_Pipeline(benchmark::State& st) {
-  cv::setNumThreads(0);
-  const cp::VisionParams p = cp::make_vision_params();
-  cp::VisionState s;
-  cp::HeadPose q;
-  q.fill(0.0);
-  std::size_t i = 0;
-  for (auto _ : st) benchmark::DoNotOptimize(cp::vision_step(p, s, frames()[i++ % frames().size()], q).tracker.position);
-  st.SetItemsProcessed(st.iterations());
-}
+void BM_Pipeline(benchmark::State& st) { cp::bench_pipeline(st); }
 BENCHMARK(BM_Pipeline);
 
 void BM_VisionModule(benchmark::State& st) {
@@ -154,17 +120,15 @@ int main(int argc, char** argv) {
   benchmark::Shutdown();
   const double module = reporter.fps["BM_VisionModule"], pipeline = reporter.fps["BM_Pipeline"];
   if (module > 0) {
-    const char* bin = std::getenv("COG_BINARY_DIR");
-    const std::filesystem::path path = std::string(bin ? bin : ".") + "/bench/vision_module.json";
-    std::filesystem::create_directories(path.parent_path());
+    const std::string path = cp::bench_json_path("vision_module.json");
     nlohmann::json j = {{"frames_per_second", module}, {"frame_size", "128x128"}, {"threads", 1}};
     if (pipeline > 0) {
       j["pipeline_frames_per_second"] = pipeline;
       j["module_over_pipeline"] = module / pipeline;
     }
-    std::ofstream(path) << j.dump(2) << "\n";
+    cp::write_bench_json(path, j);
     std::printf("eye/vision module: %.0f frames/s (cpu, one core), pipeline alone %.0f; written to %s\n", module,
-                pipeline, path.string().c_str());
+                pipeline, path.c_str());
   }
   return 0;
 }
