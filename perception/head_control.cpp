@@ -27,6 +27,11 @@ void validate(const CenteringParams& p) {
   COG_REQUIRE(std::isfinite(p.gain) && p.gain >= 0, "CenteringParams.gain must be finite and >= 0");
   COG_REQUIRE(std::isfinite(p.deadband_rad) && p.deadband_rad >= 0, "CenteringParams.deadband_rad must be >= 0");
   COG_REQUIRE(std::isfinite(p.max_speed) && p.max_speed > 0, "CenteringParams.max_speed must be > 0");
+  COG_REQUIRE(std::isfinite(p.range_margin_rad) && p.range_margin_rad >= 0,
+              "CenteringParams.range_margin_rad must be >= 0");
+  COG_REQUIRE(std::isfinite(p.neck_pan_range_rad) && p.neck_pan_range_rad > p.range_margin_rad &&
+                  std::isfinite(p.neck_tilt_range_rad) && p.neck_tilt_range_rad > p.range_margin_rad,
+              "CenteringParams: neck ranges must be finite and larger than range_margin_rad");
 }
 
 CenteringCommand centering_step(const CenteringParams& p, CenteringState& s, const HeadPose& pose, double dt) {
@@ -46,8 +51,15 @@ CenteringCommand centering_step(const CenteringParams& p, CenteringState& s, con
     timer += dt;
     return timer >= p.delay_s ? clip(p.gain * offset, p.max_speed) : 0.0;
   };
-  c.neck_pan = axis(pan, s.off_centre_pan_s);
-  c.neck_tilt = axis(tilt, s.off_centre_tilt_s);
+  // Velocity that keeps neck joint q inside +-(range - margin) after dt.
+  auto in_range = [&](double v, double q, double range) {
+    const double lim = range - p.range_margin_rad;
+    return std::clamp(v, std::min(0.0, (-lim - q) / dt), std::max(0.0, (lim - q) / dt));
+  };
+  c.neck_pan = in_range(axis(pan, s.off_centre_pan_s), pose[static_cast<std::size_t>(HeadJoint::kNeckPan)],
+                        p.neck_pan_range_rad);
+  c.neck_tilt = in_range(axis(tilt, s.off_centre_tilt_s), pose[static_cast<std::size_t>(HeadJoint::kNeckTilt)],
+                         p.neck_tilt_range_rad);
   c.eye_compensation = {-c.neck_pan, -c.neck_tilt};
   return c;
 }

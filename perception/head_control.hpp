@@ -32,6 +32,13 @@ struct CenteringParams {
   double gain = 2.0;          ///< neck velocity per radian of eye offset (1/s)
   double deadband_rad = 0.02; ///< eye offsets below this are "centred" (rad)
   double max_speed = 2.0;     ///< neck speed limit per axis (rad/s)
+  /// The neck's joint ranges, +-(rad) (devices/models/cog.xml: neck_pan 1.2, neck_tilt 0.6).
+  /// The reflex never commands the neck past range - range_margin_rad within one period:
+  /// at the stop the joint would not move while the eyes still counter-rotated, and the
+  /// gaze would drift off the target.
+  double neck_pan_range_rad = 1.2;
+  double neck_tilt_range_rad = 0.6;
+  double range_margin_rad = 0.02;
 };
 
 /// Time the eyes have been off-centre, per axis.
@@ -50,7 +57,8 @@ void validate(const CenteringParams& p);
 
 /// One control period of dt seconds at head pose `pose` (conjugate eye pan = mean of the
 /// two eye pans). After delay_s off-centre the neck turns toward the eyes' direction at
-/// gain x offset; the eyes counter-rotate by the same amount. Bad input -> cog::InputError.
+/// gain x offset, clipped so the neck stays inside its range; the eyes counter-rotate by
+/// the same amount. Bad input -> cog::InputError.
 CenteringCommand centering_step(const CenteringParams& p, CenteringState& s, const HeadPose& pose, double dt);
 
 /// Constant parameters of the vestibulo-ocular reflex.

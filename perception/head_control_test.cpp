@@ -71,6 +71,30 @@ TEST(Centering, SimulatedLoopCentresTheEyesWithGazeFixed) {
   EXPECT_NEAR(q[0], gaze_pan, p.deadband_rad + 1e-9);
 }
 
+TEST(Centering, NeckStopsAtItsRangeAndTheEyesStopCounterRotating) {
+  CenteringParams p;
+  p.delay_s = 0;
+  CenteringState s;
+  HeadPose q = eyes_at(0.0, -0.3);  // eyes looking down
+  q[1] = -0.5;                     // neck tilted down; it may go to -0.6 + 0.02 margin = -0.58
+  CenteringCommand c = centering_step(p, s, q, 0.1);
+  EXPECT_NEAR(c.neck_tilt, -0.6, 1e-12);  // 2 /s x -0.3 rad: 0.06 rad in 0.1 s, inside the range
+  q[1] = -0.55;  // 0.03 rad left: at most -0.3 rad/s for 0.1 s
+  c = centering_step(p, s, q, 0.1);
+  EXPECT_NEAR(c.neck_tilt, -0.3, 1e-12);
+  EXPECT_NEAR(c.eye_compensation.tilt, 0.3, 1e-12);
+  q[1] = -0.58;  // at the stop: no neck motion, no counter-rotation
+  c = centering_step(p, s, q, 0.1);
+  EXPECT_EQ(c.neck_tilt, 0.0);
+  EXPECT_EQ(c.eye_compensation.tilt, 0.0);
+  q = eyes_at(0.0, 0.3);  // past the stop (pushed from outside) with the eyes up:
+  q[1] = -0.59;           // the reflex may move the neck back up, away from the stop
+  c = centering_step(p, s, q, 0.1);
+  EXPECT_NEAR(c.neck_tilt, 0.6, 1e-12);
+  p.neck_tilt_range_rad = 0.01;  // not larger than the margin
+  EXPECT_THROW(centering_step(p, s, q, 0.1), InputError);
+}
+
 TEST(Centering, BadInputIsRefused) {
   CenteringParams p;
   CenteringState s;

@@ -510,7 +510,7 @@ nlohmann::json tracking_experiment(const ExperimentContext& ctx) {
   // Per-frame truth beside what the tracker did (every frame, carried or not).
   std::ofstream csv(dir + "/trace.csv");
   csv << "t_s,carried,ball_x_px,ball_y_px,ball_r_px,target_valid,target_x_px,target_y_px,acquired,lost,switched,"
-         "on_ball,on_hand,gaze_error_deg\n"
+         "on_ball,on_hand,gaze_error_deg,neck_pan_rad,neck_tilt_rad,eye_r_pan_rad,eye_tilt_rad\n"
       << std::fixed << std::setprecision(3);
   rig.run_until(t_end, [&](double now) {
     const VisionOutput o = look.frame(rig);
@@ -527,7 +527,11 @@ nlohmann::json tracking_experiment(const ExperimentContext& ctx) {
     rig.project(rig.world(ball), 0.035, ball_px, ball_r);
     csv << now << ',' << carried << ',' << ball_px.x << ',' << ball_px.y << ',' << ball_r << ',' << o.target_valid << ','
         << o.tracker.position.x << ',' << o.tracker.position.y << ',' << o.tracker.acquired << ',' << o.tracker.lost << ','
-        << o.switched << ',' << hit_ball << ',' << hit_hand << ',' << angle_between(g.gaze, g.target) * kDeg << '\n';
+        << o.switched << ',' << hit_ball << ',' << hit_hand << ',' << angle_between(g.gaze, g.target) * kDeg;
+    const HeadPose q = rig.head_pose();
+    for (HeadJoint j : {HeadJoint::kNeckPan, HeadJoint::kNeckTilt, HeadJoint::kEyeRightPan, HeadJoint::kEyeTilt})
+      csv << ',' << q[static_cast<std::size_t>(j)];
+    csv << '\n';
     if (!carried) return;
     if (saved < 4 && frames % 30 == 0) {
       write_filter_frames(dir, "t" + std::to_string(saved), look.last_rgb, look.vs, o);
