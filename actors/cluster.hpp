@@ -6,6 +6,9 @@
 //   (rconnect, Connection bytes, PortType bytes) → (uint32 inport, actor shell)
 //        asked of the node holding the destination: type-check against the source's
 //        outport type, record the incoming half, and hand back the shell to route to
+//   (remake, Connection bytes)                  → ControlReply bytes
+//        asked of the node holding the source after the destination's shell was
+//        restarted (kill --shell): drop the route to the old shell and connect anew
 // A node watches its peers (remote monitors: a lost TCP connection is a down message
 // with exit_reason::unreachable); the modules it knew on a lost peer are listed as
 // "lost" and it keeps trying to reach the peer again.
@@ -23,6 +26,7 @@ namespace cog::actors {
 
 using peer_atom = caf::atom_constant<caf::atom("peer")>;
 using rconnect_atom = caf::atom_constant<caf::atom("rconnect")>;
+using remake_atom = caf::atom_constant<caf::atom("remake")>;
 
 /// Parses and validates a rack textproto (nodes with unique names, hosts and ports;
 /// placements naming rack nodes); throws cog::InputError with one line naming the problem.

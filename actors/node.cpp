@@ -1,6 +1,8 @@
 #include "actors/node.hpp"
 
 #include <chrono>
+#include <cmath>
+#include <cstring>
 #include <functional>
 #include <map>
 #include <set>
@@ -403,10 +405,20 @@ void do_dump(node_actor* self, const std::string& db, const std::string& note,
     return done(reply_error(std::string("cannot take a checkpoint: ") + e.what()));
   }
   const double now = st.ctx->robot_time(self->clock().now());
+  // The robot's age: the last parameter memory of this node's `age` module (one double,
+  // days; see actors/generic_kinds.cpp), 0 when it runs elsewhere or not at all.
+  double age_days = 0;
+  for (const auto& [name, e] : st.modules)
+    if (e.spec.kind() == "age" && e.cell) {
+      const auto bytes = e.cell->params();
+      double v = 0;
+      if (bytes.size() == sizeof v) std::memcpy(&v, bytes.data(), sizeof v);
+      if (std::isfinite(v) && v > 0) age_days = v;
+    }
   const auto wall_ms = std::chrono::duration_cast<std::chrono::milliseconds>(
                            std::chrono::system_clock::now().time_since_epoch())
                            .count();
-  g->builder = std::make_unique<persistence::CheckpointBuilder>(now, wall_ms, 0.0, note);
+  g->builder = std::make_unique<persistence::CheckpointBuilder>(now, wall_ms, age_days, note);
   std::vector<std::string> names;
   for (auto& [name, e] : st.modules) names.push_back(name);
   g->builder->expect(names);
@@ -446,17 +458,33 @@ void do_dump(node_actor* self, const std::string& db, const std::string& note,
       if (--g->pending == 0) finish();
       continue;
     }
-    self->request(e.shell, std::chrono::seconds(10), record_atom::value)
+    auto shell = e.shell;
+    auto add = [=](msg::ModuleRecord rec) {
+      try {
+        g->builder->add_module(rec);
+      } catch (const std::exception& ex) {
+        if (g->error.empty()) g->error = ex.what();
+      }
+      if (--g->pending == 0) finish();
+    };
+    self->request(shell, std::chrono::seconds(10), record_atom::value)
         .then(
             [=](const std::string& bytes) {
               msg::ModuleRecord rec;
-              try {
-                COG_REQUIRE(rec.ParseFromString(bytes), "malformed record from " << n);
-                g->builder->add_module(rec);
-              } catch (const std::exception& ex) {
-                if (g->error.empty()) g->error = ex.what();
+              if (!rec.ParseFromString(bytes)) {
+                if (g->error.empty()) g->error = "malformed record from " + n;
+                if (--g->pending == 0) finish();
+                return;
               }
-              if (--g->pending == 0) finish();
+              // Its state (suspended or not) from the shell's info.
+              self->request(shell, std::chrono::seconds(10), info_atom::value)
+                  .then(
+                      [=](const std::string& info) mutable {
+                        msg::ModuleInfo mi;
+                        if (mi.ParseFromString(info)) rec.set_suspended(mi.state() == "suspended");
+                        add(rec);
+                      },
+                      [=](const caf::error&) { add(rec); });
             },
             [=](const caf::error& err) {
               if (g->error.empty()) g->error = n + " did not report (" + err_text(err) + ")";
@@ -527,12 +555,15 @@ void do_restore(node_actor* self, const msg::ControlRequest& req, caf::response_
     rp.deliver(reply_error("restore refused, nothing spawned: " + problem));
     return;
   }
+  // The robot's time goes on from the checkpoint's (before anything restored starts).
+  st.ctx->continue_robot_time(cp.meta.robot_time_s(), self->clock().now());
   std::vector<msg::Connection> conns;
   for (const auto& r : cp.modules) {
     auto spec = r.spec();
     spec.set_node(st.ctx->node_name);
     const auto err = do_spawn(self, spec, r.param_memory(), r.restarts());
     COG_CHECK(err.empty(), "restore: validated module failed to spawn: " << err);
+    if (r.suspended()) self->send(st.modules[spec.name()].shell, suspend_atom::value);
     for (const auto& c : r.connections()) conns.push_back(c);
   }
   struct Pending {
@@ -634,6 +665,18 @@ void adopt_shell(node_actor* self, const std::string& name, caf::actor shell) {
     } else if (c.dst_module() == name && c.src_module() != name) {
       auto s = st.modules.find(c.src_module());
       if (s != st.modules.end() && s->second.shell) self->send(s->second.shell, del_out_atom::value, bytes);
+      auto peer = s == st.modules.end() && st.opts.rack ? st.peers.find(place(*st.opts.rack, c.src_module()))
+                                                          : st.peers.end();
+      if (peer != st.peers.end()) {  // the source is on another node: it re-routes to the new shell
+        self->request(peer->second, std::chrono::seconds(10), remake_atom::value, bytes)
+            .then([=](const std::string&) {
+                    if (--*left == 0) answer();
+                  },
+                  [=](const caf::error&) {
+                    if (--*left == 0) answer();
+                  });
+        continue;
+      }
     }
     do_connect(self, c, Done([=](const std::string& err) {
                  // A far end that is itself restarting re-makes this connection when it returns.
@@ -932,11 +975,25 @@ caf::behavior node_fun(node_actor* self, NodeContextPtr ctx, NodeOptions opts) {
         self->request(dst, std::chrono::seconds(10), add_in_atom::value, cbytes)
             .then(
                 [=](std::uint32_t port) mutable {
+                  note_conn(self->state, c);  // to re-make it if this shell is restarted
                   note_remote(self->state, c.src_module());
                   register_module(self, c.dst_module());
                   rp.deliver(port, dst);
                 },
                 [=](const caf::error& e) mutable { rp.deliver(e); });
+        return rp;
+      },
+      [=](remake_atom, const std::string& cbytes) -> caf::result<std::string> {
+        msg::Connection c;
+        if (!c.ParseFromString(cbytes)) return reply_error("malformed connection");
+        auto s = self->state.modules.find(c.src_module());
+        if (s == self->state.modules.end() || !s->second.shell)
+          return reply_error("unknown module '" + c.src_module() + "' on node " + self->state.ctx->node_name);
+        self->send(s->second.shell, del_out_atom::value, cbytes);  // the route to the old shell
+        auto rp = self->make_response_promise<std::string>();
+        do_connect(self, c, Done([=](const std::string& err) mutable {
+                     rp.deliver(err.empty() ? reply_ok("re-made " + describe(c)) : reply_error(err));
+                   }));
         return rp;
       },
       [=](shell_up_atom, const std::string& name, caf::actor shell) { adopt_shell(self, name, std::move(shell)); },

@@ -3,6 +3,7 @@
 // registry, the robot-time epoch and (in deterministic mode) the delivery digest.
 #include <caf/all.hpp>
 
+#include <atomic>
 #include <cstdint>
 #include <mutex>
 #include <string>
@@ -38,9 +39,17 @@ struct NodeContext {
   double restart_window_s = 10.0;    // body restart intensity: at most
   int restart_max = 20;              // restart_max restarts in restart_window_s
 
+  mutable std::atomic<double> robot_offset_s{0.0};  // robot time carried over from a restored checkpoint (s)
+
   /// Robot seconds at actor-clock time t.
   double robot_time(caf::actor_clock::time_point t) const {
-    return std::chrono::duration<double>(t - epoch).count();
+    return std::chrono::duration<double>(t - epoch).count() + robot_offset_s.load(std::memory_order_relaxed);
+  }
+  /// Makes robot time at actor-clock time `now` at least `s` seconds (a restored robot
+  /// continues its own time); robot time never runs backwards.
+  void continue_robot_time(double s, caf::actor_clock::time_point now) const {
+    const double behind = s - robot_time(now);
+    if (behind > 0) robot_offset_s.store(robot_offset_s.load() + behind);  // one writer: the node actor
   }
 };
 using NodeContextPtr = std::shared_ptr<const NodeContext>;

@@ -137,6 +137,51 @@ TEST(CheckpointRuntime, RestoreContinuesParameterMemoryBitForBit) {
   }
 }
 
+msg::ControlReply lifecycle(Runtime& rt, msg::ControlRequest::Op op, const std::string& module) {
+  msg::ControlRequest r;
+  r.set_op(op);
+  r.set_module(module);
+  return rt.control(r);
+}
+
+std::string state_of(const msg::ControlReply& ls, const std::string& name) {
+  for (const auto& m : ls.modules())
+    if (m.spec().name() == name) return m.state();
+  return "absent";
+}
+
+TEST(CheckpointRuntime, RestoreKeepsSuspensionRobotTimeAndTheRobotsAge) {
+  const auto db = scratch("suspended");
+  {
+    Runtime a(det(), kinds());
+    build(a);
+    ASSERT_TRUE(a.spawn("age", "age", {{"start_days", "12.5"}, {"rate", "1"}}).ok());
+    a.advance(2.0);
+    ASSERT_TRUE(lifecycle(a, msg::ControlRequest::SUSPEND, "acc").ok());
+    a.advance(0.5);
+    ASSERT_EQ(state_of(a.ls(), "acc"), "suspended");
+    ASSERT_TRUE(dump(a, db).ok());
+  }
+  const auto cp = load(db, 1);
+  EXPECT_TRUE(record(cp, "acc")->suspended());
+  EXPECT_FALSE(record(cp, "src")->suspended());
+  // The age module's memory: 12.5 days and the 2.5 robot-seconds since.
+  EXPECT_GT(cp.meta.age_days(), 12.5);
+  EXPECT_LT(cp.meta.age_days(), 12.5 + 3.0 / 86400);
+  EXPECT_NEAR(cp.meta.robot_time_s(), 2.5, 0.01);
+
+  Runtime b(det(), kinds());
+  ASSERT_LT(b.now(), 0.1);
+  ASSERT_TRUE(restore(b, db).ok());
+  EXPECT_GE(b.now(), cp.meta.robot_time_s());  // robot time goes on from the checkpoint's
+  b.advance(0.5);
+  EXPECT_EQ(state_of(b.ls(), "acc"), "suspended");
+  EXPECT_EQ(state_of(b.ls(), "src"), "running");
+  ASSERT_TRUE(lifecycle(b, msg::ControlRequest::RESUME, "acc").ok());
+  b.advance(0.1);
+  EXPECT_EQ(state_of(b.ls(), "acc"), "running");
+}
+
 TEST(CheckpointRuntime, RestoreOfTheLatestByDefault) {
   const auto db = scratch("latest");
   Runtime a(det(), kinds());

@@ -73,6 +73,16 @@ TEST(RackProcess, BootPlacesModulesAcrossNodesAndALostNodeIsMarkedLost) {
   EXPECT_EQ((*module(ls2, "example/noise"))["node"], "n1");
   EXPECT_EQ(module(ls_json(a1), "example/sum")->at("state"), "remote");
 
+  // kill --shell of example/sum: its supervisor restores it, and n1 re-routes its two
+  // connections into example/sum to the new shell.
+  auto ks = run_cog({"sok", "kill", "example/sum", "--shell", "--node", a2});
+  ASSERT_EQ(ks.exit_code, 0) << ks.err;
+  EXPECT_NE(ks.out.find("restarted it with 2 connections"), std::string::npos) << ks.out;
+  auto ls3 = ls_json(a2);
+  EXPECT_EQ((*module(ls3, "example/sum"))["connections"].size(), 2u) << ls3.dump();
+  auto echo3 = run_cog({"sok", "echo", "example/sum:STATE.sum", "--count", "3", "--node", a2});
+  ASSERT_EQ(echo3.exit_code, 0) << echo3.err;
+
   // A connection to a module nobody has is refused on the source's node.
   auto bad = run_cog({"sok", "connect", "example/sine:STATE.out", "example/sumx:STATE.in", "--node", a1});
   EXPECT_NE(bad.exit_code, 0);
