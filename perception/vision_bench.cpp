@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "perception/bench_frames.hpp"
 #include "perception/vergence.hpp"
@@ -41,6 +42,20 @@ void BM_Vividness(benchmark::State& st) {
   per_frame(st, [&](const cv::Mat& f) { benchmark::DoNotOptimize(cp::vividness_step(p, s, f).size()); });
 }
 BENCHMARK(BM_Vividness);
+
+// The vividness filter on a rendered-room-like frame: the lower 80 rows a vivid blue floor
+// with the red ball on it, by hue sector (the default, 12) and with all hues together (1).
+void BM_VividnessBlueFloor(benchmark::State& st) {
+  cp::VividnessParams p;
+  p.hue_sectors = static_cast<int>(st.range(0));
+  cp::VividnessState s;
+  cv::Mat f = frames()[5].clone();
+  f(cv::Rect(0, 48, 128, 80)).setTo(cv::Scalar(40, 70, 200));
+  cv::circle(f, cv::Point(64, 60), 4, cv::Scalar(255, 16, 16), cv::FILLED);
+  for (auto _ : st) benchmark::DoNotOptimize(cp::vividness_step(p, s, f).size());
+  st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK(BM_VividnessBlueFloor)->Arg(12)->Arg(1);
 
 // The same filter on the 64x128 log-polar image (the thesis' halved frame), plus the warp.
 void BM_VividnessOnLogPolar(benchmark::State& st) {
