@@ -477,6 +477,49 @@ nlohmann::json attention_experiment(const ExperimentContext& ctx) {
   return j;
 }
 
+namespace {
+/// The trainer carries the red ball up from the table to places left and right of the head
+/// (0.3-0.35 m away), holds it, and puts it back; each trip passes through the view. One
+/// trip when fast, three otherwise. Returns the robot time (s) when the last one is over.
+double schedule_ball_trips(Rig& rig, bool fast) {
+  struct Trip {
+    double pan, tilt, dist;  // rad, rad, m in the head's frame at the trip's start
+  };
+  const std::vector<Trip> trips = fast ? std::vector<Trip>{{0.3, 0.2, 0.3}}
+                                       : std::vector<Trip>{{0.3, 0.2, 0.3}, {-0.35, 0.3, 0.35}, {0.1, 0.0, 0.3}};
+  const double move = 1.5, hold = fast ? 0.5 : 1.5;
+  double t = 0.5;
+  for (const Trip& tr : trips) {
+    devices::present_object(rig.trainer, *rig.sim, "red_ball", t, tr.pan, tr.tilt, tr.dist, move, hold);
+    t += 2 * move + hold + 0.3;
+  }
+  return t;
+}
+
+/// trace.csv of the tracking run: per frame the ball's true pixel (projected from the sim)
+/// beside what the tracker did, the gaze error and the head joints.
+struct TrackingTrace {
+  std::ofstream out;
+  explicit TrackingTrace(const std::string& path) : out(path) {
+    out << "t_s,carried,ball_x_px,ball_y_px,ball_r_px,target_valid,target_x_px,target_y_px,acquired,lost,switched,"
+           "on_ball,on_hand,gaze_error_deg,neck_pan_rad,neck_tilt_rad,eye_r_pan_rad,eye_tilt_rad\n"
+        << std::fixed << std::setprecision(3);
+  }
+  void row(const Rig& rig, const VisionOutput& o, const GazeSample& g, bool carried, bool on_ball, bool on_hand) {
+    cv::Point2d px(-1, -1);
+    double r = 0;
+    rig.project(rig.world(rig.body("red_ball")), 0.035, px, r);
+    out << g.time_s << ',' << carried << ',' << px.x << ',' << px.y << ',' << r << ',' << o.target_valid << ','
+        << o.tracker.position.x << ',' << o.tracker.position.y << ',' << o.tracker.acquired << ',' << o.tracker.lost
+        << ',' << o.switched << ',' << on_ball << ',' << on_hand << ',' << angle_between(g.gaze, g.target) * kDeg;
+    const HeadPose q = rig.head_pose();
+    for (HeadJoint j : {HeadJoint::kNeckPan, HeadJoint::kNeckTilt, HeadJoint::kEyeRightPan, HeadJoint::kEyeTilt})
+      out << ',' << q[static_cast<std::size_t>(j)];
+    out << '\n';
+  }
+};
+}  // namespace
+
 nlohmann::json tracking_experiment(const ExperimentContext& ctx) {
   const std::string dir = ensure_dir(ctx.out_dir + "/tracking");
   Rig rig(ctx.seed);
@@ -485,20 +528,7 @@ nlohmann::json tracking_experiment(const ExperimentContext& ctx) {
   rig.set_head(table_pose());
   Looker look;
   look.use_left = true;
-  // The trainer carries the red ball up from the table to places left and right of the
-  // head, holds it, and puts it back; each trip passes through the view.
-  struct Trip {
-    double pan, tilt, dist;
-  };
-  const std::vector<Trip> trips = ctx.fast ? std::vector<Trip>{{0.3, 0.2, 0.3}}
-                                           : std::vector<Trip>{{0.3, 0.2, 0.3}, {-0.35, 0.3, 0.35}, {0.1, 0.0, 0.3}};
-  const double move = 1.5, hold = ctx.fast ? 0.5 : 1.5;
-  double t = 0.5;
-  for (const Trip& tr : trips) {
-    devices::present_object(rig.trainer, *rig.sim, "red_ball", t, tr.pan, tr.tilt, tr.dist, move, hold);
-    t += 2 * move + hold + 0.3;
-  }
-  const double t_end = t;
+  const double t_end = schedule_ball_trips(rig, ctx.fast);
   const int ball = rig.body("red_ball"), hand = rig.body("trainer_present");
   const double table_top = 0.72;
   std::vector<GazeSample> trace;
@@ -507,11 +537,7 @@ nlohmann::json tracking_experiment(const ExperimentContext& ctx) {
   long frames = 0, on_ball = 0, on_carried = 0;
   std::vector<double> distances;
   int saved = 0;
-  // Per-frame truth beside what the tracker did (every frame, carried or not).
-  std::ofstream csv(dir + "/trace.csv");
-  csv << "t_s,carried,ball_x_px,ball_y_px,ball_r_px,target_valid,target_x_px,target_y_px,acquired,lost,switched,"
-         "on_ball,on_hand,gaze_error_deg,neck_pan_rad,neck_tilt_rad,eye_r_pan_rad,eye_tilt_rad\n"
-      << std::fixed << std::setprecision(3);
+  TrackingTrace csv(dir + "/trace.csv");
   rig.run_until(t_end, [&](double now) {
     const VisionOutput o = look.frame(rig);
     const bool carried = rig.world(ball).z() > table_top + 0.1;  // off the table, in the trainer's hand
@@ -522,16 +548,7 @@ nlohmann::json tracking_experiment(const ExperimentContext& ctx) {
     g.time_s = now;
     g.gaze = rig.camera_gaze();
     g.target = rig.true_gaze(rig.world(ball));
-    cv::Point2d ball_px(-1, -1);
-    double ball_r = 0;
-    rig.project(rig.world(ball), 0.035, ball_px, ball_r);
-    csv << now << ',' << carried << ',' << ball_px.x << ',' << ball_px.y << ',' << ball_r << ',' << o.target_valid << ','
-        << o.tracker.position.x << ',' << o.tracker.position.y << ',' << o.tracker.acquired << ',' << o.tracker.lost << ','
-        << o.switched << ',' << hit_ball << ',' << hit_hand << ',' << angle_between(g.gaze, g.target) * kDeg;
-    const HeadPose q = rig.head_pose();
-    for (HeadJoint j : {HeadJoint::kNeckPan, HeadJoint::kNeckTilt, HeadJoint::kEyeRightPan, HeadJoint::kEyeTilt})
-      csv << ',' << q[static_cast<std::size_t>(j)];
-    csv << '\n';
+    csv.row(rig, o, g, carried, hit_ball, hit_hand);
     if (!carried) return;
     if (saved < 4 && frames % 30 == 0) {
       write_filter_frames(dir, "t" + std::to_string(saved), look.last_rgb, look.vs, o);
