@@ -168,12 +168,12 @@ void BM_RawCafThroughput(benchmark::State& state) {
 }
 BENCHMARK(BM_RawCafThroughput)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void port_throughput(benchmark::State& state, const std::string& arb) {
+void port_throughput(benchmark::State& state, const std::string& arb, RuntimeOptions opts = real_opts()) {
   // Real-mode Runtime teardown can stall in CAF's actor_system destructor (an open
   // issue noted in docs/benchmarks.md); the benchmark leaks its runtimes and the
   // process ends with _Exit.
   static auto* kinds = new KindRegistry(bench_kinds());
-  auto& rt = *new Runtime(real_opts(), *kinds);
+  auto& rt = *new Runtime(opts, *kinds);
   auto latch = std::make_shared<Latch>();
   rt.services().put("bench.latch", latch);
   rt.spawn("bench/burst", "src");
@@ -193,6 +193,15 @@ void BM_PortThroughputFilter(benchmark::State& state) { port_throughput(state, "
 BENCHMARK(BM_PortThroughput)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PortThroughputGrab)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PortThroughputFilter)->Unit(benchmark::kMillisecond)->UseRealTime();
+// The same on a node's network configuration: cog node's low-latency tuning (sharing
+// scheduler, no BASP workers; actors/cluster.hpp) against CAF's defaults above.
+void BM_PortThroughputNodeTuned(benchmark::State& state) {
+  auto o = real_opts();
+  o.network = true;
+  o.net.low_latency = true;
+  port_throughput(state, "", o);
+}
+BENCHMARK(BM_PortThroughputNodeTuned)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // --------------------------------------------------------------- latency ----
 
