@@ -1,4 +1,4 @@
-// `cog experiment NAME [--seed S] [--json] [--out DIR] [--fast]`
+// `cog experiment NAME [--seed S] [--json] [--out DIR] [--fast] [--body cog|kinematic]`
 #include <cstdlib>
 #include <iostream>
 
@@ -21,20 +21,21 @@ void print_metrics(const nlohmann::json& j, const std::string& prefix = "") {
 }  // namespace
 
 int cmd_experiment(int argc, char** argv) {
-  Args args(argc, argv, 2, {"json", "list", "fast"}, {"seed", "out"});
+  Args args(argc, argv, 2, {"json", "list", "fast"}, {"seed", "out", "body"});
   ExperimentRegistry reg;
   register_all_experiments(reg);
   if (args.flag("list") || args.positional().empty()) {
     for (const auto& n : reg.names()) std::cout << n << "  " << reg.get(n).description << "\n";
     return args.positional().empty() && !args.flag("list") ? 2 : 0;
   }
-  COG_REQUIRE(args.positional().size() == 1, "usage: cog experiment NAME [--seed S] [--json] [--out DIR] [--fast]");
+  COG_REQUIRE(args.positional().size() == 1, "usage: cog experiment NAME [--seed S] [--json] [--out DIR] [--fast] [--body cog|kinematic]");
   const auto& e = reg.get(args.positional()[0]);
   ExperimentContext ctx;
   ctx.seed = static_cast<std::uint64_t>(args.get_int("seed", 1));
   const char* bin = std::getenv("COG_BINARY_DIR");
   ctx.out_dir = args.get("out", std::string(bin ? bin : "build") + "/experiments");
   ctx.fast = args.flag("fast");
+  ctx.body = args.get("body", "");
   const auto metrics = e.run(ctx);
   if (args.flag("json")) {
     std::cout << metrics.dump(2) << std::endl;

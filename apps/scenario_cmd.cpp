@@ -1,4 +1,4 @@
-// `cog scenario run FILE [--seed S] [--json] [--fast] [--db DIR] [--report FILE.html]`
+// `cog scenario run FILE [--seed S] [--json] [--fast] [--body cog|kinematic] [--db DIR] [--report FILE.html]`
 // Runs a trainer's scenario (scenarios/scenario.proto) in deterministic virtual time on
 // pamet's modules, with a progress line on stderr, prints the measurements, and writes
 // an HTML report with the thesis' figures next to the file (FILE without .textproto + .html,
@@ -14,10 +14,10 @@
 namespace cog::apps {
 
 int cmd_scenario(int argc, char** argv) {
-  Args args(argc, argv, 2, {"json", "fast", "quiet"}, {"seed", "db", "report"});
+  Args args(argc, argv, 2, {"json", "fast", "quiet"}, {"seed", "db", "report", "body"});
   const auto& pos = args.positional();
   COG_REQUIRE(pos.size() == 2 && pos[0] == "run",
-              "usage: cog scenario run FILE [--seed S] [--json] [--fast] [--db DIR] [--report FILE.html]");
+              "usage: cog scenario run FILE [--seed S] [--json] [--fast] [--body cog|kinematic] [--db DIR] [--report FILE.html]");
   const auto s = pamet::load_scenario(pos[1]);
   pamet::ScenarioOptions o;
   const long seed = args.get_int("seed", 1);
@@ -25,6 +25,7 @@ int cmd_scenario(int argc, char** argv) {
   o.seed = static_cast<std::uint64_t>(seed);
   o.fast = args.flag("fast");
   o.db = args.get("db", "");
+  o.body = args.get("body", "");
   o.report_html = args.get("report", std::filesystem::path(pos[1]).stem().string() + ".html");
   if (!args.flag("quiet")) o.progress = &std::cerr;
   const auto r = pamet::run_scenario(s, o);

@@ -17,6 +17,7 @@ struct ExperimentContext {
   std::uint64_t seed = 1;
   std::string out_dir = "build/experiments";  // figures go to out_dir/<name>/...
   bool fast = false;                         // the short variant used by the test suite
+  std::string body;                          // pamet's experiments: "cog" | "kinematic" (empty: the file's)
 };
 
 struct Experiment {

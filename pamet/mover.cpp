@@ -42,6 +42,7 @@ void validate(const MoverGroupParams& p) {
     for (double v : m.velocity) COG_REQUIRE(std::isfinite(v), "mover '" << m.name << "': non-finite velocity");
   }
   COG_REQUIRE(std::isfinite(p.stiffness) && p.stiffness >= 0, "mover group: stiffness must be >= 0");
+  COG_REQUIRE(std::isfinite(p.velocity_scale) && p.velocity_scale > 0, "mover group: velocity_scale must be > 0");
   COG_REQUIRE(std::isfinite(p.base_rate) && p.base_rate >= 0, "mover group: base_rate must be >= 0");
   COG_REQUIRE(std::isfinite(p.rate_halving_s) && p.rate_halving_s > 0, "mover group: rate_halving_s must be > 0");
   COG_REQUIRE(p.min_duration_s > 0 && p.max_duration_s >= p.min_duration_s && std::isfinite(p.max_duration_s),
@@ -60,9 +61,19 @@ MoverGroupParams make_mover_group(std::string group, std::vector<std::string> mu
   return p;
 }
 
-MoverGroupParams right_arm_group() { return make_mover_group("right_arm", right_arm_muscles(), right_arm_movers()); }
+// Fixed stiffnesses within meso's per-muscle limits (motor/msprings refuses more): the
+// arm's wrist muscles take at most 8 N·m/rad, the hand's at most 3.
+MoverGroupParams right_arm_group() {
+  auto p = make_mover_group("right_arm", right_arm_muscles(), right_arm_movers());
+  p.stiffness = 6.0;
+  return p;
+}
 
-MoverGroupParams hand_group() { return make_mover_group("hand", hand_muscles(), hand_movers()); }
+MoverGroupParams hand_group() {
+  auto p = make_mover_group("hand", hand_muscles(), hand_movers());
+  p.stiffness = 2.0;
+  return p;
+}
 
 MoverGroupState init_mover_group(const MoverGroupParams& p) {
   MoverGroupState s;
@@ -82,7 +93,7 @@ MaskedMuscleCommand mover_command(const MoverGroupParams& p, std::size_t i, doub
   c.velocity.assign(p.muscles.size(), 0.0);
   c.stiffness.assign(p.muscles.size(), 0.0);
   for (std::size_t j = 0; j < p.muscles.size(); ++j) {
-    const double v = p.movers[i].velocity[j];
+    const double v = p.movers[i].velocity[j] * p.velocity_scale;
     if (v != 0.0) {
       c.mask |= std::uint64_t{1} << j;
       c.velocity[j] = v * a;

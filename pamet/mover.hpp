@@ -33,6 +33,7 @@ struct MoverGroupParams {
   std::vector<std::string> muscles;        // muscle names, the columns of every velocity
   std::vector<MoverSpec> movers;           // the group's movers
   double stiffness = 10.0;                 // fixed stiffness sent with every command (N·m/rad)
+  double velocity_scale = 1.0;             // the body's unit: commanded = Table 7.1 velocity × A × this
   double base_rate = 0.2;                  // initial spontaneous activation rate per mover (1/s)
   double rate_halving_s = 60.0;            // external activation time (s) that halves the rate
   double min_duration_s = 0.5;             // spontaneous episode length, uniform in [min, max] (s)
@@ -41,9 +42,9 @@ struct MoverGroupParams {
   double min_level = 0.2;
 };
 
-/// The right-arm group of Table 7.1 (six muscles, thirteen movers), default constants.
+/// The right-arm group of Table 7.1 (six muscles, thirteen movers), stiffness 6 N·m/rad.
 MoverGroupParams right_arm_group();
-/// The hand group of Table 7.1 (Paddle, Thumb; pinch and point), default constants.
+/// The hand group of Table 7.1 (Paddle, Thumb; pinch and point), stiffness 2 N·m/rad.
 MoverGroupParams hand_group();
 
 /// Builds and validates the params of a group (throws cog::InputError on a malformed

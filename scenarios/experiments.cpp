@@ -17,6 +17,7 @@ nlohmann::json run_named(const std::string& name, const ExperimentContext& ctx,
   ScenarioOptions o;
   o.seed = ctx.seed;
   o.fast = ctx.fast;
+  o.body = ctx.body;
   o.report_html = ctx.out_dir + "/" + name + "/report.html";
   std::filesystem::create_directories(ctx.out_dir + "/" + name);
   const auto r = run_scenario(s, o);

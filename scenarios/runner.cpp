@@ -21,7 +21,10 @@
 #include "pamet/mover.hpp"
 #include "pamet/serialize.hpp"
 #include "persistence/checkpoint_store.hpp"
+#include "scenarios/scenario_body.hpp"
 #include "scenarios/trainer.hpp"
+#include "devices/modules/devices_kinds.hpp"
+#include "perception/modules/perception_kinds.hpp"
 
 namespace cog::pamet {
 namespace {
@@ -54,6 +57,8 @@ void validate(const Scenario& s) {
   for (const auto& st : s.stimuli())
     COG_REQUIRE(st == "visual" || st == "tactile", "scenario: unknown stimulus '" << st << "' (visual, tactile)");
   COG_REQUIRE(s.age_rate() >= 0, "scenario: age_rate must be >= 0");
+  COG_REQUIRE(s.body().empty() || s.body() == kCogBody || s.body() == kKinematicBody,
+              "scenario: unknown body '" << s.body() << "' (cog, kinematic)");
   for (const auto* m : {&s.params(), &s.fast_params()})
     for (const auto& [k, v] : *m) {
       const auto dot = k.find('.');
@@ -153,6 +158,9 @@ struct Run {
   std::shared_ptr<SpawnService> spawns = std::make_shared<SpawnService>();
   std::shared_ptr<ScenarioTrainer> trainer;
   std::vector<std::pair<double, double>> phase_spans;  // [start, end) per phase
+  std::string body;                                    // kCogBody | kKinematicBody
+  std::string arm_port, hand_port;                     // the body's STATE.arm / STATE.hand outports
+  const std::string& state_port(const std::string& group) const { return group == "hand" ? hand_port : arm_port; }
 
   std::map<std::string, std::string> module_params(const std::string& module,
                                                    std::map<std::string, std::string> base) const {
@@ -165,14 +173,25 @@ struct Run {
   }
 };
 
-const actors::KindRegistry& kinds() {
+}  // namespace
+
+const actors::KindRegistry& scenario_kinds() {
   static actors::KindRegistry reg = [] {
     actors::KindRegistry r;
     actors::register_generic_kinds(r);
     register_pamet_kinds(r);
+    devices::register_body_kinds(r);
+    perception::register_perception_kinds(r);
     return r;
   }();
   return reg;
+}
+
+namespace {
+
+std::string body_kind(const Scenario& s, const ScenarioOptions& o) {
+  if (!o.body.empty()) return o.body;
+  return s.body().empty() ? kCogBody : s.body();
 }
 
 bool until_met(const std::string& u, const ModelRegistry& reg) {
@@ -198,13 +217,15 @@ bool until_met(const std::string& u, const ModelRegistry& reg) {
 int state_dim(const std::string& g) { return g == "arm" ? 6 : 2; }
 
 // Posture entries (not-near → near) in the 10 Hz log within [t0, t1).
-std::vector<double> entries(const ScenarioTrainer& tr, const scenario::Posture& p, double t0, double t1) {
+// Times the group enters posture p in [t0, t1) (with acting_only: while an actor is active).
+std::vector<double> entries(const ScenarioTrainer& tr, const scenario::Posture& p, double t0, double t1,
+                            bool acting_only = false) {
   std::vector<double> out;
   bool prev = true;  // an entry needs a not-near sample first
   for (const auto& s : tr.samples) {
     if (s.t < t0 || s.t >= t1) continue;
     const bool n = near_posture(p, p.group() == "hand" ? s.hand : s.arm);
-    if (n && !prev) out.push_back(s.t);
+    if (n && !prev && (!acting_only || s.acting)) out.push_back(s.t);
     prev = n;
   }
   return out;
@@ -269,19 +290,25 @@ double measure(const Run& run, const scenario::Measurement& m, nlohmann::json& e
   if (m.has_spontaneous()) {
     const auto& sp = m.spontaneous();
     const double win = sp.window_s() > 0 ? sp.window_s() : 10.0, within = sp.within_s() > 0 ? sp.within_s() : 5.0;
-    const auto ent = entries(tr, sp.posture(), t0, t1);
+    const auto ent = entries(tr, sp.posture(), t0, t1, sp.actions_only());
+    const auto any = entries(tr, sp.posture(), t0, t1);
     std::vector<double> stim;
     for (const auto& e : tr.events)
       if (in_phase(e) && (e.kind.rfind("present:", 0) == 0 || e.kind == "tap")) stim.push_back(e.t);
     const double end = std::min(t1, run.phase_spans.back().second);
-    int windows = 0, responses = 0;
+    int windows = 0, responses = 0, any_responses = 0;
+    auto in_window = [](const std::vector<double>& v, double w, double win) {
+      return std::any_of(v.begin(), v.end(), [&](double x) { return x >= w && x < w + win; });
+    };
     for (double w = t0; w + win <= end; w += win) {
       // a window is stimulus-free when no stimulus falls in [w − within, w + win)
       if (std::any_of(stim.begin(), stim.end(), [&](double x) { return x >= w - within && x < w + win; })) continue;
       ++windows;
-      responses += std::any_of(ent.begin(), ent.end(), [&](double x) { return x >= w && x < w + win; });
+      responses += in_window(ent, w, win);
+      any_responses += in_window(any, w, win);
     }
     extra[m.name() + "_windows"] = windows;
+    if (sp.actions_only()) extra[m.name() + "_any"] = windows ? static_cast<double>(any_responses) / windows : 0.0;
     return windows ? static_cast<double>(responses) / windows : 0.0;
   }
   if (m.has_count()) {
@@ -311,7 +338,7 @@ double measure(const Run& run, const scenario::Measurement& m, nlohmann::json& e
       const auto& movers = g == "arm" ? right_arm_movers() : hand_movers();
       expected += static_cast<int>(movers.size());
       for (const auto& [k, rm] : reg.movers) {
-        if (rm.state_ref != "body:STATE." + g) continue;
+        if (rm.state_ref != run.state_port(g)) continue;
         for (const auto& mv : movers)
           if (mv.name == rm.model.mover && rm.mover_module == "movers/" + g) {
             std::vector<bool> want;
@@ -327,7 +354,7 @@ double measure(const Run& run, const scenario::Measurement& m, nlohmann::json& e
   }
   if (m.has_mover_r2()) {
     for (const auto& [k, d] : reg.mover_diag)
-      if (d.mover == m.mover_r2().mover() && d.state_ref == "body:STATE." + m.mover_r2().state() &&
+      if (d.mover == m.mover_r2().mover() && d.state_ref == run.state_port(m.mover_r2().state()) &&
           m.mover_r2().axis() < d.r2.size())
         return d.r2[m.mover_r2().axis()];
     return std::nan("");
@@ -356,7 +383,7 @@ double measure(const Run& run, const scenario::Measurement& m, nlohmann::json& e
     const auto& p = m.actors_near().posture();
     for (const auto& [k, a] : reg.actors) {
       if (a.expired || a.model.axes.empty()) continue;
-      if (a.state_ref != "body:STATE." + p.group()) continue;
+      if (a.state_ref != run.state_port(p.group())) continue;
       const auto goal = goal_offset(a.model);
       scenario::Posture q = p;
       q.clear_axes();
@@ -453,7 +480,7 @@ void write_report(const Run& run, const nlohmann::json& result, const std::strin
   f << "<!doctype html><html><head><meta charset='utf-8'><title>" << html_escape(run.s.name())
     << "</title></head><body style='font-family:sans-serif'>\n<h1>scenario " << html_escape(run.s.name()) << "</h1>\n<p>"
     << html_escape(run.s.description()) << "</p>\n<p>seed " << run.o.seed << (run.o.fast ? ", fast variant" : "")
-    << ", body: kinematic stand-in, robot time " << result["robot_time_s"].get<double>() << " s</p>\n<h2>measurements</h2><table border=1>";
+    << ", body: " << (run.body == kCogBody ? "the simulated Cog (MuJoCo, meso, touch, vision)" : "kinematic stand-in") << ", robot time " << result["robot_time_s"].get<double>() << " s</p>\n<h2>measurements</h2><table border=1>";
   for (auto it = result["measurements"].begin(); it != result["measurements"].end(); ++it)
     f << "<tr><td>" << html_escape(it.key()) << "</td><td>" << it->dump() << "</td></tr>";
   f << "</table>\n<h2>figures</h2>\n";
@@ -495,7 +522,7 @@ nlohmann::json run_scenario(const Scenario& s, const ScenarioOptions& o) {
   ro.node_name = "cog";
   ro.seed = o.seed;
   ro.deterministic = true;
-  actors::Runtime rt(ro, kinds());
+  actors::Runtime rt(ro, scenario_kinds());
   run.trainer = std::make_shared<ScenarioTrainer>(o.seed * 7919 + 17, run.reg);
   rt.services().put(kRegistryService, run.reg);
   rt.services().put(kSpawnService, run.spawns);
@@ -506,20 +533,32 @@ nlohmann::json run_scenario(const Scenario& s, const ScenarioOptions& o) {
   };
   const auto groups = groups_of(s);
   must(rt.spawn("age", "age", run.module_params("age", {{"rate", std::to_string(s.age_rate() > 0 ? s.age_rate() : 1.0)}})), "age");
-  must(rt.spawn("pamet/kinematic-body", "body", run.module_params("body", {})), "body");
-  must(rt.spawn("pamet/trainer", "trainer", {{"visual_dim", "4"}}), "trainer");
+  bool visual = false;
+  for (const auto& st : s.stimuli()) visual = visual || st == "visual";
+  if (body_kind(s, o) == kCogBody)
+    for (const auto& p : s.phases())
+      for (const auto& r : p.rules())
+        COG_REQUIRE(!r.has_guide() || r.guide().posture().group() == "arm",
+                    "scenario " << s.name() << ": phase '" << p.name() << "': the trainer can guide only the arm of the cog body");
+  const ScenarioBody body = boot_scenario_body(rt, body_kind(s, o), visual, run.module_params("body", {}));
+  if (body.effector) run.trainer->set_effector(body.effector);
+  run.body = body.name;
+  run.arm_port = body.arm;
+  run.hand_port = body.hand;
   must(rt.spawn("emo/happy", "emo/happy"), "emo/happy");
   std::string movers_csv, states_csv;
   for (const auto& g : groups) {
     const auto mod = "movers/" + g;
-    must(rt.spawn("pamet/movers", mod, run.module_params(mod, {{"group", g == "arm" ? "right_arm" : "hand"}})), mod);
-    must(rt.connect(mod + ":CMD.muscles", "body:CMD.muscles"), "connect " + mod);
+    auto mp = body.mover_params;
+    mp["group"] = g == "arm" ? "right_arm" : "hand";
+    must(rt.spawn("pamet/movers", mod, run.module_params(mod, mp)), mod);
+    must(rt.connect(mod + ":CMD.muscles", body.muscles), "connect " + mod);
     must(rt.connect("trainer:CTL.rate_scale", mod + ":CTL.rate_scale"), "connect " + mod);
     movers_csv += (movers_csv.empty() ? "" : ",") + mod + ":" + (g == "arm" ? "right_arm" : "hand");
-    states_csv += (states_csv.empty() ? "" : ",") + std::string("body:STATE.") + g;
+    states_csv += (states_csv.empty() ? "" : ",") + (g == "arm" ? body.arm : body.hand);
   }
   std::string stimuli;
-  for (const auto& st : s.stimuli()) stimuli += (stimuli.empty() ? "" : ",") + std::string("trainer:STATE.") + st;
+  for (const auto& st : s.stimuli()) stimuli += (stimuli.empty() ? "" : ",") + (st == "visual" ? body.visual : body.tactile);
   must(rt.spawn("pamet/proto-mover-modeller", "proto-mover-modeller",
                 run.module_params("proto-mover-modeller", {{"movers", movers_csv}, {"states", states_csv}})), "proto-mover-modeller");
   must(rt.spawn("pamet/proto-controller", "proto-controller", run.module_params("proto-controller", {})), "proto-controller");
@@ -529,8 +568,7 @@ nlohmann::json run_scenario(const Scenario& s, const ScenarioOptions& o) {
     must(rt.spawn("pamet/proto-trigger-modeller", "proto-trigger-modeller",
                   run.module_params("proto-trigger-modeller", {{"stimuli", stimuli}})), "proto-trigger-modeller");
   for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{
-           {"trainer:CTL.guide", "body:CTL.guide"}, {"body:STATE.arm", "trainer:STATE.arm"},
-           {"body:STATE.hand", "trainer:STATE.hand"}, {"trainer:STATE.tactile", "emo/happy:STATE.tactile"},
+           {body.arm, "trainer:STATE.arm"}, {body.hand, "trainer:STATE.hand"}, {body.tactile, "emo/happy:STATE.tactile"},
            {"age:STATE.age", "proto-mover-modeller:STATE.age"}, {"age:STATE.age", "proto-controller:STATE.age"},
            {"age:STATE.age", "proto-action-modeller:STATE.age"}})
     must(rt.connect(a, b), "connect " + a + " -> " + b);
@@ -568,7 +606,7 @@ nlohmann::json run_scenario(const Scenario& s, const ScenarioOptions& o) {
 
   nlohmann::json result;
   result["scenario"] = s.name();
-  result["body"] = "kinematic";
+  result["body"] = run.body;
   result["seed"] = o.seed;
   result["fast"] = o.fast;
   result["robot_time_s"] = rt.now();
@@ -599,6 +637,34 @@ nlohmann::json run_scenario(const Scenario& s, const ScenarioOptions& o) {
     triggers.push_back({{"name", n}, {"actor", t.actor}, {"stimulus", t.stimulus_ref}, {"axes", claimed_axes(t.model.axes)},
                         {"lag_s", t.model.lag_s}, {"firings", t.firings}});
   result["triggers"] = triggers;
+  nlohmann::json modellers = nlohmann::json::array();
+  for (const auto& [n, d] : run.reg->mover_diag)
+    modellers.push_back({{"name", n}, {"mover", d.mover}, {"state", d.state_ref}, {"batches", d.batches},
+                         {"found", d.found}, {"gave_up", d.gave_up}, {"r2", d.r2}});
+  result["mover_modellers"] = modellers;
+  nlohmann::json range = nlohmann::json::object();  // each joint's [min, max] over the run (rad)
+  for (const char* g : {"arm", "hand"}) {
+    nlohmann::json lo_hi = nlohmann::json::array();
+    for (std::size_t j = 0; j < (g[0] == 'a' ? 6u : 2u); ++j) {
+      double lo = 1e9, hi = -1e9;
+      for (const auto& smp : run.trainer->samples) {
+        const auto& q = g[0] == 'a' ? smp.arm : smp.hand;
+        if (j < q.size()) lo = std::min(lo, q[j]), hi = std::max(hi, q[j]);
+      }
+      lo_hi.push_back({lo, hi});
+    }
+    range[g] = lo_hi;
+  }
+  result["joint_range"] = range;
+  if (std::getenv("COG_SCENARIO_SAMPLES")) {  // the trainer's 10 Hz log of the joints, for plots
+    nlohmann::json smp = nlohmann::json::array();
+    for (const auto& x : run.trainer->samples) smp.push_back({x.t, x.arm, x.hand, x.acting});
+    result["samples"] = smp;
+  }
+  nlohmann::json statuses = nlohmann::json::object();  // each module's status line at the end
+  const auto listing = rt.ls();
+  for (const auto& m : listing.modules()) statuses[m.spec().name()] = m.status();
+  result["module_status"] = statuses;
   nlohmann::json ev = nlohmann::json::array();
   for (const auto& e : run.trainer->events) ev.push_back({{"t", e.t}, {"what", e.kind}, {"phase", s.phases(std::max(0, e.phase)).name()}});
   result["trainer_events"] = ev;

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "actors/module_kind.hpp"
 #include "scenarios/scenario.pb.h"
 
 namespace cog::pamet {
@@ -27,12 +28,17 @@ struct ScenarioOptions {
   std::string report_html;     // write the HTML report here (empty: none)
   std::string db;              // save the model registry to this CheckpointStore dir (empty: none)
   std::ostream* progress = nullptr;  // a progress line per 10 % of robot time
+  std::string body;            // "cog" | "kinematic"; empty: the file's body (default "cog")
 };
 
-/// Runs the scenario. Returns {"scenario", "body": "kinematic", "seed", "fast",
+/// Runs the scenario. Returns {"scenario", "body": "cog"|"kinematic", "seed", "fast",
 /// "robot_time_s", "measurements": {name: value, ...}, "learned": {...}, "phases": [...],
 /// "spawn_errors": [...]}.
 nlohmann::json run_scenario(const scenario::Scenario& s, const ScenarioOptions& opts);
+
+/// Every module kind a scenario's network uses: generic, pamet, the simulated body
+/// (devices + meso) and perception.
+const actors::KindRegistry& scenario_kinds();
 
 /// The source tree's scenarios folder ($COG_SOURCE_DIR/scenarios, else the compiled-in path).
 std::string scenarios_dir();

@@ -48,6 +48,18 @@ TEST(Scenario, BadInputIsRefusedWithAClearLine) {
   EXPECT_THROW(parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 } measurements { name: \"m\" phase: \"q\" count { what: \"rewards\" } }"),
                InputError);
   EXPECT_THROW(load_scenario("/nonexistent/x.textproto"), InputError);
+  // Touch cues name a tactile channel; bodies are cog or kinematic; the cog body's trainer guides only the arm.
+  EXPECT_THROW(parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 rules { present { object: \"tap:elbow\" when: ACTION_ONSET } } }"),
+               InputError);
+  EXPECT_NO_THROW(parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 rules { present { object: \"tap:finger_outer\" when: ACTION_ONSET } } }"));
+  EXPECT_THROW(parse_scenario("name: \"x\" body: \"wooden\" phases { name: \"p\" duration_s: 1 }"), InputError);
+  {
+    ScenarioOptions o;
+    o.body = "cog";
+    const auto s = parse_scenario(
+        "name: \"x\" phases { name: \"p\" duration_s: 1 rules { guide { posture { group: \"hand\" joints: [0, 0] } } } }");
+    EXPECT_THROW(run_scenario(s, o), InputError);
+  }
   // Every shipped scenario parses.
   for (const auto& e : std::filesystem::directory_iterator(scenarios_dir()))
     if (e.path().extension() == ".textproto") EXPECT_NO_THROW(load_scenario(e.path().string())) << e.path();

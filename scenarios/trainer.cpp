@@ -7,22 +7,35 @@
 
 namespace cog::pamet {
 
+int touch_cue_channel(const std::string& object) {
+  static const char* names[] = {"thumb_inner", "thumb_outer", "finger_inner", "finger_outer", "paddle_inner", "paddle_outer"};
+  if (object.rfind("tap:", 0) != 0) return -1;
+  for (int c = 0; c < 6; ++c)
+    if (object.substr(4) == names[c]) return c;
+  COG_REQUIRE(false, "unknown touch cue '" << object << "' (tap:thumb_inner ... tap:paddle_outer)");
+  return -1;
+}
+
 std::vector<double> object_features(const std::string& object) {
-  if (object == "none" || object.empty()) return {0, 0, 0, 0};
+  if (object == "none" || object.empty() || touch_cue_channel(object) >= 0) return {0, 0, 0, 0};
   if (object == "red_ball") return {0.9, 0.1, 0.1, 0.5};
   if (object == "green_tube") return {0.1, 0.9, 0.8, 0.4};
-  COG_REQUIRE(false, "unknown object '" << object << "' (red_ball, green_tube, none)");
+  COG_REQUIRE(false, "unknown object '" << object << "' (red_ball, green_tube, tap:<channel>, none)");
   return {};
+}
+
+bool axis_counted(const scenario::Posture& p, int j) {
+  if (p.axes_size() == 0) return true;
+  for (auto a : p.axes())
+    if (static_cast<int>(a) == j) return true;
+  return false;
 }
 
 bool near_posture(const scenario::Posture& p, const std::vector<double>& q) {
   if (q.size() != static_cast<std::size_t>(p.joints_size())) return false;
   const double tol = p.tolerance() > 0 ? p.tolerance() : 0.15;
-  for (int j = 0; j < p.joints_size(); ++j) {
-    bool counted = p.axes_size() == 0;
-    for (auto a : p.axes()) counted = counted || static_cast<int>(a) == j;
-    if (counted && std::fabs(q[static_cast<std::size_t>(j)] - p.joints(j)) >= tol) return false;
-  }
+  for (int j = 0; j < p.joints_size(); ++j)
+    if (axis_counted(p, j) && std::fabs(q[static_cast<std::size_t>(j)] - p.joints(j)) >= tol) return false;
   return true;
 }
 
@@ -41,6 +54,8 @@ void ScenarioTrainer::begin_phase(int index, const scenario::Phase& p, double t,
   duration_ = std::max(duration_s, 1e-9);
   next_periodic_.assign(static_cast<std::size_t>(p.rules_size()), 0.0);
   guide_next_.assign(static_cast<std::size_t>(p.rules_size()), 0.0);
+  guide_sent_.assign(static_cast<std::size_t>(p.rules_size()), false);
+  guide_ok_.assign(static_cast<std::size_t>(p.rules_size()), false);
   for (int i = 0; i < p.rules_size(); ++i) {
     const auto& r = p.rules(i);
     if (r.has_periodic_touch()) next_periodic_[i] = t + r.periodic_touch().offset_s();
@@ -50,24 +65,32 @@ void ScenarioTrainer::begin_phase(int index, const scenario::Phase& p, double t,
   }
 }
 
-void ScenarioTrainer::touch(const scenario::Touch& tc, bool reward, double now) {
+bool ScenarioTrainer::touch(const scenario::Touch& tc, bool reward, double now) {
   const bool squeeze = tc.kind().empty() || tc.kind() == "squeeze";
   Touching t;
   t.channels = squeeze ? std::vector<std::size_t>{0, 2} : std::vector<std::size_t>{tc.channel()};
   t.level = tc.level() > 0 ? tc.level() : (squeeze ? 1.0 : 0.6);
-  t.until = now + (tc.duration_s() > 0 ? tc.duration_s() : (squeeze ? 0.5 : 1.0));
+  const double dur = tc.duration_s() > 0 ? tc.duration_s() : (squeeze ? 0.5 : 1.0);
+  t.until = now + dur;
+  if (effector_ && !effector_->touch(t.channels, std::min(1.0, t.level), dur, now)) return false;
   touching_.push_back(t);
   events.push_back({now, reward ? "reward" : (squeeze ? "touch" : "tap"), index_});
   if (reward)
     for (int i = 0; i < phase_.rules_size(); ++i) {
       const auto& r = phase_.rules(i);
       if (r.has_present() && r.present().when() == scenario::PresentObject::WITH_REWARD)
-        present(r.present().object(), now + r.present().delay_s(), r.present().duration_s());
+        present(r.present().object(), now + r.present().delay_s(), r.present().duration_s(), now);
     }
+  return true;
 }
 
-void ScenarioTrainer::present(const std::string& object, double from, double duration) {
-  showing_.push_back({object, from, from + (duration > 0 ? duration : 1.5), false});
+void ScenarioTrainer::present(const std::string& object, double from, double duration, double now) {
+  duration = duration > 0 ? duration : 1.5;
+  if (effector_ && touch_cue_channel(object) < 0) {
+    from = effector_->present(object, from, duration, now);
+    if (!std::isfinite(from)) return;
+  }
+  showing_.push_back({object, from, from + duration, false});
 }
 
 TrainerOutput ScenarioTrainer::step(const TrainerInput& in) {
@@ -112,10 +135,7 @@ TrainerOutput ScenarioTrainer::step(const TrainerInput& in) {
           for (const auto& s : showing_) shown = shown || (s.object == rp.only_after() && s.from <= t && s.from > t - win);
           ok = shown;
         }
-        if (ok) {
-          touch(rp.touch(), true, t);
-          cooldown_until_ = t + (rp.cooldown_s() > 0 ? rp.cooldown_s() : 5.0);
-        }
+        if (ok && touch(rp.touch(), true, t)) cooldown_until_ = t + (rp.cooldown_s() > 0 ? rp.cooldown_s() : 5.0);
       } else if (r.has_periodic_touch()) {
         const auto& pt = r.periodic_touch();
         if (pt.period_s() > 0 && t >= next_periodic_[i]) {
@@ -127,22 +147,30 @@ TrainerOutput ScenarioTrainer::step(const TrainerInput& in) {
         const double every = g.every_s() > 0 ? g.every_s() : 20.0, move = g.move_s() > 0 ? g.move_s() : 2.0,
                      hold = g.hold_s() > 0 ? g.hold_s() : 1.0;
         const double c0 = guide_next_[i];
-        if (t >= c0 && t < c0 + move + hold) {
+        if (effector_ && t >= c0 && !guide_sent_[i]) {  // the trainer's hand takes the arm there
+          std::vector<double> target = in.arm;
+          for (int j = 0; j < g.posture().joints_size() && target.size() == 6; ++j)
+            if (axis_counted(g.posture(), j)) target[static_cast<std::size_t>(j)] = g.posture().joints(j);
+          guide_sent_[i] = true;
+          guide_ok_[i] = target.size() == 6 && effector_->guide(target, move, hold, t);
+        }
+        if (!effector_ && t >= c0 && t < c0 + move + hold) {
           std::vector<double> target(8, 0.0), w(8, 0.0);
           const std::size_t off = g.posture().group() == "hand" ? 6 : 0;
-          for (int j = 0; j < g.posture().joints_size(); ++j) {
-            bool counted = g.posture().axes_size() == 0;  // only the posture's axes are guided
-            for (auto a : g.posture().axes()) counted = counted || static_cast<int>(a) == j;
+          for (int j = 0; j < g.posture().joints_size(); ++j) {  // only the posture's axes are guided
             target[off + static_cast<std::size_t>(j)] = g.posture().joints(j);
-            w[off + static_cast<std::size_t>(j)] = counted ? 1.0 : 0.0;
+            w[off + static_cast<std::size_t>(j)] = axis_counted(g.posture(), j) ? 1.0 : 0.0;
           }
           out.guide_target = target;
           out.guide_weight = w;
         }
         if (t >= c0 + move + hold) {
-          events.push_back({t, "guide", index_});
-          touch(g.touch(), true, t);
+          if (!effector_ || guide_ok_[i]) {
+            events.push_back({t, "guide", index_});
+            touch(g.touch(), true, t);
+          }
           guide_next_[i] = c0 + every;
+          guide_sent_[i] = false;
         }
       } else if (r.has_present()) {
         const auto& p = r.present();
@@ -150,15 +178,15 @@ TrainerOutput ScenarioTrainer::step(const TrainerInput& in) {
           case scenario::PresentObject::PERIODIC:
             if (p.period_s() > 0 && t >= next_periodic_[i]) {
               const double j = p.jitter_s() > 0 ? rng_.uniform(-p.jitter_s(), p.jitter_s()) : 0.0;
-              present(p.object(), t + std::max(0.0, j + p.jitter_s()), p.duration_s());
+              present(p.object(), t + std::max(0.0, j + p.jitter_s()), p.duration_s(), t);
               next_periodic_[i] += p.period_s();
             }
             break;
           case scenario::PresentObject::ACTION_ONSET:
-            if (onset) present(p.object(), t + p.delay_s(), p.duration_s());
+            if (onset) present(p.object(), t + p.delay_s(), p.duration_s(), t);
             break;
           case scenario::PresentObject::ACTION_END:
-            if (end) present(p.object(), t + p.delay_s(), p.duration_s());
+            if (end) present(p.object(), t + p.delay_s(), p.duration_s(), t);
             break;
           default:
             break;
@@ -176,6 +204,18 @@ TrainerOutput ScenarioTrainer::step(const TrainerInput& in) {
   out.visual = object_features("none");
   for (auto& s : showing_)
     if (t >= s.from && t < s.until) {
+      const int cue = touch_cue_channel(s.object);
+      if (cue >= 0) {  // a touch cue: the trainer taps the channel (logged as a "tap")
+        if (!s.logged) {
+          scenario::Touch tap;
+          tap.set_kind("tap");
+          tap.set_channel(static_cast<std::uint32_t>(cue));
+          tap.set_duration_s(s.until - s.from);
+          touch(tap, false, t);
+          s.logged = true;
+        }
+        continue;
+      }
       out.visual = object_features(s.object);
       if (!s.logged) {
         events.push_back({t, "present:" + s.object, index_});

@@ -12,9 +12,14 @@
 
 namespace cog::pamet {
 
+/// The tactile channel (0..5) of a touch cue "tap:<channel name>", −1 for any other
+/// object; throws cog::InputError for "tap:" with an unknown channel.
+int touch_cue_channel(const std::string& object);
 /// Stand-in visual features (redness, greenness, elongation, size) of a named object;
 /// throws cog::InputError for an unknown one ("none" = nothing in view).
 std::vector<double> object_features(const std::string& object);
+/// Whether joint j counts in posture p (it lists no axes, or lists j).
+bool axis_counted(const scenario::Posture& p, int j);
 /// Whether joints q of posture p's group are near it.
 bool near_posture(const scenario::Posture& p, const std::vector<double>& q);
 /// The posture's target moved a fraction f of the way to `end` (shaping).
@@ -32,6 +37,23 @@ struct TrainerSample {
   int phase = 0;
 };
 
+/// What the trainer's hands do on a body that senses for itself (the MuJoCo Cog): the
+/// scenario trainer decides, an effector acts. Without one the trainer emits stand-in
+/// senses (tactile levels, feature vectors) and a guiding-hand target instead.
+class TrainerEffector {
+ public:
+  virtual ~TrainerEffector() = default;
+  /// Touches tactile channels (0..5) at level (0..1] from robot time now for duration_s;
+  /// false (nothing done) when the hands are busy.
+  virtual bool touch(const std::vector<std::size_t>& channels, double level, double duration_s, double now) = 0;
+  /// Shows object from robot time `from` (>= now) for duration_s; returns the robot time
+  /// it is in view, or NaN when refused (another presentation running).
+  virtual double present(const std::string& object, double from, double duration_s, double now) = 0;
+  /// Takes the arm's joints to `target` (6, rad) over move_s and holds hold_s; false when
+  /// refused.
+  virtual bool guide(const std::vector<double>& target, double move_s, double hold_s, double now) = 0;
+};
+
 class ScenarioTrainer : public TrainerHook {
  public:
   ScenarioTrainer(std::uint64_t seed, std::shared_ptr<ModelRegistry> reg) : rng_(seed), reg_(std::move(reg)) {}
@@ -39,6 +61,8 @@ class ScenarioTrainer : public TrainerHook {
   void begin_phase(int index, const scenario::Phase& p, double t, double duration_s);
   TrainerOutput step(const TrainerInput& in) override;
   std::size_t visual_dim() const override { return 4; }
+  /// Acts through e from now on (nullptr: the stand-in senses).
+  void set_effector(std::shared_ptr<TrainerEffector> e) { effector_ = std::move(e); }
 
   std::vector<TrainerEvent> events;
   std::vector<TrainerSample> samples;  // 10 Hz log
@@ -48,8 +72,8 @@ class ScenarioTrainer : public TrainerHook {
 
  private:
   struct Touching { std::vector<std::size_t> channels; double level, until; };
-  void touch(const scenario::Touch& t, bool reward, double now);
-  void present(const std::string& object, double from, double duration);
+  bool touch(const scenario::Touch& t, bool reward, double now);
+  void present(const std::string& object, double from, double duration, double now);
   Rng rng_;
   std::shared_ptr<ModelRegistry> reg_;
   scenario::Phase phase_;
@@ -64,6 +88,9 @@ class ScenarioTrainer : public TrainerHook {
   double last_acting_t_ = -1e9;
   // guide state per rule: cycle start
   std::vector<double> guide_next_;
+  std::vector<bool> guide_sent_;  // per rule: the effector has the current cycle
+  std::vector<bool> guide_ok_;    // per rule: the effector took the current cycle's guidance
+  std::shared_ptr<TrainerEffector> effector_;
   double next_log_ = 0;
   std::map<std::string, bool> actor_active_;
 };

@@ -22,6 +22,7 @@ std::string num(double x) {
 std::shared_ptr<SimWorld> boot_body(actors::Runtime& rt, const RobotOptions& opts) {
   COG_REQUIRE(rt.services().find<SimWorld>(kSimWorldService) == nullptr, "boot_body: this node already has a body");
   COG_REQUIRE(std::isfinite(opts.torso_k), "boot_body: torso_k must be finite");
+  COG_REQUIRE(std::isfinite(opts.hold_return_s) && opts.hold_return_s >= 0, "boot_body: hold_return_s must be >= 0");
   CogSimParams sp;
   sp.model_path = opts.model_path;
   sp.seed = opts.seed ? opts.seed : rt.options().seed;
@@ -43,8 +44,11 @@ std::shared_ptr<SimWorld> boot_body(actors::Runtime& rt, const RobotOptions& opt
     spawn("glue/uei", "glue/uei");
     spawn("glue/head", "glue/head");
     spawn("glue/gyro", "glue/gyro");
-    spawn("motor/msprings", "motor/msprings",
-          {{"complex", opts.complex_coupling ? "1" : "0"}, {"hold", opts.hold ? "1" : "0"}, {"torso_k", num(opts.torso_k)}});
+    std::map<std::string, std::string> mp{{"complex", opts.complex_coupling ? "1" : "0"}, {"hold", opts.hold ? "1" : "0"},
+                                          {"torso_k", num(opts.torso_k)}, {"hold_return", num(opts.hold_return_s)}};
+    if (opts.p_avail_w > 0) mp["p_avail"] = num(opts.p_avail_w);
+    if (opts.torso_p_avail_w > 0) mp["torso_p_avail"] = num(opts.torso_p_avail_w);
+    spawn("motor/msprings", "motor/msprings", mp);
     connect("glue/uei:STATE.theta", "motor/msprings:STATE.theta");
     connect("glue/mei:STATE.encoders", "motor/msprings:STATE.torso");
     connect("motor/msprings:STATE.torque", "glue/mei:CTL.torque");

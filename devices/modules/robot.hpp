@@ -24,6 +24,9 @@ struct RobotOptions {
   bool render = false;            ///< cameras at 30 fps + four glue/framegrabber modules (~7 ms per frame)
   bool complex_coupling = false;  ///< msprings on meso's complex skeletal model
   bool hold = true;               ///< msprings hold=1: silent muscles keep their set point (see meso_kinds.hpp)
+  double hold_return_s = 0;       ///< msprings hold_return: held set points drift back to rest (s; 0 = stay)
+  double p_avail_w = 0;           ///< msprings p_avail: arm/hand muscles' metabolic influx (W; 0 = meso's 0.72)
+  double torso_p_avail_w = 0;     ///< msprings torso_p_avail (W; 0 = the module's 25)
   double torso_k = 100;           ///< tonic torso stiffness (N·m/rad); 0 = the torso falls on its stops
   bool jlimits = true;            ///< spawn motor/jlimits
   std::string model_path;         ///< MJCF; empty = the shipped model

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "actors/runtime.hpp"
 #include "devices/modules/devices_kinds.hpp"
@@ -114,6 +115,25 @@ TEST(Robot, ElbowMuscleCommandMovesTheElbowTheRightWay) {
   r.cmd->make = [](double t) { return masked(t, 1u << kEl, -0.6, 10.0); };  // shorten: extend
   r.rt.advance(0.6);
   EXPECT_LT(r.angle("r_elbow"), e1 - 0.2);
+}
+
+// The hand's muscles (Paddle 7, Thumb 8) at the stiffness pamet's hand movers use: each
+// joint follows its set point both ways and stays off its stops.
+TEST(Robot, HandMusclesMoveThePaddleAndThumbBothWays) {
+  for (const auto& [muscle, joint] : {std::pair<int, const char*>{7, "r_paddle"}, {8, "r_thumb"}}) {
+    Robot r;
+    r.rt.advance(0.3);
+    const double q0 = r.angle(joint);
+    r.cmd->make = [m = muscle](double t) { return masked(t, 1u << m, 0.3, 2.0); };
+    r.rt.advance(0.8);
+    const double q1 = r.angle(joint);
+    r.cmd->make = [m = muscle](double t) { return masked(t, 1u << m, -0.3, 2.0); };
+    r.rt.advance(0.8);
+    const double q2 = r.angle(joint);
+
+    EXPECT_GT(q1 - q0, 0.1) << joint << ": " << q0 << " -> " << q1 << " -> " << q2;
+    EXPECT_LT(q2 - q1, -0.1) << joint << ": " << q0 << " -> " << q1 << " -> " << q2;
+  }
 }
 
 TEST(Robot, ComplexCouplingDrivesTheSameBody) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "common/check.hpp"
 #include "meso/cog_body.hpp"
@@ -35,6 +36,33 @@ MaskedCommand empty_command(int n, double t) {
   return c;
 }
 
+// Each muscle's set-point bounds on skeleton `sk`: its length over the corners of its
+// joints' ranges (the joints with a simple-model radius), the rest posture elsewhere, plus
+// a margin of `margin` units either way.
+void setpoint_bounds(const SkeletalModel& sk, const Eigen::VectorXd& rest, double margin, Eigen::VectorXd& lo,
+                     Eigen::VectorXd& hi) {
+  const Eigen::MatrixXd radii = cog_simple_radii();
+  const auto& ranges = cog_joint_ranges();
+  lo.resize(kCogMuscles);
+  hi.resize(kCogMuscles);
+  for (int m = 0; m < kCogMuscles; ++m) {
+    std::vector<int> joints;
+    for (int j = 0; j < kCogJoints; ++j)
+      if (radii(m, j) != 0) joints.push_back(j);
+    lo[m] = std::numeric_limits<double>::infinity();
+    hi[m] = -lo[m];
+    for (unsigned corner = 0; corner < (1u << joints.size()); ++corner) {
+      Eigen::VectorXd th = rest;
+      for (std::size_t k = 0; k < joints.size(); ++k) th[joints[k]] = ranges[joints[k]][corner >> k & 1u];
+      Eigen::VectorXd l;
+      Eigen::MatrixXd r;
+      sk.evaluate(th, l, r);
+      lo[m] = std::min(lo[m], l[m] - margin);
+      hi[m] = std::max(hi[m], l[m] + margin);
+    }
+  }
+}
+
 }  // namespace
 
 BodyMusclesParams body_muscles_params(bool complex_coupling, double torso_k, double postural_p_avail, bool hold) {
@@ -55,6 +83,15 @@ BodyMusclesParams body_muscles_params(bool complex_coupling, double torso_k, dou
   p.hold = hold;
   p.hold_after_s = 0.75 * p.main.timing.silence_s;
   p.upright = Eigen::VectorXd::Zero(kCogJoints);
+  p.rest = p.upright;
+  for (int side : {0, 6}) {  // ShA ShB ShC El WrA WrB of each arm
+    p.rest[side + 0] = 0.1;
+    p.rest[side + 1] = 0.15;
+    p.rest[side + 3] = 0.4;
+  }
+  p.rest[cog_joint("r_thumb")] = 0.2;
+  p.rest[cog_joint("r_paddle")] = 0.5;
+  setpoint_bounds(*p.main.skeleton, p.rest, p.setpoint_margin, p.l0_min, p.l0_max);
   return p;
 }
 
@@ -111,6 +148,7 @@ void body_muscles_set_coupling(BodyMusclesParams& p, BodyMusclesState& s, bool c
   MspringsState ms = s.main, ps = s.postural;
   msprings_set_skeleton(main, ms, model, theta);
   msprings_set_skeleton(postural, ps, model, theta);
+  setpoint_bounds(*model, p.rest, p.setpoint_margin, p.l0_min, p.l0_max);
   p.main = std::move(main);
   p.postural = std::move(postural);
   s.main = std::move(ms);
@@ -133,14 +171,21 @@ Eigen::VectorXd body_muscles_step(const BodyMusclesParams& p, BodyMusclesState& 
   COG_REQUIRE(std::isfinite(dt) && dt > 0 && dt <= 0.1, "msprings: dt must be in (0, 0.1] s, got " << dt);
   COG_REQUIRE(std::isfinite(t) && (!s.main.stepped || t >= s.main.t), "msprings: time " << t << " is before the last step");
   MaskedCommand cm = empty_command(nm, t), cq = empty_command(nm, t);
-  Eigen::VectorXd l_up;
+  Eigen::VectorXd l_up, l_rest;
   for (int i = 0; i < nm; ++i) {
     const double silent = s.ext_t[i] < 0 ? std::numeric_limits<double>::infinity() : t - s.ext_t[i];
     const bool post = is_postural(p, i);
     MaskedCommand& c = post ? cq : cm;
     if (p.hold && s.ext_t[i] >= 0 && silent > p.hold_after_s) {
-      c.mask |= std::uint64_t{1} << i;  // hold: set point stays, last stiffness
+      c.mask |= std::uint64_t{1} << i;  // hold: set point stays (or returns to rest), last stiffness
       c.stiffness[i] = s.ext_k[i];
+      if (p.hold_return_tau_s > 0 && !post) {
+        if (l_rest.size() == 0) {
+          Eigen::MatrixXd r;
+          p.main.skeleton->evaluate(p.rest, l_rest, r);
+        }
+        c.velocity[i] = std::clamp((l_rest[i] - s.main.l0[i]) / p.hold_return_tau_s, -p.tonic_max_v, p.tonic_max_v);
+      }
     } else if (post && p.torso_k > 0 && silent > p.main.timing.silence_s) {
       if (l_up.size() == 0) {
         Eigen::VectorXd th_up = theta;
@@ -156,6 +201,7 @@ Eigen::VectorXd body_muscles_step(const BodyMusclesParams& p, BodyMusclesState& 
   if (cm.mask) COG_CHECK(msprings_command(p.main, s.main, cm), s.main.last_rejection);
   if (cq.mask) COG_CHECK(msprings_command(p.postural, s.postural, cq), s.postural.last_rejection);
   const Eigen::VectorXd a = msprings_step(p.main, s.main, theta, theta_dot, t, dt);
+  if (p.clamp_setpoints) s.main.l0 = s.main.l0.cwiseMax(p.l0_min).cwiseMin(p.l0_max);
   const Eigen::VectorXd b = msprings_step(p.postural, s.postural, theta, theta_dot, t, dt);
   s.torque = (a + b).cwiseMax(-p.main.torque_limit).cwiseMin(p.main.torque_limit);
   return s.torque;

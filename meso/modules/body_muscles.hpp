@@ -7,7 +7,9 @@
 //    set point driven back to the upright length (the torso falls onto its stops with
 //    zero torque; the thesis never brought the torso on-line, so this is ours);
 //  * hold (optional): a muscle whose command stream stops keeps its last set point and
-//    stiffness instead of going limp (the thesis' 5 Hz rule applies when hold is off).
+//    stiffness instead of going limp (the thesis' 5 Hz rule applies when hold is off);
+//    with hold_return_tau_s > 0 the held set point drifts back to the rest posture, so
+//    spontaneous movement explores around rest instead of walking the arm onto its stops.
 // Units as in meso: lengths in units, K in N·m-units/unit, forces N·m-units, torques N·m.
 #include <Eigen/Core>
 #include <cstdint>
@@ -28,6 +30,15 @@ struct BodyMusclesParams {
   double tonic_max_v = 0.5;   // units/s, largest set-point speed of the tonic return
   bool hold = false;          // silent streams hold their last set point and stiffness
   double hold_after_s = 0.1;  // s of silence after which hold takes over (< silence_s)
+  double hold_return_tau_s = 0;  // s; > 0: a held set point returns to its length at `rest`
+                                 // with this time constant (postural tone; 0 = it stays put)
+  Eigen::VectorXd rest;          // rad, the relaxed posture: arms half bent, hand half open,
+                                 // every joint inside its range (0 is a stop for several)
+  bool clamp_setpoints = true;   // set points stay within the lengths the joints' ranges reach
+                                 // (± setpoint_margin), so a mover pushing a joint into its stop
+                                 // does not wind the set point up far beyond it
+  double setpoint_margin = 0.1;  // units
+  Eigen::VectorXd l0_min, l0_max;  // units, per muscle (from the skeleton, cog_joint_ranges)
   Eigen::VectorXd upright;    // rad, the posture whose postural lengths tonic muscles keep
 };
 

@@ -30,6 +30,12 @@ MspringsConfig config(const msg::ModuleSpec& s) {
   COG_REQUIRE((complex == 0 || complex == 1) && (hold == 0 || hold == 1), s.name() << ": complex and hold are 0 or 1");
   c.muscles = body_muscles_params(complex == 1, param_double(s, "torso_k", 100), param_double(s, "torso_p_avail", 25),
                                   hold == 1);
+  c.muscles.hold_return_tau_s = param_double(s, "hold_return", 0);
+  const double p_avail = param_double(s, "p_avail", c.muscles.main.fatigue.p_avail);
+  COG_REQUIRE(std::isfinite(p_avail) && p_avail > 0, s.name() << ": p_avail must be > 0 W, got " << p_avail);
+  c.muscles.main.fatigue.p_avail = p_avail;  // every non-postural muscle's metabolic influx
+  COG_REQUIRE(c.muscles.hold_return_tau_s >= 0 && std::isfinite(c.muscles.hold_return_tau_s),
+              s.name() << ": hold_return must be >= 0 s (0 = held set points stay)");
   return c;
 }
 
@@ -164,6 +170,12 @@ class MspringsBody : public Body {
                   active,
                   static_cast<unsigned long long>(s_.accepted), static_cast<unsigned long long>(s_.rejected));
     std::string st = buf;
+    const Eigen::VectorXd eff = body_muscles_efficiency(c_.muscles, s_);
+    for (Eigen::Index i = 0; i < eff.size(); ++i)  // fatigued muscles, worth a look
+      if (eff[i] < 0.8) {
+        std::snprintf(buf, sizeof buf, " %s=%.2f", cog_muscle_names()[i].c_str(), eff[i]);
+        st += (st.find(" fatigued:") == std::string::npos ? " fatigued:" : "") + std::string(buf);
+      }
     if (ignored_) st += " ignored=" + std::to_string(ignored_);
     if (!s_.last_rejection.empty()) st += " last: " + s_.last_rejection;
     ctx.set_status(st);

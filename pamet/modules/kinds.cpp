@@ -110,6 +110,7 @@ MoverGroupParams group_params(const msg::ModuleSpec& s) {
   else COG_REQUIRE(false, s.name() << ": unknown mover group '" << g << "' (right_arm, hand, finger)");
   p.base_rate = param_double(s, "base_rate", p.base_rate);
   p.stiffness = param_double(s, "stiffness", p.stiffness);
+  p.velocity_scale = param_double(s, "velocity_scale", p.velocity_scale);
   validate(p);
   return p;
 }

@@ -52,6 +52,9 @@ TouchParams touch_params(const msg::ModuleSpec& s) {
   p.sample_rate_hz = actors::param_double(s, "sample_rate", p.sample_rate_hz);
   p.lowpass_tau_s = actors::param_double(s, "lowpass_tau", p.lowpass_tau_s);
   p.min_rise_tau_s = actors::param_double(s, "min_rise_tau", p.min_rise_tau_s);
+  // An untouched pad's noise (Cog's FSR channels: 5 mV s.d.) must not be stretched to
+  // 0..1 before the first real touch: excursions under min_span raw units read 0.
+  p.min_span = actors::param_double(s, "min_span", 0.05);
   validate(p);
   return p;
 }

@@ -1,0 +1,165 @@
+#include "scenarios/scenario_body.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "actors/module_kind.hpp"
+#include "common/check.hpp"
+#include "devices/modules/robot.hpp"
+#include "devices/vocabulary.hpp"
+
+namespace cog::pamet {
+namespace {
+
+void must(const msg::ControlReply& r, const std::string& what) {
+  COG_REQUIRE(r.ok(), "scenario body: " << what << ": " << r.error());
+}
+
+double number(const std::map<std::string, std::string>& p, const std::string& key, double fallback) {
+  const auto it = p.find(key);
+  if (it == p.end()) return fallback;
+  char* end = nullptr;
+  const double v = std::strtod(it->second.c_str(), &end);
+  COG_REQUIRE(end && *end == '\0' && std::isfinite(v), "scenario body: body." << key << " must be a number, got '" << it->second << "'");
+  return v;
+}
+
+ScenarioBody boot_kinematic(actors::Runtime& rt, const std::map<std::string, std::string>& params) {
+  must(rt.spawn("pamet/kinematic-body", "body", params), "body");
+  must(rt.spawn("pamet/trainer", "trainer", {{"visual_dim", "4"}}), "trainer");
+  must(rt.connect("trainer:CTL.guide", "body:CTL.guide"), "trainer -> body guide");
+  ScenarioBody b;
+  b.name = kKinematicBody;
+  b.muscles = "body:CMD.muscles";
+  b.arm = "body:STATE.arm";
+  b.hand = "body:STATE.hand";
+  b.tactile = "trainer:STATE.tactile";
+  b.visual = "trainer:STATE.visual";
+  b.visual_dim = 4;
+  return b;
+}
+
+// eye/vision on the wide cameras, head/control turning the head and eyes to its target.
+void boot_vision(actors::Runtime& rt) {
+  must(rt.spawn("eye/vision", "eye/vision"), "eye/vision");
+  must(rt.spawn("head/control", "head/control"), "head/control");
+  for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{
+           {"glue/framegrabber/right_wide:STATE.image", "eye/vision:STATE.right_wide"},
+           {"glue/framegrabber/left_wide:STATE.image", "eye/vision:STATE.left_wide"},
+           {"glue/head:STATE.head", "eye/vision:STATE.head"},
+           {"eye/vision:STATE.tracker", "head/control:STATE.target"},
+           {"glue/head:STATE.head", "head/control:STATE.head"},
+           {"glue/gyro:STATE.gyro", "head/control:STATE.gyro"},
+           {"eye/vision:STATE.vergence", "head/control:STATE.vergence"},
+           {"head/control:STATE.velocity", "glue/head:VEL.head"}})
+    must(rt.connect(a, b), a + " -> " + b);
+}
+
+ScenarioBody boot_cog(actors::Runtime& rt, bool visual, const std::map<std::string, std::string>& params) {
+  for (const auto& [k, v] : params) {
+    static const char* known[] = {"complex", "torso_k", "hold_return", "p_avail", "torso_p_avail",
+                                   "squeeze_n", "distance_m", "tilt"};
+    COG_REQUIRE(std::find(std::begin(known), std::end(known), k) != std::end(known),
+                "scenario body: unknown parameter body." << k
+                                                         << " for the cog body (complex, torso_k, hold_return, p_avail, torso_p_avail, squeeze_n, distance_m, tilt)");
+  }
+  devices::RobotOptions ro;
+  ro.render = visual;
+  ro.complex_coupling = number(params, "complex", 0) != 0;
+  ro.torso_k = number(params, "torso_k", ro.torso_k);
+  ro.hold_return_s = number(params, "hold_return", 5.0);  // like the stand-in's relax 0.2/s
+  // The curriculum babbles for hours of robot time without the rests a real session had;
+  // with meso's 0.72 W the arm tires in minutes and the torso sinks. Scenarios raise the
+  // influx so fatigue stays a modelled effect without running the show (body.p_avail).
+  ro.p_avail_w = number(params, "p_avail", 6.0);
+  ro.torso_p_avail_w = number(params, "torso_p_avail", 200.0);
+  auto world = devices::boot_body(rt, ro);
+  must(rt.spawn("touch", "touch"), "touch");
+  must(rt.connect("glue/uei:STATE.tactile", "touch:STATE.raw"), "glue/uei -> touch");
+  must(rt.spawn("pamet/trainer", "trainer", {{"visual_dim", "4"}}), "trainer");
+  ScenarioBody b;
+  b.name = kCogBody;
+  b.muscles = "motor/msprings:VEL.muscles";
+  b.arm = "motor/msprings:STATE.arm";
+  b.hand = "motor/msprings:STATE.hand";
+  b.tactile = "touch:STATE.tactile";
+  // Table 7.1's velocities are meso units/s per unit activation; on Cog's muscles (one
+  // unit per radian) the full table would swing a joint over its range in a second, so
+  // the movers run at 0.15 of it (the stand-in's gain is 0.1 for the same reason).
+  b.mover_params = {{"velocity_scale", "0.15"}};
+  if (visual) {
+    boot_vision(rt);
+    b.visual = "eye/vision:STATE.features";
+    b.visual_dim = 6;
+  }
+  SimEffector::Params ep;
+  ep.squeeze_force_n = number(params, "squeeze_n", ep.squeeze_force_n);
+  ep.distance_m = number(params, "distance_m", ep.distance_m);
+  ep.tilt = number(params, "tilt", ep.tilt);
+  COG_REQUIRE(ep.squeeze_force_n > 0 && ep.distance_m > 0, "scenario body: squeeze_n and distance_m must be > 0");
+  b.effector = std::make_shared<SimEffector>(world, ep);
+  b.world = world;
+  return b;
+}
+
+}  // namespace
+
+ScenarioBody boot_scenario_body(actors::Runtime& rt, const std::string& kind, bool visual,
+                                const std::map<std::string, std::string>& params) {
+  if (kind == kKinematicBody) return boot_kinematic(rt, params);
+  COG_REQUIRE(kind == kCogBody, "scenario: unknown body '" << kind << "' (cog, kinematic)");
+  return boot_cog(rt, visual, params);
+}
+
+SimEffector::SimEffector(std::shared_ptr<devices::SimWorld> world, Params p) : world_(std::move(world)), p_(p) {
+  COG_REQUIRE(world_ != nullptr, "SimEffector needs a SimWorld");
+}
+
+double SimEffector::sim_start(double robot_t) const {
+  return std::max(robot_t - world_->robot_t0(), devices::sim_time(world_->sim())) + 0.002;
+}
+
+bool SimEffector::touch(const std::vector<std::size_t>& channels, double level, double duration_s, double now) {
+  if (channels.empty()) return false;
+  // One finger: a squeeze (several channels) presses the last, the finger's inner pads.
+  const std::size_t c = channels.back();
+  auto lock = world_->lock();
+  try {
+    COG_REQUIRE(c < devices::kTactileChannels.size(), "tactile channel " << c << " out of range");
+    devices::squeeze(world_->trainer(), world_->sim(), devices::kTactileChannels[c], sim_start(now),
+                     std::clamp(level, 0.05, 1.0) * p_.squeeze_force_n, duration_s);
+    return true;
+  } catch (const InputError&) {
+    ++refused_;
+    return false;
+  }
+}
+
+double SimEffector::present(const std::string& object, double from, double duration_s, double now) {
+  auto lock = world_->lock();
+  try {
+    const double t0 = sim_start(std::max(from, now));
+    devices::present_object(world_->trainer(), world_->sim(), object, t0, p_.pan, p_.tilt, p_.distance_m, p_.move_s,
+                            duration_s);
+    return t0 + p_.move_s + world_->robot_t0();
+  } catch (const InputError&) {
+    ++refused_;
+    return std::nan("");
+  }
+}
+
+bool SimEffector::guide(const std::vector<double>& target, double move_s, double hold_s, double now) {
+  if (target.size() != 6) return false;
+  std::array<double, 6> q{};
+  std::copy(target.begin(), target.end(), q.begin());
+  auto lock = world_->lock();
+  try {
+    devices::grab_arm(world_->trainer(), world_->sim(), "right", sim_start(now), q, move_s, hold_s);
+    return true;
+  } catch (const InputError&) {
+    ++refused_;
+    return false;
+  }
+}
+
+}  // namespace cog::pamet

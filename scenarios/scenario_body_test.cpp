@@ -1,0 +1,122 @@
+// The scenario's bodies: the simulated Cog booted for a scenario, the trainer's hands in
+// the room (SimEffector: touch through the FSR pads and perception's touch module, guiding
+// by a grab of the arm, toys carried into view), and refusals.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/check.hpp"
+#include "meso/modules/testing_kinds.hpp"
+#include "messages/payloads.pb.h"
+#include "scenarios/runner.hpp"
+#include "scenarios/scenario_body.hpp"
+
+namespace cog::pamet {
+namespace {
+
+const actors::KindRegistry& kinds() {
+  static actors::KindRegistry reg = [] {
+    actors::KindRegistry r = scenario_kinds();
+    meso::testing::register_testing_kinds(r);
+    return r;
+  }();
+  return reg;
+}
+
+actors::RuntimeOptions det() {
+  actors::RuntimeOptions o;
+  o.deterministic = true;
+  o.seed = 3;
+  return o;
+}
+
+void ok(const msg::ControlReply& r) { ASSERT_TRUE(r.ok()) << r.error(); }
+
+std::vector<double> values(const actors::Payload* p) {
+  const auto* v = p ? p->as<msg::Vector>() : nullptr;
+  return v ? std::vector<double>(v->v().begin(), v->v().end()) : std::vector<double>{};
+}
+
+// A cog body with sinks on its tactile and arm outports.
+struct Rig {
+  actors::Runtime rt{det(), kinds()};
+  std::shared_ptr<meso::testing::Sink> tactile = std::make_shared<meso::testing::Sink>();
+  std::shared_ptr<meso::testing::Sink> arm = std::make_shared<meso::testing::Sink>();
+  ScenarioBody body;
+  Rig() {
+    body = boot_scenario_body(rt, kCogBody, false, {});
+    rt.services().put("tactile", tactile);
+    rt.services().put("arm", arm);
+    ok(rt.spawn("test/sink", "tactile", {{"channel", "tactile"}, {"dim", "6"}}));
+    ok(rt.spawn("test/sink", "arm", {{"channel", "arm"}, {"dim", "6"}}));
+    ok(rt.connect(body.tactile, "tactile:IN"));
+    ok(rt.connect(body.arm, "arm:IN"));
+    rt.advance(1.0);
+  }
+  // Largest value of tactile channel c since robot time t0.
+  double peak(std::size_t c, double t0) const {
+    double m = 0;
+    for (const auto& [t, p] : tactile->got)
+      if (t >= t0) {
+        const auto v = values(&p);
+        if (c < v.size()) m = std::max(m, v[c]);
+      }
+    return m;
+  }
+};
+
+TEST(CogBody, BootsTheSimulatedRobotWithTouchAndTheTrainersHands) {
+  Rig r;
+  EXPECT_EQ(r.body.name, kCogBody);
+  EXPECT_EQ(r.body.arm, "motor/msprings:STATE.arm");
+  EXPECT_EQ(r.body.visual, "");  // no cameras unless asked
+  ASSERT_NE(r.body.effector, nullptr);
+  ASSERT_NE(r.body.world, nullptr);
+  EXPECT_EQ(r.body.mover_params.at("velocity_scale"), "0.15");
+}
+
+TEST(CogBody, ATapOnTheOuterFingerIsFeltOnThatChannelOnly) {
+  Rig r;
+  r.rt.advance(2.0);  // the normaliser settles on the untouched pads
+  const double t0 = r.rt.now();
+  ASSERT_TRUE(r.body.effector->touch({3}, 0.8, 0.5, t0));
+  EXPECT_FALSE(r.body.effector->touch({2}, 0.8, 0.5, t0 + 0.1)) << "one finger: overlapping touches are refused";
+  r.rt.advance(1.5);
+  EXPECT_GT(r.peak(3, t0), 0.5) << "finger_outer";
+  for (std::size_t c : {0u, 1u, 2u, 4u, 5u}) EXPECT_LT(r.peak(c, t0), 0.3) << "channel " << c;
+  EXPECT_EQ(dynamic_cast<SimEffector&>(*r.body.effector).refused(), 1u);
+}
+
+TEST(CogBody, GuidingTakesTheArmToThePosture) {
+  Rig r;
+  std::vector<double> target = {0.6, 0.3, 0.0, 1.0, 0.0, 0.0};
+  ASSERT_TRUE(r.body.effector->guide(target, 2.0, 1.5, r.rt.now()));
+  r.rt.advance(3.0);
+  const auto q = values(r.arm->last());
+  ASSERT_EQ(q.size(), 6u);
+  EXPECT_NEAR(q[0], 0.6, 0.15);
+  EXPECT_NEAR(q[3], 1.0, 0.15);
+  EXPECT_FALSE(r.body.effector->guide({5, 0, 0, 0, 0, 0}, 1, 1, r.rt.now())) << "outside the joint's range";
+}
+
+TEST(CogBody, PresentationsAreInViewAfterTheCarryAndDoNotOverlap) {
+  Rig r;
+  const double now = r.rt.now();
+  const double seen = r.body.effector->present("red_ball", now + 1.0, 2.0, now);
+  ASSERT_TRUE(std::isfinite(seen));
+  EXPECT_GE(seen, now + 1.0);
+  EXPECT_LE(seen, now + 1.6);
+  EXPECT_TRUE(std::isnan(r.body.effector->present("green_tube", now + 1.5, 2.0, now)));
+}
+
+TEST(CogBody, BadRequestsAreRefused) {
+  actors::Runtime rt(det(), kinds());
+  EXPECT_THROW(boot_scenario_body(rt, "wooden", false, {}), InputError);
+  EXPECT_THROW(boot_scenario_body(rt, kCogBody, false, {{"wings", "2"}}), InputError);
+  EXPECT_THROW(boot_scenario_body(rt, kCogBody, false, {{"p_avail", "lots"}}), InputError);
+  boot_scenario_body(rt, kCogBody, false, {});
+  EXPECT_THROW(boot_scenario_body(rt, kCogBody, false, {}), InputError) << "one body per node";
+}
+
+}  // namespace
+}  // namespace cog::pamet
