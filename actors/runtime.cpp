@@ -162,6 +162,22 @@ msg::ControlReply Runtime::ls() {
   return control(req);
 }
 
+caf::actor Runtime::shell_of(const std::string& module) {
+  COG_CHECK(!opts_.deterministic, "shell_of() is for real-mode runtimes");
+  caf::scoped_actor self{*sys_};
+  caf::actor shell;
+  for (int attempt = 0; attempt < 10000 && !shell; ++attempt) {
+    caf::actor loc;
+    self->request(node_, caf::infinite, locator_atom::value, query_atom::value)
+        .receive([&](caf::actor a) { loc = a; }, [](caf::error&) {});
+    if (!loc) continue;
+    self->request(loc, caf::infinite, lookup_atom::value, module)
+        .receive([&](const std::string&, caf::actor s) { shell = s; }, [](caf::error&) {});
+  }
+  COG_REQUIRE(shell, module << " never registered at the locator");
+  return shell;
+}
+
 void Runtime::build(const std::vector<msg::ModuleSpec>& modules, const std::vector<msg::Connection>& connections) {
   for (const auto& m : modules) {
     msg::ControlRequest r;

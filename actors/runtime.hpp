@@ -51,6 +51,9 @@ class Runtime {
                           const std::map<std::string, std::string>& params = {});
   msg::ControlReply connect(const std::string& src, const std::string& dst);  // "mod:PORT"
   msg::ControlReply ls();
+  /// Real mode: the shell of `module` as the locator knows it, asked until it has
+  /// registered (registration is asynchronous); throws cog::InputError if it never does.
+  caf::actor shell_of(const std::string& module);
   /// Spawns the modules, then makes the connections; throws cog::InputError with the
   /// node's reply at the first refusal.
   void build(const std::vector<msg::ModuleSpec>& modules, const std::vector<msg::Connection>& connections);

@@ -120,22 +120,8 @@ RuntimeOptions real_opts() {
   return o;
 }
 
-// Sends one Vector to a module's inport from outside (a "go" signal). Registration at
-// the locator is asynchronous, so the lookup is retried until the module is there.
-caf::actor find_shell(Runtime& rt, const std::string& module) {
-  caf::scoped_actor self{rt.system()};
-  caf::actor shell;
-  for (int attempt = 0; attempt < 10000 && !shell; ++attempt) {
-    caf::actor loc;
-    self->request(rt.node(), caf::infinite, locator_atom::value, query_atom::value)
-        .receive([&](caf::actor a) { loc = a; }, [](caf::error&) {});
-    if (!loc) continue;
-    self->request(loc, caf::infinite, lookup_atom::value, module)
-        .receive([&](const std::string&, caf::actor s) { shell = s; }, [](caf::error&) {});
-  }
-  if (!shell) throw std::runtime_error("bench: " + module + " never registered at the locator");
-  return shell;
-}
+// Sends one Vector to a module's inport from outside (a "go" signal; the shell from
+// Runtime::shell_of).
 void poke(const caf::actor& shell, std::uint32_t port_index) {
   caf::anon_send(shell, data_atom::value, port_index, std::uint64_t{1}, sample_payload());
 }
@@ -179,7 +165,7 @@ void port_throughput(benchmark::State& state, const std::string& arb, RuntimeOpt
   rt.spawn("bench/burst", "src");
   rt.spawn("bench/sink", "dst", {{"arb", arb}});
   rt.connect("src:STATE.out", "dst:STATE.in");
-  const auto src = find_shell(rt, "src");
+  const auto src = rt.shell_of("src");
   for (auto _ : state) {
     latch->arm(kBurst);
     poke(src, 0);
@@ -247,7 +233,7 @@ void BM_PortRoundTrip(benchmark::State& state) {
   rt.spawn("bench/echo", "echo");
   rt.connect("ping:STATE.out", "echo:STATE.in");
   rt.connect("echo:STATE.out", "ping:STATE.in");
-  const auto ping = find_shell(rt, "ping");
+  const auto ping = rt.shell_of("ping");
   for (auto _ : state) {
     latch->arm(kRounds);
     poke(ping, 0);

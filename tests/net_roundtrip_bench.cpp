@@ -364,20 +364,6 @@ void raw_caf(benchmark::State& state, Case c) {
   report(state, rounds.get());
 }
 
-caf::actor find_shell(Runtime& rt, const std::string& module) {
-  caf::scoped_actor self{rt.system()};
-  caf::actor shell;
-  for (int attempt = 0; attempt < 10000 && !shell; ++attempt) {
-    caf::actor loc;
-    self->request(rt.node(), caf::infinite, locator_atom::value, query_atom::value)
-        .receive([&](caf::actor a) { loc = a; }, [](caf::error&) {});
-    if (!loc) continue;
-    self->request(loc, caf::infinite, lookup_atom::value, module)
-        .receive([&](const std::string&, caf::actor s) { shell = s; }, [](caf::error&) {});
-  }
-  if (!shell) throw std::runtime_error("bench: " + module + " never registered at the locator");
-  return shell;
-}
 
 void cog_ports(benchmark::State& state, Case c) {
   const int base = next_base();
@@ -401,7 +387,7 @@ void cog_ports(benchmark::State& state, Case c) {
     const auto r = rt.connect(src, dst);
     if (!r.ok()) return state.SkipWithError(("connect: " + r.error()).c_str());
   }
-  const auto ping = find_shell(rt, "ping");
+  const auto ping = rt.shell_of("ping");
   for (auto _ : state) {
     rounds->arm(kRounds);
     caf::anon_send(ping, data_atom::value, std::uint32_t{0}, std::uint64_t{1}, sample_payload());
