@@ -163,10 +163,14 @@ caf::expected<caf::actor> reach_node(caf::actor_system& sys, const std::string& 
 
 std::string reach_error(caf::actor_system& sys, const caf::error& e) {
   auto s = sys.render(e);
+  // The dialling side checks the node's certificate inside connect (cannot_connect_to_node);
+  // the node's refusal of ours shows as a disconnect during CAF's handshake.
   if (e == caf::sec::disconnect_during_handshake)
     s += sys.has_openssl_manager()
              ? " (the TLS handshake failed: is it a TLS node of the same cluster as these certificates?)"
              : " (no certificates given: a TLS node refuses processes without the cluster's --certs)";
+  else if (e == caf::sec::cannot_connect_to_node && sys.has_openssl_manager())
+    s += " (nothing listens there, or the TLS handshake failed: is it a TLS node of the same cluster?)";
   return s;
 }
 

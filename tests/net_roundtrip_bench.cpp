@@ -291,7 +291,7 @@ struct Child {
 };
 
 int next_base() {
-  static int base = 40000 + (getpid() % 2000) * 10;
+  static int base = 24000 + (getpid() % 400) * 20;  // below the ephemeral range (32768+)
   return base += 2;
 }
 

@@ -40,7 +40,7 @@ Rack write_rack() {
   fs::path dir = fs::path(b ? b : fs::temp_directory_path().string()) / "scratch";
   fs::create_directories(dir);
   Rack r;
-  r.p1 = 20000 + (getpid() % 10000) * 2;
+  r.p1 = 20000 + (getpid() % 6000) * 2;  // below the ephemeral range (32768+)
   r.p2 = r.p1 + 1;
   r.file = (dir / "rack_test.textproto").string();
   std::ofstream(r.file) << "name: \"test\"\n"

@@ -38,7 +38,7 @@ const Cluster& cluster() {
     c.dir = fs::path(b ? b : fs::temp_directory_path().string()) / "scratch" / ("tls_" + std::to_string(getpid()));
     fs::remove_all(c.dir);
     fs::create_directories(c.dir);
-    c.p1 = 30000 + (getpid() % 10000) * 2;
+    c.p1 = 10000 + (getpid() % 5000) * 2;  // below the ephemeral range (32768+)
     c.p2 = c.p1 + 1;
     c.rack = (c.dir / "rack.textproto").string();
     std::ofstream(c.rack) << "name: \"tlstest\"\n"
@@ -161,6 +161,7 @@ TEST(TlsProcess, BadCertificatesAndMissingChoicesAreOneClearError) {
   refused(node({}), "--insecure");
   refused(node({"--insecure", "--certs", c.certs}), "exclude each other");
   refused(node({"--certs", (c.dir / "nonesuch").string()}), "cannot read cluster directory");
+  refused(node({"--certs", c.rack}), "cannot read cluster directory");  // a file, not a directory
   refused(node({"--certs", c.certs, "--name", "zz"}), "zz.pem");
   // A damaged copy of the cluster: mismatched key, a foreign certificate, garbage.
   const auto bad = c.dir / "bad";
