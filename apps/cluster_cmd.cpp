@@ -132,6 +132,10 @@ int cmd_cluster(int argc, char** argv) {
     COG_REQUIRE(!ec, "cannot create '" << dir << "': " << ec.message());
     fs::permissions(dir, fs::perms::owner_all, ec);
   }
+  std::vector<std::string> files = {"ca.key", "ca.pem", "client.key", "client.pem"};
+  for (const auto& n : names) files.insert(files.end(), {n + ".key", n + ".pem"});
+  for (const auto& f : files)
+    COG_REQUIRE(!fs::exists(fs::path(dir) / f, ec), "'" << dir << "' holds " << f << " already; nothing changed");
   const auto ca_key = new_key();
   const auto ca = make_cert(cluster, cluster + " cluster CA", ca_key.get(), nullptr, nullptr, days);
   auto key_pem = [](EVP_PKEY* k) {

@@ -181,6 +181,12 @@ TEST(TlsProcess, BadCertificatesAndMissingChoicesAreOneClearError) {
   }
   // cluster init: never over an existing cluster, never from a rack that does not parse.
   refused({"cluster", "init", c.certs, "--rack", c.rack}, "holds a cluster already");
+  const auto partial = c.dir / "partial";
+  fs::remove_all(partial);
+  fs::create_directories(partial);
+  std::ofstream(partial / "n2.pem") << "someone's\n";
+  refused({"cluster", "init", partial.string(), "--rack", c.rack}, "holds n2.pem already");
+  EXPECT_FALSE(fs::exists(partial / "ca.pem"));
   const auto junk = (c.dir / "junk.textproto").string();
   std::ofstream(junk) << "nodes { name: \"a\" host: \"h\" port: 1 }\nbogus: 3\n";
   refused({"cluster", "init", (c.dir / "fresh").string(), "--rack", junk}, "is not a rack textproto");
