@@ -67,13 +67,16 @@ void print_summary(const nlohmann::json& j) {
     std::printf("  %-16s %3d/%-6d %8.0f %10.0f  %s\n", it.key().c_str(), pass, total, rewards, robot_s,
                 metrics.c_str());
     if (st.contains("report")) std::cout << "  " << std::string(16, ' ') << " report: " << st["report"].get<std::string>() << "\n";
+    if (st.contains("db"))
+      std::cout << "  " << std::string(16, ' ') << " checkpoint: " << st["db"]["dir"].get<std::string>() << " id "
+                << st["db"]["checkpoint_id"].dump() << "\n";
   }
 }
 
 }  // namespace
 
 int cmd_demo(int argc, char** argv) {
-  Args args(argc, argv, 2, {"json"}, {"seed", "out"});
+  Args args(argc, argv, 2, {"json"}, {"seed", "out", "db", "body"});
   const auto seed = static_cast<std::uint64_t>(args.get_int("seed", 1));
   const auto t0 = std::chrono::steady_clock::now();  // the demo's wall time, for the summary only
   ExperimentRegistry reg;
@@ -82,6 +85,8 @@ int cmd_demo(int argc, char** argv) {
   ExperimentContext ctx;
   ctx.seed = seed;
   ctx.out_dir = args.get("out", std::string(bin ? bin : "build") + "/experiments");
+  ctx.db = args.get("db", std::string(bin ? bin : "build") + "/demo-checkpoints");  // one RocksDB per stage
+  ctx.body = args.get("body", "");
   const auto names = reg.names();
   if (std::find(names.begin(), names.end(), "curriculum") != names.end()) {
     // The curriculum's stages, one by one with a progress line each.

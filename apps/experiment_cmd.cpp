@@ -1,4 +1,4 @@
-// `cog experiment NAME [--seed S] [--json] [--out DIR] [--fast] [--body cog|kinematic]`
+// `cog experiment NAME [--seed S] [--json] [--out DIR] [--fast] [--body cog|kinematic] [--db DIR]`
 #include <cstdlib>
 #include <iostream>
 
@@ -21,14 +21,14 @@ void print_metrics(const nlohmann::json& j, const std::string& prefix = "") {
 }  // namespace
 
 int cmd_experiment(int argc, char** argv) {
-  Args args(argc, argv, 2, {"json", "list", "fast"}, {"seed", "out", "body"});
+  Args args(argc, argv, 2, {"json", "list", "fast"}, {"seed", "out", "body", "db"});
   ExperimentRegistry reg;
   register_all_experiments(reg);
   if (args.flag("list") || args.positional().empty()) {
     for (const auto& n : reg.names()) std::cout << n << "  " << reg.get(n).description << "\n";
     return args.positional().empty() && !args.flag("list") ? 2 : 0;
   }
-  COG_REQUIRE(args.positional().size() == 1, "usage: cog experiment NAME [--seed S] [--json] [--out DIR] [--fast] [--body cog|kinematic]");
+  COG_REQUIRE(args.positional().size() == 1, "usage: cog experiment NAME [--seed S] [--json] [--out DIR] [--fast] [--body cog|kinematic] [--db DIR]");
   const auto& e = reg.get(args.positional()[0]);
   ExperimentContext ctx;
   ctx.seed = static_cast<std::uint64_t>(args.get_int("seed", 1));
@@ -36,6 +36,7 @@ int cmd_experiment(int argc, char** argv) {
   ctx.out_dir = args.get("out", std::string(bin ? bin : "build") + "/experiments");
   ctx.fast = args.flag("fast");
   ctx.body = args.get("body", "");
+  ctx.db = args.get("db", "");
   const auto metrics = e.run(ctx);
   if (args.flag("json")) {
     std::cout << metrics.dump(2) << std::endl;

@@ -18,6 +18,7 @@ struct ExperimentContext {
   std::string out_dir = "build/experiments";  // figures go to out_dir/<name>/...
   bool fast = false;                         // the short variant used by the test suite
   std::string body;                          // pamet's experiments: "cog" | "kinematic" (empty: the file's)
+  std::string db;                            // pamet's experiments: checkpoint sok space into db/<name> (empty: none)
 };
 
 struct Experiment {

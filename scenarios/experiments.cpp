@@ -18,6 +18,7 @@ nlohmann::json run_named(const std::string& name, const ExperimentContext& ctx,
   o.seed = ctx.seed;
   o.fast = ctx.fast;
   o.body = ctx.body;
+  if (!ctx.db.empty()) o.db = ctx.db + "/" + name;
   o.report_html = ctx.out_dir + "/" + name + "/report.html";
   std::filesystem::create_directories(ctx.out_dir + "/" + name);
   const auto r = run_scenario(s, o);
@@ -29,6 +30,7 @@ nlohmann::json run_named(const std::string& name, const ExperimentContext& ctx,
   out["report"] = r["report"];
   out["actors"] = r["actors"];
   out["triggers"] = r["triggers"];
+  if (r.contains("db")) out["db"] = r["db"];
   if (const char* trace = std::getenv("COG_SCENARIO_TRACE")) {
     std::ofstream f(std::string(trace) + "/" + name + ".json");
     f << r.dump(1);

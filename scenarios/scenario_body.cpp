@@ -41,7 +41,12 @@ ScenarioBody boot_kinematic(actors::Runtime& rt, const std::map<std::string, std
 
 // eye/vision on the wide cameras, head/control turning the head and eyes to its target.
 void boot_vision(actors::Runtime& rt) {
-  must(rt.spawn("eye/vision", "eye/vision"), "eye/vision");
+  // perception's closed-loop settings for the rendered room (rendered_experiments.cpp):
+  // the floor and table are large uniform areas the tracker would otherwise sit on.
+  must(rt.spawn("eye/vision", "eye/vision",
+                {{"switch_ratio", "0.8"}, {"min_patch_std", "6"}, {"max_relative_error", "0.8"},
+                 {"acquire_still_frames", "2"}, {"w_vividness", "2"}}),
+       "eye/vision");
   must(rt.spawn("head/control", "head/control"), "head/control");
   for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{
            {"glue/framegrabber/right_wide:STATE.image", "eye/vision:STATE.right_wide"},
@@ -89,6 +94,8 @@ ScenarioBody boot_cog(actors::Runtime& rt, bool visual, const std::map<std::stri
   b.mover_params = {{"velocity_scale", "0.15"}};
   if (visual) {
     boot_vision(rt);
+    auto lock = world->lock();  // the person stands aside, out of view, as in perception's experiments
+    devices::walk_person(world->trainer(), {{0.0, -2.5, 0.0}});
     b.visual = "eye/vision:STATE.features";
     b.visual_dim = 6;
   }

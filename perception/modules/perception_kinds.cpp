@@ -115,6 +115,12 @@ VisionSettings vision_settings(const msg::ModuleSpec& s) {
   }
   v.weights = v.p.attention.initial_weights;
   v.left_max_age_s = actors::param_double(s, "left_max_age_s", v.left_max_age_s);
+  // The closed-loop settings of perception/rendered_experiments.cpp (loop_vision_params),
+  // for a robot in the rendered room: switch ratio, blank-patch refusal, contrast-relative loss.
+  v.p.switch_saliency_ratio = actors::param_double(s, "switch_ratio", v.p.switch_saliency_ratio);
+  v.p.tracker.min_patch_std = actors::param_double(s, "min_patch_std", v.p.tracker.min_patch_std);
+  v.p.tracker.max_relative_error = actors::param_double(s, "max_relative_error", v.p.tracker.max_relative_error);
+  v.p.acquire_still_frames = static_cast<int>(actors::param_int(s, "acquire_still_frames", v.p.acquire_still_frames));
   COG_REQUIRE(v.left_max_age_s >= 0, s.name() << ": left_max_age_s must be >= 0, got " << v.left_max_age_s);
   validate(v.p);  // names the bad field (weights, decay, camera)
   return v;
