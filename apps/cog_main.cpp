@@ -9,7 +9,7 @@ namespace {
 void usage() {
   std::cerr << "usage: cog <command> [options]\n"
                "  node (--certs DIR | --insecure) [--name N] [--listen HOST:PORT] [--example] [--db DIR]\n"
-               "       [--checkpoint-every MIN] [--rack FILE [--restore]]  run a node in real time\n"
+               "       [--checkpoint-every MIN] [--rack FILE [--restore]] [--caf-defaults]  run a node in real time\n"
                "  sok ls|connect|disconnect|spawn|kill [--shell|--hold [--for D]]|suspend|resume|exit|echo|\n"
                "      tree|dump [--db DIR]|restore [--db DIR] [--id ID]|shutdown ... [--node HOST:PORT] [--certs DIR]\n"
                "  boot --rack FILE [--example] [--certs DIR]          connect a rack's nodes and place modules\n"
