@@ -1,4 +1,5 @@
 // `cog node`: runs a node in real time until SIGINT/SIGTERM or `cog sok` asks it to stop.
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -84,6 +85,9 @@ int cmd_node(int argc, char** argv) {
   // The node and its supervision tree are down and every checkpoint write was synced
   // (persistence is SIGKILL-safe), so the process ends here: CAF's actor_system
   // destructor can wait forever on a utility actor after a busy shutdown (seen in CI).
+  // The reply to a `cog sok shutdown` is written by the middleman's thread: give it a
+  // moment to reach the socket, or the caller would wait for a reply that never leaves.
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   std::fflush(nullptr);
   std::_Exit(0);
 }
