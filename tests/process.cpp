@@ -35,6 +35,9 @@ std::string cog_binary() {
   return std::string(dir) + "/bin/cog";
 }
 
+// Longest a `cog` command may run in a test (s).
+constexpr int kRunTimeoutS = 90;
+
 Run run_cog(const std::vector<std::string>& args) {
   const auto bin = cog_binary();
   int out[2], err[2];
@@ -55,10 +58,19 @@ Run run_cog(const std::vector<std::string>& args) {
   Run r;
   // Read both pipes without deadlocking on a full one.
   pollfd fds[2] = {{out[0], POLLIN, 0}, {err[0], POLLIN, 0}};
-  int open_fds = 2;
+  int open_fds = 2, waited_ms = 0;
   char buf[4096];
   while (open_fds > 0) {
-    if (poll(fds, 2, -1) < 0) break;
+    const int ready = poll(fds, 2, 100);
+    if (ready < 0) break;
+    if (ready == 0) {  // a command that hangs fails the test with what it printed, not ctest's timeout
+      if ((waited_ms += 100) >= kRunTimeoutS * 1000) {
+        kill(pid, SIGKILL);
+        r.err += "\n(killed by the test: no exit within " + std::to_string(kRunTimeoutS) + " s)";
+        break;
+      }
+      continue;
+    }
     for (int i = 0; i < 2; ++i) {
       if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP))) continue;
       const ssize_t n = read(fds[i].fd, buf, sizeof buf);
@@ -71,6 +83,8 @@ Run run_cog(const std::vector<std::string>& args) {
       }
     }
   }
+  for (auto& f : fds)
+    if (f.fd >= 0) close(f.fd);
   int status = 0;
   waitpid(pid, &status, 0);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -108,15 +122,26 @@ Daemon::Daemon(const std::vector<std::string>& args, const std::string& ready_ma
   throw std::runtime_error("daemon exited before printing '" + ready_marker + "'");
 }
 
-std::string Daemon::wait_for(const std::string& marker) {
-  std::string line;
+std::string Daemon::wait_for(const std::string& marker, int timeout_s) {
+  std::string line, seen;
   char c;
-  while (read(out_fd_, &c, 1) == 1) {
+  for (int waited_ms = 0;;) {
+    pollfd p{out_fd_, POLLIN, 0};
+    const int r = poll(&p, 1, 100);
+    if (r == 0) {
+      waited_ms += 100;
+      if (waited_ms >= timeout_s * 1000)
+        throw std::runtime_error("no '" + marker + "' from the daemon within " + std::to_string(timeout_s) +
+                                 " s; it printed: " + seen + line);
+      continue;
+    }
+    if (r < 0 || read(out_fd_, &c, 1) != 1) break;
     if (c != '\n') {
       line += c;
       continue;
     }
     if (line.find(marker) != std::string::npos) return line;
+    seen += line + " | ";
     line.clear();
   }
   throw std::runtime_error("daemon exited before printing '" + marker + "'");

@@ -31,8 +31,8 @@ class Daemon {
   int port() const;
   int pid() const { return pid_; }
   /// Reads the daemon's output until a line containing `marker`; returns that line
-  /// (throws if the daemon exits first).
-  std::string wait_for(const std::string& marker);
+  /// (throws if the daemon exits first, or after timeout_s seconds with what it printed).
+  std::string wait_for(const std::string& marker, int timeout_s = 60);
   /// Sends a signal and waits for exit; returns the exit status (waitpid form).
   int stop(int sig);
 
