@@ -160,6 +160,7 @@ struct Run {
   std::vector<std::pair<double, double>> phase_spans;  // [start, end) per phase
   std::string body;                                    // kCogBody | kKinematicBody
   std::string arm_port, hand_port;                     // the body's STATE.arm / STATE.hand outports
+  double tick_s = 0.005;                               // the body's Runtime tick (s)
   const std::string& state_port(const std::string& group) const { return group == "hand" ? hand_port : arm_port; }
 
   std::map<std::string, std::string> module_params(const std::string& module,
@@ -544,6 +545,7 @@ nlohmann::json run_scenario(const Scenario& s, const ScenarioOptions& o) {
   if (body.effector) run.trainer->set_effector(body.effector);
   run.body = body.name;
   run.arm_port = body.arm;
+  run.tick_s = body.tick_s;
   run.hand_port = body.hand;
   must(rt.spawn("emo/happy", "emo/happy"), "emo/happy");
   std::string movers_csv, states_csv;
@@ -586,7 +588,7 @@ nlohmann::json run_scenario(const Scenario& s, const ScenarioOptions& o) {
     constexpr double kChunk = 0.5;
     bool ended_early = false;
     for (double d = 0; d < dur - 1e-9; d += kChunk) {
-      advance_with_spawns(rt, *run.spawns, std::min(kChunk, dur - d), std::min(kChunk, dur - d), 0.005);
+      advance_with_spawns(rt, *run.spawns, std::min(kChunk, dur - d), std::min(kChunk, dur - d), run.tick_s);
       if (o.progress && rt.now() >= next_progress) {
         *o.progress << "\r[" << s.name() << "] robot time " << static_cast<long>(rt.now()) << " s, phase " << p.name()
                     << ", learned " << run.reg->movers.size() << " mover models, " << run.reg->controllers.size()

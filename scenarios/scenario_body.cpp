@@ -92,6 +92,10 @@ ScenarioBody boot_cog(actors::Runtime& rt, bool visual, const std::map<std::stri
   // unit per radian) the full table would swing a joint over its range in a second, so
   // the movers run at 0.15 of it (the stand-in's gain is 0.1 for the same reason).
   b.mover_params = {{"velocity_scale", "0.15"}};
+  // msprings runs at 500 Hz against the sim's pots: advanced in 5 ms ticks it sees stale
+  // angles for several steps, and the light paddle chatters (its mover R² fell from 0.96
+  // to 0.01); 1 ms ticks keep every loop at its rate.
+  b.tick_s = 0.001;
   if (visual) {
     boot_vision(rt);
     auto lock = world->lock();  // the person stands aside, out of view, as in perception's experiments

@@ -79,15 +79,15 @@ TEST(Experiments, MoversFast) {
 }
 
 // The same on the simulated Cog: movers → motor/msprings → MuJoCo → potentiometers → the
-// mover modellers (about 1,100 robot-s, ~90 s wall). The brief's thresholds are not all
-// met here yet (precision and recall 13/15: the hand's pinch and point miss the paddle;
-// elbow R² 0.74 fast, 0.78 full): these bounds pin what it does today.
+// mover modellers (about 1,100 robot-s, ~110 s wall). Precision and recall are 15/15; the
+// elbow's R² is 0.74 here (the brief asks 0.8; its stop at 0 clips a sixth of the samples),
+// so its bound pins today's value.
 TEST(Experiments, MoversFastOnTheSimulatedCog) {
   const auto j = run_fast("movers", "cog");
   SCOPED_TRACE(j.dump(2));
   EXPECT_EQ(j["body"], "cog");
-  EXPECT_GE(j["precision"].get<double>(), 0.8);
-  EXPECT_GE(j["recall"].get<double>(), 0.8);
+  EXPECT_GE(j["precision"].get<double>(), 0.9);
+  EXPECT_GE(j["recall"].get<double>(), 0.9);
   EXPECT_GE(j["elbow_r2"].get<double>(), 0.6);
   EXPECT_LE(j["thumb_r2"].get<double>(), 0.1);
   EXPECT_FALSE(j.contains("spawn_errors"));
