@@ -122,7 +122,12 @@ Daemon::Daemon(const std::vector<std::string>& args, const std::string& ready_ma
   throw std::runtime_error("daemon exited before printing '" + ready_marker + "'");
 }
 
-std::string Daemon::wait_for(const std::string& marker, int timeout_s) {
+std::string Daemon::wait_for(const std::string& marker, int timeout_s) { return wait_for_all({marker}, timeout_s)[0]; }
+
+std::vector<std::string> Daemon::wait_for_all(const std::vector<std::string>& markers, int timeout_s) {
+  std::vector<std::string> found(markers.size());
+  std::vector<bool> seen_marker(markers.size(), false);
+  std::size_t missing = markers.size();
   std::string line, seen;
   char c;
   for (int waited_ms = 0;;) {
@@ -130,9 +135,13 @@ std::string Daemon::wait_for(const std::string& marker, int timeout_s) {
     const int r = poll(&p, 1, 100);
     if (r == 0) {
       waited_ms += 100;
-      if (waited_ms >= timeout_s * 1000)
-        throw std::runtime_error("no '" + marker + "' from the daemon within " + std::to_string(timeout_s) +
+      if (waited_ms >= timeout_s * 1000) {
+        std::string want;
+        for (std::size_t i = 0; i < markers.size(); ++i)
+          if (!seen_marker[i]) want += (want.empty() ? "'" : ", '") + markers[i] + "'";
+        throw std::runtime_error("no " + want + " from the daemon within " + std::to_string(timeout_s) +
                                  " s; it printed: " + seen + line);
+      }
       continue;
     }
     if (r < 0 || read(out_fd_, &c, 1) != 1) break;
@@ -140,11 +149,18 @@ std::string Daemon::wait_for(const std::string& marker, int timeout_s) {
       line += c;
       continue;
     }
-    if (line.find(marker) != std::string::npos) return line;
+    for (std::size_t i = 0; i < markers.size(); ++i)
+      if (!seen_marker[i] && line.find(markers[i]) != std::string::npos) {
+        seen_marker[i] = true;
+        found[i] = line;
+        --missing;
+        break;
+      }
+    if (missing == 0) return found;
     seen += line + " | ";
     line.clear();
   }
-  throw std::runtime_error("daemon exited before printing '" + marker + "'");
+  throw std::runtime_error("daemon exited before printing '" + markers[0] + "'" + (markers.size() > 1 ? " ..." : ""));
 }
 
 int Daemon::port() const {

@@ -33,6 +33,9 @@ class Daemon {
   /// Reads the daemon's output until a line containing `marker`; returns that line
   /// (throws if the daemon exits first, or after timeout_s seconds with what it printed).
   std::string wait_for(const std::string& marker, int timeout_s = 60);
+  /// The same for several markers printed in any order (a node's "restored checkpoint" and
+  /// "peer … connected" race); returns the matching lines in the order of `markers`.
+  std::vector<std::string> wait_for_all(const std::vector<std::string>& markers, int timeout_s = 60);
   /// Sends a signal and waits for exit; returns the exit status (waitpid form).
   int stop(int sig);
 

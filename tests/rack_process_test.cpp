@@ -106,9 +106,10 @@ TEST(RackProcess, BootPlacesModulesAcrossNodesAndALostNodeIsMarkedLost) {
 
   // n1 returns from its latest checkpoint; its modules reconnect to example/sum on n2.
   Daemon back({"node", "--insecure", "--rack", rack.file, "--name", "n1", "--db", db, "--restore"}, "listening on");
-  EXPECT_NE(back.wait_for("restored checkpoint").find("4 modules, 3 connections"), std::string::npos);
+  // Its restore and its reconnection to n2 race: either line may come first.
+  const auto lines = back.wait_for_all({"restored checkpoint", "peer n2 connected"});
+  EXPECT_NE(lines[0].find("4 modules, 3 connections"), std::string::npos) << lines[0];
   n2.wait_for("peer n1 connected");
-  back.wait_for("peer n2 connected");
   auto echo2 = run_cog({"sok", "echo", "example/sum:STATE.sum", "--count", "5", "--node", a2});
   ASSERT_EQ(echo2.exit_code, 0) << echo2.err;
   auto again = ls_json(a2);
