@@ -291,8 +291,8 @@ double measure(const Run& run, const scenario::Measurement& m, nlohmann::json& e
   if (m.has_spontaneous()) {
     const auto& sp = m.spontaneous();
     const double win = sp.window_s() > 0 ? sp.window_s() : 10.0, within = sp.within_s() > 0 ? sp.within_s() : 5.0;
-    const auto ent = entries(tr, sp.posture(), t0, t1, sp.actions_only());
     const auto any = entries(tr, sp.posture(), t0, t1);
+    const auto ent = sp.actions_only() ? entries(tr, sp.posture(), t0, t1, true) : any;
     std::vector<double> stim;
     for (const auto& e : tr.events)
       if (in_phase(e) && (e.kind.rfind("present:", 0) == 0 || e.kind == "tap")) stim.push_back(e.t);

@@ -61,13 +61,14 @@ void boot_vision(actors::Runtime& rt) {
 }
 
 ScenarioBody boot_cog(actors::Runtime& rt, bool visual, const std::map<std::string, std::string>& params) {
-  for (const auto& [k, v] : params) {
-    static const char* known[] = {"complex", "torso_k", "hold_return", "p_avail", "torso_p_avail",
-                                   "squeeze_n", "distance_m", "tilt"};
-    COG_REQUIRE(std::find(std::begin(known), std::end(known), k) != std::end(known),
-                "scenario body: unknown parameter body." << k
-                                                         << " for the cog body (complex, torso_k, hold_return, p_avail, torso_p_avail, squeeze_n, distance_m, tilt)");
-  }
+  static const std::vector<std::string> known = {"complex", "torso_k", "hold_return", "p_avail", "torso_p_avail",
+                                                 "squeeze_n", "distance_m", "tilt"};
+  for (const auto& [k, v] : params)
+    if (std::find(known.begin(), known.end(), k) == known.end()) {
+      std::string list;
+      for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
+      COG_REQUIRE(false, "scenario body: unknown parameter body." << k << " for the cog body (" << list << ")");
+    }
   devices::RobotOptions ro;
   ro.render = visual;
   ro.complex_coupling = number(params, "complex", 0) != 0;

@@ -4,15 +4,17 @@
 #include <cmath>
 
 #include "common/check.hpp"
+#include "devices/vocabulary.hpp"
 
 namespace cog::pamet {
 
 int touch_cue_channel(const std::string& object) {
-  static const char* names[] = {"thumb_inner", "thumb_outer", "finger_inner", "finger_outer", "paddle_inner", "paddle_outer"};
   if (object.rfind("tap:", 0) != 0) return -1;
-  for (int c = 0; c < 6; ++c)
-    if (object.substr(4) == names[c]) return c;
-  COG_REQUIRE(false, "unknown touch cue '" << object << "' (tap:thumb_inner ... tap:paddle_outer)");
+  try {
+    return static_cast<int>(devices::tactile_channel_index(object.substr(4)));
+  } catch (const InputError&) {
+    COG_REQUIRE(false, "unknown touch cue '" << object << "' (tap:thumb_inner ... tap:paddle_outer)");
+  }
   return -1;
 }
 

@@ -36,29 +36,26 @@ MaskedCommand empty_command(int n, double t) {
   return c;
 }
 
-// Each muscle's set-point bounds on skeleton `sk`: its length over the corners of its
-// joints' ranges (the joints with a simple-model radius), the rest posture elsewhere, plus
-// a margin of `margin` units either way.
-void setpoint_bounds(const SkeletalModel& sk, const Eigen::VectorXd& rest, double margin, Eigen::VectorXd& lo,
-                     Eigen::VectorXd& hi) {
+// The skeleton-dependent constants of p on skeleton `sk`: each muscle's length at the rest
+// posture (l_rest) and its set-point bounds, its length over the corners of its joints'
+// ranges (the joints with a simple-model radius), rest elsewhere, ± setpoint_margin.
+void skeleton_constants(const SkeletalModel& sk, BodyMusclesParams& p) {
+  Eigen::MatrixXd r;
+  sk.evaluate(p.rest, p.l_rest, r);
   const Eigen::MatrixXd radii = cog_simple_radii();
   const auto& ranges = cog_joint_ranges();
-  lo.resize(kCogMuscles);
-  hi.resize(kCogMuscles);
+  p.l0_min.setConstant(kCogMuscles, std::numeric_limits<double>::infinity());
+  p.l0_max.setConstant(kCogMuscles, -std::numeric_limits<double>::infinity());
   for (int m = 0; m < kCogMuscles; ++m) {
     std::vector<int> joints;
     for (int j = 0; j < kCogJoints; ++j)
       if (radii(m, j) != 0) joints.push_back(j);
-    lo[m] = std::numeric_limits<double>::infinity();
-    hi[m] = -lo[m];
     for (unsigned corner = 0; corner < (1u << joints.size()); ++corner) {
-      Eigen::VectorXd th = rest;
+      Eigen::VectorXd th = p.rest, l;
       for (std::size_t k = 0; k < joints.size(); ++k) th[joints[k]] = ranges[joints[k]][corner >> k & 1u];
-      Eigen::VectorXd l;
-      Eigen::MatrixXd r;
       sk.evaluate(th, l, r);
-      lo[m] = std::min(lo[m], l[m] - margin);
-      hi[m] = std::max(hi[m], l[m] + margin);
+      p.l0_min[m] = std::min(p.l0_min[m], l[m] - p.setpoint_margin);
+      p.l0_max[m] = std::max(p.l0_max[m], l[m] + p.setpoint_margin);
     }
   }
 }
@@ -91,7 +88,7 @@ BodyMusclesParams body_muscles_params(bool complex_coupling, double torso_k, dou
   }
   p.rest[cog_joint("r_thumb")] = 0.2;
   p.rest[cog_joint("r_paddle")] = 0.5;
-  setpoint_bounds(*p.main.skeleton, p.rest, p.setpoint_margin, p.l0_min, p.l0_max);
+  skeleton_constants(*p.main.skeleton, p);
   return p;
 }
 
@@ -148,7 +145,7 @@ void body_muscles_set_coupling(BodyMusclesParams& p, BodyMusclesState& s, bool c
   MspringsState ms = s.main, ps = s.postural;
   msprings_set_skeleton(main, ms, model, theta);
   msprings_set_skeleton(postural, ps, model, theta);
-  setpoint_bounds(*model, p.rest, p.setpoint_margin, p.l0_min, p.l0_max);
+  skeleton_constants(*model, p);
   p.main = std::move(main);
   p.postural = std::move(postural);
   s.main = std::move(ms);
@@ -171,7 +168,7 @@ Eigen::VectorXd body_muscles_step(const BodyMusclesParams& p, BodyMusclesState& 
   COG_REQUIRE(std::isfinite(dt) && dt > 0 && dt <= 0.1, "msprings: dt must be in (0, 0.1] s, got " << dt);
   COG_REQUIRE(std::isfinite(t) && (!s.main.stepped || t >= s.main.t), "msprings: time " << t << " is before the last step");
   MaskedCommand cm = empty_command(nm, t), cq = empty_command(nm, t);
-  Eigen::VectorXd l_up, l_rest;
+  Eigen::VectorXd l_up;
   for (int i = 0; i < nm; ++i) {
     const double silent = s.ext_t[i] < 0 ? std::numeric_limits<double>::infinity() : t - s.ext_t[i];
     const bool post = is_postural(p, i);
@@ -179,13 +176,8 @@ Eigen::VectorXd body_muscles_step(const BodyMusclesParams& p, BodyMusclesState& 
     if (p.hold && s.ext_t[i] >= 0 && silent > p.hold_after_s) {
       c.mask |= std::uint64_t{1} << i;  // hold: set point stays (or returns to rest), last stiffness
       c.stiffness[i] = s.ext_k[i];
-      if (p.hold_return_tau_s > 0 && !post) {
-        if (l_rest.size() == 0) {
-          Eigen::MatrixXd r;
-          p.main.skeleton->evaluate(p.rest, l_rest, r);
-        }
-        c.velocity[i] = std::clamp((l_rest[i] - s.main.l0[i]) / p.hold_return_tau_s, -p.tonic_max_v, p.tonic_max_v);
-      }
+      if (p.hold_return_tau_s > 0 && !post)
+        c.velocity[i] = std::clamp((p.l_rest[i] - s.main.l0[i]) / p.hold_return_tau_s, -p.tonic_max_v, p.tonic_max_v);
     } else if (post && p.torso_k > 0 && silent > p.main.timing.silence_s) {
       if (l_up.size() == 0) {
         Eigen::VectorXd th_up = theta;

@@ -39,6 +39,7 @@ struct BodyMusclesParams {
                                  // does not wind the set point up far beyond it
   double setpoint_margin = 0.1;  // units
   Eigen::VectorXd l0_min, l0_max;  // units, per muscle (from the skeleton, cog_joint_ranges)
+  Eigen::VectorXd l_rest;        // units, each muscle's length at `rest` (from the skeleton)
   Eigen::VectorXd upright;    // rad, the posture whose postural lengths tonic muscles keep
 };
 
