@@ -24,10 +24,13 @@ void validate(const MoverModellerParams& p) {
   COG_REQUIRE(p.r2_relative >= 0 && p.r2_relative <= 1, "mover modeller: r2_relative must be in [0, 1]");
   COG_REQUIRE(std::isfinite(p.batch_s) && p.batch_s > 0, "mover modeller: batch_s must be > 0");
   COG_REQUIRE(p.max_batches >= 1, "mover modeller: max_batches must be >= 1");
+  COG_REQUIRE(p.saturation_margin >= 0 && p.saturation_margin < 0.5,
+              "mover modeller: saturation_margin must be in [0, 0.5), got " << p.saturation_margin);
 }
 
 void episode_pairs(const MoverModellerParams& p, const MoverEpisode& e,
-                   std::vector<std::vector<double>>& v_rows, std::vector<double>& a) {
+                   std::vector<std::vector<double>>& v_rows, std::vector<double>& a,
+                   std::vector<std::vector<double>>* s_rows) {
   const std::size_t n = e.state.size();
   COG_REQUIRE(e.activation.size() == n, "mover episode: " << n << " states but " << e.activation.size() << " activations");
   if (n == 0) return;
@@ -46,28 +49,48 @@ void episode_pairs(const MoverModellerParams& p, const MoverEpisode& e,
     for (std::size_t k = 0; k < d; ++k) row[k] = vel[k][j];
     v_rows.push_back(std::move(row));
     a.push_back(e.activation[j + h + 1]);
+    if (s_rows) s_rows->push_back(e.state[j + h + 1]);
   }
 }
 
+namespace {
+
+/// Per axis: true for the pairs whose state is within `margin` × the axis' observed range
+/// of its minimum or maximum over the batch.
+std::vector<std::vector<bool>> saturated_pairs(double margin, const std::vector<std::vector<double>>& s, std::size_t d) {
+  std::vector<std::vector<bool>> out(d, std::vector<bool>(s.size(), false));
+  if (!(margin > 0) || s.empty()) return out;
+  for (std::size_t k = 0; k < d; ++k) {
+    double lo = s.front()[k], hi = lo;
+    for (const auto& r : s) lo = std::min(lo, r[k]), hi = std::max(hi, r[k]);
+    const double band = margin * (hi - lo);
+    for (std::size_t i = 0; i < s.size(); ++i) out[k][i] = s[i][k] <= lo + band || s[i][k] >= hi - band;
+  }
+  return out;
+}
+
+}  // namespace
+
 MoverRegression regress_mover(const MoverModellerParams& p, const std::vector<MoverEpisode>& episodes) {
   validate(p);
-  std::vector<std::vector<double>> v;
+  std::vector<std::vector<double>> v, s;
   std::vector<double> a;
-  for (const auto& e : episodes) episode_pairs(p, e, v, a);
+  for (const auto& e : episodes) episode_pairs(p, e, v, a, &s);
   MoverRegression r;
   r.pairs = a.size();
   if (a.empty()) return r;
   const std::size_t d = v.front().size();
   for (const auto& row : v) COG_REQUIRE(row.size() == d, "mover episodes: state dimension differs between episodes");
-  double saa = 0;
-  for (double x : a) saa += x * x;
+  const auto saturated = saturated_pairs(p.saturation_margin, s, d);
   r.m.assign(d, 0.0);
   r.r2.assign(d, 0.0);
   for (std::size_t k = 0; k < d; ++k) {
-    double sva = 0, svv = 0;
+    double sva = 0, svv = 0, saa = 0;
     for (std::size_t i = 0; i < a.size(); ++i) {
+      if (saturated[k][i]) continue;
       sva += v[i][k] * a[i];
       svv += v[i][k] * v[i][k];
+      saa += a[i] * a[i];
     }
     r.m[k] = saa > 0 ? sva / saa : 0.0;
     r.r2[k] = (saa > 0 && svv > 0) ? std::min(1.0, sva * sva / (svv * saa)) : 0.0;

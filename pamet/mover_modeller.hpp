@@ -31,6 +31,12 @@ struct MoverModellerParams {
   double dt = 0.02;              // sample period (s); 50 Hz
   std::size_t smooth_half = 5;   // half-width of the centred low-pass (samples)
   std::size_t drop_tail = 5;     // extra samples dropped at each end after filtering
+  /// Saturation margin (fraction of an axis' observed range in the batch): an axis' pairs
+  /// whose state lies this close to the batch's minimum or maximum of that axis are left
+  /// out of its regression — a joint on its stop has velocity 0 whatever the mover asks
+  /// (thesis §7.1, "Problems", effect 1, and its proposed mitigation; the bounds are
+  /// observed, so no knowledge of the motor system is needed). 0 keeps every pair.
+  double saturation_margin = 0.02;
   double r2_threshold = 0.4;     // R²_thr: an axis needs R² above this (§7.1)
   double r2_relative = 0.2;      // and above this fraction of R²_max (§7.1)
   std::size_t min_pairs = 100;   // fewer (v, A) pairs than this: no analysis
@@ -48,12 +54,15 @@ struct MoverRegression {
 };
 
 /// Preprocesses episodes (low-pass, difference, drop tails) into (velocity row, A) pairs
-/// appended to v_rows / a. Short episodes contribute nothing. Throws on ragged/NaN data.
+/// appended to v_rows / a; when s_rows is given, the raw state row at each velocity sample
+/// is appended to it. Short episodes contribute nothing. Throws on ragged/NaN data.
 void episode_pairs(const MoverModellerParams& p, const MoverEpisode& e,
-                   std::vector<std::vector<double>>& v_rows, std::vector<double>& a);
+                   std::vector<std::vector<double>>& v_rows, std::vector<double>& a,
+                   std::vector<std::vector<double>>* s_rows = nullptr);
 
 /// Regression m_k = Σ v_k,i A_i / Σ A_i², R_k² = (Σ v_k,i A_i)² / (Σ v_k,i² · Σ A_i²)
-/// over the preprocessed pairs of all episodes (R² = 0 where a sum is 0).
+/// over the preprocessed pairs of all episodes whose axis-k state is not saturated
+/// (`saturation_margin`); R² = 0 where a sum is 0. `pairs` counts all pairs.
 MoverRegression regress_mover(const MoverModellerParams& p, const std::vector<MoverEpisode>& episodes);
 
 /// Full analysis: a model when some axis has R² > r2_threshold; claims axes with

@@ -16,6 +16,7 @@ TEST(MoverModeller, RegressionByHand) {
   p.smooth_half = 0;
   p.drop_tail = 0;
   p.min_pairs = 1;
+  p.saturation_margin = 0;  // every pair counts
   // Axis 0: x = 0,1,3,6 → v = 1,2,3 with A = 1,2,3: m = 14/14 = 1, R² = 14²/(14·14) = 1.
   // Axis 1: x = 0,1,0,1 → v = 1,−1,1: Σ vA = 2, Σ v² = 3: m = 2/14, R² = 4/(3·14).
   const MoverEpisode e{{{0, 0}, {1, 1}, {3, 0}, {6, 1}}, {1, 1, 2, 3}};
@@ -40,6 +41,32 @@ TEST(MoverModeller, RegressionByHand) {
   p.r2_threshold = 0.4;  // absolute threshold drops axis 1
   m = analyse_mover(p, {e}, "E+", "STATE.arm");
   EXPECT_EQ(m->axes, (std::vector<bool>{true, false}));
+}
+
+TEST(MoverModeller, LeavesOutPairsOnAnAxisStop) {
+  MoverModellerParams p;
+  p.dt = 1.0;
+  p.smooth_half = 0;
+  p.drop_tail = 0;
+  p.min_pairs = 1;
+  // The joint moves at 1/s under A = 1 until its stop at 3, then stays there while A = 1
+  // goes on: pairs (state, v) = (1,1), (2,1), (3,1), (3,0), (3,0), (3,0).
+  const MoverEpisode e{{{0}, {1}, {2}, {3}, {3}, {3}, {3}}, {1, 1, 1, 1, 1, 1, 1}};
+  p.saturation_margin = 0;  // all six: m = 3/6, R² = 3²/(3·6)
+  auto r = regress_mover(p, {e});
+  EXPECT_NEAR(r.m[0], 0.5, 1e-12);
+  EXPECT_NEAR(r.r2[0], 0.5, 1e-12);
+  // Observed range [1, 3], band 0.02·2 = 0.04: the pairs at 1 and at 3 are left out, the
+  // one at 2 remains: m = 1, R² = 1.
+  p.saturation_margin = 0.02;
+  r = regress_mover(p, {e});
+  EXPECT_EQ(r.pairs, 6u);
+  EXPECT_NEAR(r.m[0], 1.0, 1e-12);
+  EXPECT_NEAR(r.r2[0], 1.0, 1e-12);
+  p.saturation_margin = 0.5;
+  EXPECT_THROW(regress_mover(p, {e}), InputError);
+  p.saturation_margin = -0.1;
+  EXPECT_THROW(regress_mover(p, {e}), InputError);
 }
 
 TEST(MoverModeller, DropsFilterTails) {

@@ -79,16 +79,16 @@ TEST(Experiments, MoversFast) {
 }
 
 // The same on the simulated Cog: movers → motor/msprings → MuJoCo → potentiometers → the
-// mover modellers (about 1,100 robot-s, ~110 s wall). Precision and recall are 15/15; the
-// elbow's R² is 0.74 here (the brief asks 0.8; its stop at 0 clips a sixth of the samples),
-// so its bound pins today's value.
+// mover modellers (about 1,100 robot-s, ~70 s wall). Precision and recall are 15/15; the
+// elbow's R² is 0.97 (0.74 before the modeller left out samples on an axis' stop, which
+// the elbow's stop at 0 clipped in a sixth of the samples), the thumb's 0.02.
 TEST(Experiments, MoversFastOnTheSimulatedCog) {
   const auto j = run_fast("movers", "cog");
   SCOPED_TRACE(j.dump(2));
   EXPECT_EQ(j["body"], "cog");
   EXPECT_GE(j["precision"].get<double>(), 0.9);
   EXPECT_GE(j["recall"].get<double>(), 0.9);
-  EXPECT_GE(j["elbow_r2"].get<double>(), 0.6);
+  EXPECT_GE(j["elbow_r2"].get<double>(), 0.8);
   EXPECT_LE(j["thumb_r2"].get<double>(), 0.1);
   EXPECT_FALSE(j.contains("spawn_errors"));
 }

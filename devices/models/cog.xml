@@ -10,7 +10,7 @@
      22 FSR pads (touch sensors on sites) are grouped into the six tactile channels in code. -->
 <mujoco model="cog">
   <compiler angle="radian" inertiafromgeom="true"/>
-  <option timestep="0.001" gravity="0 0 -9.81" integrator="Euler"/>
+  <option timestep="0.001" gravity="0 0 -9.81" integrator="Euler" jacobian="sparse"/>
   <statistic extent="2" center="0.5 0 1"/>
   <visual>
     <global offwidth="128" offheight="128"/>
@@ -188,11 +188,11 @@
     </body>
     <body name="yellow_block" pos="0.75 -0.35 0.75">
       <freejoint name="yellow_block"/>
-      <geom name="yellow_block" class="toy" type="box" size="0.03 0.03 0.03" mass="0.1" rgba="0.95 0.85 0.1 1"/>
+      <geom name="yellow_block" class="toy" type="box" condim="3" size="0.03 0.03 0.03" mass="0.1" rgba="0.95 0.85 0.1 1"/>
     </body>
     <body name="purple_cube" pos="0.8 0.35 0.745">
       <freejoint name="purple_cube"/>
-      <geom name="purple_cube" class="toy" type="box" size="0.025 0.025 0.025" mass="0.08" rgba="0.55 0.15 0.7 1"/>
+      <geom name="purple_cube" class="toy" type="box" condim="3" size="0.025 0.025 0.025" mass="0.08" rgba="0.55 0.15 0.7 1"/>
     </body>
 
     <!-- The person who walks about (moved along a path by the trainer). -->

@@ -299,6 +299,7 @@ ModuleDecl declare_proto_mover_modeller(const msg::ModuleSpec& s) {
 MoverModellerParams mover_modeller_params(const msg::ModuleSpec& s) {
   MoverModellerParams p;
   p.batch_s = param_double(s, "batch_s", p.batch_s);
+  p.saturation_margin = param_double(s, "saturation_margin", p.saturation_margin);
   p.max_batches = static_cast<int>(param_int(s, "max_batches", p.max_batches));
   p.r2_threshold = param_double(s, "r2_threshold", p.r2_threshold);
   validate(p);
