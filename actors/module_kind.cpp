@@ -1,5 +1,7 @@
 #include "actors/module_kind.hpp"
 
+#include <sstream>
+
 #include <cmath>
 
 #include "common/check.hpp"
@@ -98,6 +100,14 @@ long param_int(const msg::ModuleSpec& spec, const std::string& key, long dflt) {
 std::string param_string(const msg::ModuleSpec& spec, const std::string& key, const std::string& dflt) {
   auto it = spec.params().find(key);
   return it == spec.params().end() ? dflt : it->second;
+}
+
+std::vector<std::string> param_list(const msg::ModuleSpec& spec, const std::string& key, const std::string& dflt) {
+  std::vector<std::string> out;
+  std::istringstream in(param_string(spec, key, dflt));
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
 }
 
 }  // namespace cog::actors

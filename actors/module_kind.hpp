@@ -37,5 +37,7 @@ class KindRegistry {
 double param_double(const msg::ModuleSpec& spec, const std::string& key, double dflt);
 long param_int(const msg::ModuleSpec& spec, const std::string& key, long dflt);
 std::string param_string(const msg::ModuleSpec& spec, const std::string& key, const std::string& dflt);
+/// A comma-separated parameter as its items (empty items dropped); `dflt` when absent.
+std::vector<std::string> param_list(const msg::ModuleSpec& spec, const std::string& key, const std::string& dflt);
 
 }  // namespace cog::actors

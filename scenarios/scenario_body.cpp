@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "actors/module_kind.hpp"
 #include "common/check.hpp"
@@ -58,6 +59,13 @@ void boot_vision(actors::Runtime& rt) {
            {"eye/vision:STATE.vergence", "head/control:STATE.vergence"},
            {"head/control:STATE.velocity", "glue/head:VEL.head"}})
     must(rt.connect(a, b), a + " -> " + b);
+  // $COG_SCENARIO_RECORD=DIR: the vision loop's streams as CSV (time, values) for plots.
+  if (const char* dir = std::getenv("COG_SCENARIO_RECORD"))
+    for (const std::string port : {"features", "tracker"}) {
+      const std::string rec = "record/" + port;
+      must(rt.spawn("recorder", rec, {{"file", std::string(dir) + "/" + port + ".csv"}}), rec);
+      must(rt.connect("eye/vision:STATE." + port, rec + ":STATE.in"), rec);
+    }
 }
 
 ScenarioBody boot_cog(actors::Runtime& rt, bool visual, const std::map<std::string, std::string>& params) {
@@ -71,6 +79,7 @@ ScenarioBody boot_cog(actors::Runtime& rt, bool visual, const std::map<std::stri
     }
   devices::RobotOptions ro;
   ro.render = visual;
+  ro.cameras = {"left_wide", "right_wide"};  // eye/vision's two; the narrow cameras would double the render time
   ro.complex_coupling = number(params, "complex", 0) != 0;
   ro.torso_k = number(params, "torso_k", ro.torso_k);
   ro.hold_return_s = number(params, "hold_return", 5.0);  // like the stand-in's relax 0.2/s

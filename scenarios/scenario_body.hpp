@@ -57,7 +57,8 @@ class SimEffector final : public TrainerEffector {
     double squeeze_force_n = 10.0;  ///< force of a squeeze at level 1 (N)
     double move_s = 0.4;            ///< a toy's carry time into view (s)
     double pan = 0.0, tilt = 0.1;   ///< where toys are shown, relative to the head (rad)
-    double distance_m = 0.3;        ///< how far in front of the head (m; the tracking experiment's)
+    double distance_m = 0.15;       ///< how far in front of the head (m; perception's features experiment's:
+                                    ///< at 0.3 m the 7 cm ball covers a fifth of eye/features' window)
   };
   SimEffector(std::shared_ptr<devices::SimWorld> world, Params p);
   bool touch(const std::vector<std::size_t>& channels, double level, double duration_s, double now) override;

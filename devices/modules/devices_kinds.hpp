@@ -6,9 +6,10 @@
 // a driver for real boards could stand in for the sim behind the same interfaces.
 //
 // sim/world          1 kHz: steps the sim (and the trainer) so sim time follows robot time;
-//                    renders the four cameras at 30 frames per robot-second if render=1
+//                    renders the cameras at 30 frames per robot-second if render=1
 //   out STATE.frame  cog.msg.Vector[1]  number of the frame just rendered
 //   params: render=0|1 fps=30 max_catchup=50 (steps per tick) detached=0|1 (real mode)
+//           cameras=NAME,... (kCameras to render; default all four, ~4–8 ms a frame each)
 // glue/mei           the MEI torque boards (arms, hand, torso)
 //   in  CTL.torque   cog.msg.Vector[17] joint torques (N·m), kTorqueJoints order; NaN/inf or
 //                    wrong size refused and counted; no good command for `timeout` s → zero torque

@@ -23,6 +23,9 @@ std::shared_ptr<SimWorld> boot_body(actors::Runtime& rt, const RobotOptions& opt
   COG_REQUIRE(rt.services().find<SimWorld>(kSimWorldService) == nullptr, "boot_body: this node already has a body");
   COG_REQUIRE(std::isfinite(opts.torso_k), "boot_body: torso_k must be finite");
   COG_REQUIRE(std::isfinite(opts.hold_return_s) && opts.hold_return_s >= 0, "boot_body: hold_return_s must be >= 0");
+  std::string cameras;
+  for (const auto& c : opts.cameras) cameras += (cameras.empty() ? "" : ",") + std::string(kCameras[camera_index(c)]);
+  COG_REQUIRE(!opts.render || !opts.cameras.empty(), "boot_body: render needs at least one camera");
   CogSimParams sp;
   sp.model_path = opts.model_path;
   sp.seed = opts.seed ? opts.seed : rt.options().seed;
@@ -39,7 +42,8 @@ std::shared_ptr<SimWorld> boot_body(actors::Runtime& rt, const RobotOptions& opt
     // Real mode: its own thread, and sim time slips when it falls behind; deterministic
     // mode: it always catches up (a caller may advance in ticks coarser than 1 ms).
     spawn("sim/world", "sim/world",
-          {{"render", opts.render ? "1" : "0"}, {"detached", real ? "1" : "0"}, {"max_catchup", real ? "50" : "10000"}});
+          {{"render", opts.render ? "1" : "0"}, {"detached", real ? "1" : "0"}, {"max_catchup", real ? "50" : "10000"},
+           {"cameras", cameras}});
     spawn("glue/mei", "glue/mei");
     spawn("glue/uei", "glue/uei");
     spawn("glue/head", "glue/head");
@@ -58,8 +62,8 @@ std::shared_ptr<SimWorld> boot_body(actors::Runtime& rt, const RobotOptions& opt
       connect("glue/mei:STATE.encoders", "motor/jlimits:STATE.torso");
     }
     if (opts.render) {
-      for (auto cam : kCameras) {
-        const std::string name = "glue/framegrabber/" + std::string(cam);
+      for (const auto& cam : opts.cameras) {
+        const std::string name = "glue/framegrabber/" + cam;
         spawn("glue/framegrabber", name, {{"camera", std::string(cam)}, {"sync", "1"}});
         connect("sim/world:STATE.frame", name + ":CTL.sync");
       }

@@ -293,6 +293,41 @@ TEST(Robot, FramegrabbersPublishRenderedFrames) {
   EXPECT_EQ(m->data().size(), 128u * 128u * 3u);
 }
 
+TEST(Robot, RendersOnlyTheCamerasAsked) {
+  RobotOptions o;
+  o.render = true;
+  o.cameras = {"right_wide"};
+  Robot r(o);
+  auto img = r.sink("glue/framegrabber/right_wide:STATE.image", "cog.msg.Image");
+  r.rt.advance(0.2);
+  EXPECT_GE(img->got.size(), 5u);
+  EXPECT_NE(r.info("sim/world").status().find("rendering 1 cameras"), std::string::npos) << r.info("sim/world").status();
+  {
+    auto lk = r.world->lock();
+    EXPECT_LT(r.world->frame_number(camera_index("left_wide")), 0);  // never rendered
+    EXPECT_GE(r.world->frame_number(camera_index("right_wide")), 5);
+  }
+  const auto ls = r.rt.ls();
+  for (const auto& m : ls.modules()) EXPECT_NE(m.spec().name(), "glue/framegrabber/left_wide");
+}
+
+TEST(Robot, UnknownOrNoCamerasAreRefusedAndNothingIsLeft) {
+  for (const std::vector<std::string>& cams : {std::vector<std::string>{"right_wide", "third_eye"}, std::vector<std::string>{}}) {
+    actors::Runtime rt(det(), kinds());
+    RobotOptions o;
+    o.render = true;
+    o.cameras = cams;
+    try {
+      boot_body(rt, o);
+      FAIL() << "accepted cameras " << cams.size();
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(cams.empty() ? "camera" : "third_eye"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(rt.ls().modules_size(), 0);
+    EXPECT_THROW(sim_world(rt), InputError);
+  }
+}
+
 TEST(Robot, SimTimeFollowsRobotTimeAtCoarseTicks) {
   Robot r;
   r.rt.advance(0.5, 0.1);  // 100 ms ticks: the world catches up 100 steps at a time

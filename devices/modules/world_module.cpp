@@ -16,6 +16,7 @@ struct WorldConfig {
   bool render;
   double fps;
   long max_catchup;
+  std::vector<std::size_t> cameras;  // kCameras indices rendered
 };
 
 WorldConfig config(const msg::ModuleSpec& s) {
@@ -25,6 +26,9 @@ WorldConfig config(const msg::ModuleSpec& s) {
   c.render = r == 1;
   c.fps = param_double(s, "fps", kFramesPerSecond);
   COG_REQUIRE(c.fps > 0 && c.fps <= 200, s.name() << ": fps must be in (0, 200]");
+  for (const auto& cam : param_list(s, "cameras", "left_wide,right_wide,left_narrow,right_narrow"))
+    c.cameras.push_back(camera_index(cam));  // throws cog::InputError naming an unknown camera
+  COG_REQUIRE(!c.cameras.empty(), s.name() << ": cameras names none of " << kCameras.size() << " cameras");
   c.max_catchup = param_int(s, "max_catchup", 50);
   COG_REQUIRE(c.max_catchup >= 1 && c.max_catchup <= 10000, s.name() << ": max_catchup must be in [1, 10000]");
   return c;
@@ -53,7 +57,8 @@ class WorldBody : public Body {
       try {
         mirror_ = make_cog_sim(world_->params());  // rendered from a copy, so physics never waits on GL
         renderer_ = std::make_unique<Renderer>(*mirror_);
-        status_ = "stepping, rendering at " + std::to_string(static_cast<int>(c_.fps)) + " fps";
+        status_ = "stepping, rendering " + std::to_string(c_.cameras.size()) + " cameras at " +
+                  std::to_string(static_cast<int>(c_.fps)) + " fps";
       } catch (const std::exception& e) {
         renderer_.reset();
         status_ = std::string("stepping, rendering off: ") + e.what();
@@ -87,7 +92,7 @@ class WorldBody : public Body {
       }
     }
     if (f >= 0) {
-      for (std::size_t c = 0; c < kCameras.size(); ++c) {
+      for (std::size_t c : c_.cameras) {
         renderer_->render_into(*mirror_, kCameras[c], img_);
         world_->store_frame(c, img_, f);
       }
