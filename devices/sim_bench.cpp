@@ -36,6 +36,27 @@ void BM_Physics(benchmark::State& state) {
 }
 BENCHMARK(BM_Physics)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// Baseline for BM_Physics: the model as it was before cog.xml asked for the sparse
+// Jacobian and condim 3 on the box toys (dense Jacobian, all toys condim 6).
+void BM_PhysicsDenseBaseline(benchmark::State& state) {
+  auto sim = make_cog_sim(CogSimParams{});
+  mjModel* m = sim->model.get();
+  m->opt.jacobian = mjJAC_DENSE;
+  for (int g = 0; g < m->ngeom; ++g)
+    if (m->geom_condim[g] == 3 && m->geom_contype[g] == 1 && m->geom_type[g] == mjGEOM_BOX && m->body_mocapid[m->geom_bodyid[g]] < 0 &&
+        m->body_jntnum[m->geom_bodyid[g]] == 1)
+      m->geom_condim[g] = 6;
+  for (auto _ : state) {
+    for (int i = 0; i < 1000; ++i) {
+      hold(*sim);
+      step(*sim, 1);
+    }
+    benchmark::DoNotOptimize(sim->data->qpos[0]);
+  }
+  state.counters["x_realtime"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_PhysicsDenseBaseline)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // One robot-second with the trainer squeezing the hand and walking the person about.
 void BM_PhysicsWithTrainer(benchmark::State& state) {
   auto sim = make_cog_sim(CogSimParams{});
