@@ -580,8 +580,18 @@ nlohmann::json run_scenario(const Scenario& s, const ScenarioOptions& o) {
   for (const auto& p : s.phases()) total += o.fast && p.fast_duration_s() > 0 ? p.fast_duration_s() : p.duration_s();
   nlohmann::json phases = nlohmann::json::array();
   double next_progress = 0;
+  // On Cog the eyes open with the first phase that shows the robot something (rendering
+  // is most of a visual run's time, and nothing looks before then).
+  int first_shown = s.phases_size();
+  for (int i = 0; i < s.phases_size() && first_shown == s.phases_size(); ++i)
+    for (const auto& r : s.phases(i).rules())
+      if (r.has_present()) first_shown = i;
   for (int i = 0; i < s.phases_size(); ++i) {
     const auto& p = s.phases(i);
+    if (body.world) {
+      auto lock = body.world->lock();
+      body.world->set_cameras_on(i >= first_shown);
+    }
     const double dur = o.fast && p.fast_duration_s() > 0 ? p.fast_duration_s() : p.duration_s();
     const double t0 = rt.now();
     run.trainer->begin_phase(i, p, t0, dur);

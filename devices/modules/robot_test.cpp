@@ -311,6 +311,27 @@ TEST(Robot, RendersOnlyTheCamerasAsked) {
   for (const auto& m : ls.modules()) EXPECT_NE(m.spec().name(), "glue/framegrabber/left_wide");
 }
 
+TEST(Robot, ClosedEyesRenderNothingUntilOpened) {
+  RobotOptions o;
+  o.render = true;
+  o.cameras = {"left_wide"};
+  Robot r(o);
+  auto img = r.sink("glue/framegrabber/left_wide:STATE.image", "cog.msg.Image");
+  {
+    auto lk = r.world->lock();
+    r.world->set_cameras_on(false);
+  }
+  r.rt.advance(0.2);
+  EXPECT_EQ(img->got.size(), 0u);
+  {
+    auto lk = r.world->lock();
+    EXPECT_LT(r.world->frame_number(camera_index("left_wide")), 0);
+    r.world->set_cameras_on(true);
+  }
+  r.rt.advance(0.2);
+  EXPECT_GE(img->got.size(), 5u);
+}
+
 TEST(Robot, UnknownOrNoCamerasAreRefusedAndNothingIsLeft) {
   for (const std::vector<std::string>& cams : {std::vector<std::string>{"right_wide", "third_eye"}, std::vector<std::string>{}}) {
     actors::Runtime rt(det(), kinds());

@@ -51,6 +51,11 @@ class SimWorld {
   double robot_t0() const { return robot_t0_; }
   void slip(double seconds) { robot_t0_ += seconds; }
 
+  /// Whether the world module renders its cameras (on by default). A scenario closes the
+  /// eyes while nothing is shown to them: each frame costs ~4 ms. Call under lock().
+  void set_cameras_on(bool on) { cameras_on_ = on; }
+  bool cameras_on() const { return cameras_on_; }
+
   /// Stores a rendered frame of camera index c (world module). Frames have their own
   /// lock, so grabbing never waits on physics.
   void store_frame(std::size_t c, Image img, long frame_number);
@@ -81,6 +86,7 @@ class SimWorld {
   std::array<Image, kCameras.size()> frames_;
   std::array<long, kCameras.size()> frame_no_;
   std::array<std::unique_ptr<StoredCamera>, kCameras.size()> cameras_;
+  bool cameras_on_ = true;
 };
 
 }  // namespace cog::devices

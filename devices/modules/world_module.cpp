@@ -83,7 +83,7 @@ class WorldBody : public Body {
         n = c_.max_catchup;
       }
       if (n > 0) trainer_step(world_->trainer(), sim, static_cast<int>(n));
-      if (renderer_) {
+      if (renderer_ && world_->cameras_on()) {
         const long fi = frame_index(sim_time(sim), c_.fps);
         if (fi != last_frame_) {
           last_frame_ = f = fi;
