@@ -210,7 +210,10 @@
     <!-- The trainer's effectors (devices/trainer.hpp). Parked out of view when idle. -->
     <body name="trainer_finger" pos="-2 -2 0.05">
       <freejoint name="trainer_finger"/>
-      <geom name="trainer_finger" type="sphere" size="0.008" mass="0.02" contype="4" conaffinity="0" rgba="0.87 0.65 0.52 1"/>
+      <!-- Frictionless (condim 1, priority over the pads' condim 3): the trainer holds its
+           finger on the pad in code, and friction on a 5e-7 kg·m² sphere spun it up until
+           the solver failed (QACC blow-up, which makes MuJoCo reset the whole sim). -->
+      <geom name="trainer_finger" type="sphere" size="0.008" mass="0.02" contype="4" conaffinity="0" condim="1" priority="1" rgba="0.87 0.65 0.52 1"/>
     </body>
     <body name="trainer_grip" mocap="true" pos="-3 0 0.5">
       <geom name="trainer_grip" class="visual" type="sphere" size="0.03" rgba="0.87 0.65 0.52 1"/>

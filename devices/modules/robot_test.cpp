@@ -332,6 +332,19 @@ TEST(Robot, ClosedEyesRenderNothingUntilOpened) {
   EXPECT_GE(img->got.size(), 5u);
 }
 
+TEST(Robot, ASimResetByMuJoCoShowsInTheWorldsStatus) {
+  Robot r;
+  r.rt.advance(0.05);
+  EXPECT_EQ(r.info("sim/world").status().find("UNSTABLE"), std::string::npos);
+  {
+    auto lk = r.world->lock();
+    r.world->sim().data->qvel[0] = 1e12;  // beyond mjMAXVAL: MuJoCo resets the sim
+  }
+  r.rt.advance(0.05);
+  EXPECT_NE(r.info("sim/world").status().find("UNSTABLE: MuJoCo reset the sim 1 times"), std::string::npos)
+      << r.info("sim/world").status();
+}
+
 TEST(Robot, UnknownOrNoCamerasAreRefusedAndNothingIsLeft) {
   for (const std::vector<std::string>& cams : {std::vector<std::string>{"right_wide", "third_eye"}, std::vector<std::string>{}}) {
     actors::Runtime rt(det(), kinds());

@@ -83,6 +83,16 @@ class WorldBody : public Body {
         n = c_.max_catchup;
       }
       if (n > 0) trainer_step(world_->trainer(), sim, static_cast<int>(n));
+      const int resets = sim.data->warning[mjWARN_BADQACC].number + sim.data->warning[mjWARN_BADQVEL].number +
+                         sim.data->warning[mjWARN_BADQPOS].number;
+      if (resets != resets_) {  // MuJoCo reset the whole sim: say so loudly, it is not physics
+        resets_ = resets;
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "UNSTABLE: MuJoCo reset the sim %d times (last at sim time %.3f s, dof %d)", resets,
+                      sim_time(sim), sim.data->warning[mjWARN_BADQACC].lastinfo);
+        status_ = buf;
+        ctx.set_status(status_);
+      }
       if (renderer_ && world_->cameras_on()) {
         const long fi = frame_index(sim_time(sim), c_.fps);
         if (fi != last_frame_) {
@@ -118,6 +128,7 @@ class WorldBody : public Body {
   long last_frame_ = -1;
   double slipped_ = 0;
   long ticks_ = 0;
+  int resets_ = 0;
   std::string status_;
 };
 
