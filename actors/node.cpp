@@ -694,6 +694,14 @@ void forget_module(node_actor* self, const std::string& name) {
   const auto sub = it->second.subsystem;
   if (st.locator) self->send(st.locator, unreg_atom::value, name);
   st.modules.erase(it);
+  // The other ends forget their half too (else a checkpoint lists a connection to a module
+  // that is gone, and RESTORE refuses it).
+  for (const auto& c : st.conns) {
+    const auto other = st.modules.find(c.src_module() == name ? c.dst_module() : c.src_module());
+    if ((c.src_module() == name) == (c.dst_module() == name) || other == st.modules.end() || !other->second.shell) continue;
+    if (c.src_module() == name) self->send(other->second.shell, del_in_atom::value, c.SerializeAsString());
+    else self->send(other->second.shell, del_out_atom::value, c.SerializeAsString());
+  }
   st.conns.erase(std::remove_if(st.conns.begin(), st.conns.end(),
                                 [&](auto& c) { return c.src_module() == name || c.dst_module() == name; }),
                  st.conns.end());

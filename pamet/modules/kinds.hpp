@@ -9,9 +9,14 @@
 //   pamet/mover-modeller         §6.1 batch regression; registers the model, or exits
 //   pamet/proto-controller       groups registered mover models, spawns _CTRL/ controllers
 //   pamet/controller             VEL.in (grab, 60 ms) → ACT.<mover>
-//   pamet/proto-action-modeller  spawns a _PCMod/ per controlled state
-//   pamet/action-modeller        §6.2 position-constant models; spawns _PCA/ actors
-//   pamet/actor                  §5.3.3; STATE.in, ACT.in → VEL.out, AOUT.active
+//   pamet/proto-action-modeller  spawns a _PCMod/ per controlled state (position_constant=1)
+//                                and a _PPMod/ per (controlled state × goal state in
+//                                goals=MODULE:PORT,...)
+//   pamet/action-modeller        §6.2 position-constant models (spawns _PCA/ actors), or
+//                                with goal= position-parameter models on e = s_c − s_g
+//                                (STATE.goal; spawns _PPA/ actors)
+//   pamet/actor                  §5.3.3; STATE.in, ACT.in (+ STATE.goal for _PPA/) → VEL.out,
+//                                AOUT.active
 //   pamet/proto-trigger-modeller spawns a _PTMod/ per (actor × stimulus)
 //   pamet/trigger-modeller       §6.3; spawns _PTG/ triggers
 //   pamet/trigger                §5.3.4; STATE.in → AOUT.out (P(T|s)) to its actor

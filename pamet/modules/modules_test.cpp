@@ -10,6 +10,7 @@
 #include "messages/payloads.pb.h"
 #include "pamet/modules/kinds.hpp"
 #include "pamet/modules/services.hpp"
+#include "pamet/modules/test_support.hpp"
 #include "pamet/names.hpp"
 #include "pamet/serialize.hpp"
 
@@ -18,31 +19,6 @@ namespace {
 
 using actors::Body;
 using actors::BodyContext;
-
-// Sends an Activation (or a VelocityDrive of dim= values) a at 50 Hz while from <= t < until.
-class SourceBody : public Body {
- public:
-  explicit SourceBody(const msg::ModuleSpec& s)
-      : a_(actors::param_double(s, "a", 1.0)), from_(actors::param_double(s, "from", 0)),
-        until_(actors::param_double(s, "until", 1e9)), dim_(actors::param_int(s, "dim", 0)) {}
-  void on_tick(BodyContext& ctx) override {
-    const double t = ctx.now();
-    if (t < from_ - 1e-9 || t >= until_ - 1e-9) return;
-    if (dim_ == 0) {
-      msg::Activation m;
-      m.set_t(t);
-      m.set_a(a_);
-      ctx.emit("OUT", actors::make_payload(std::move(m)));
-    } else {
-      msg::VelocityDrive m;
-      m.set_t(t);
-      for (long i = 0; i < dim_; ++i) m.add_v(i == 0 ? a_ : -a_);
-      ctx.emit("OUT", actors::make_payload(std::move(m)));
-    }
-  }
-  double a_, from_, until_;
-  long dim_;
-};
 
 // Records what arrives: shared log in a service so the test can read it.
 struct ProbeLog {
@@ -69,17 +45,7 @@ const actors::KindRegistry& kinds() {
     actors::KindRegistry r;
     actors::register_generic_kinds(r);
     register_pamet_kinds(r);
-    r.add({"test/source", "activation source",
-           [](const msg::ModuleSpec& s) {
-             actors::ModuleDecl d;
-             const long dim = actors::param_int(s, "dim", 0);
-             d.ports.push_back(actors::outport(
-                 "OUT", dim ? actors::type_of("cog.msg.VelocityDrive", static_cast<std::uint32_t>(dim))
-                            : actors::type_of("cog.msg.Activation")));
-             d.rate_hz = 50;
-             return d;
-           },
-           [](const msg::ModuleSpec& s) { return std::make_unique<SourceBody>(s); }});
+    testing::add_source_kind(r);
     r.add({"test/probe", "records deliveries",
            [](const msg::ModuleSpec& s) {
              actors::ModuleDecl d;
@@ -94,24 +60,9 @@ const actors::KindRegistry& kinds() {
   return reg;
 }
 
-struct Fixture {
-  actors::Runtime rt;
-  std::shared_ptr<ModelRegistry> reg = std::make_shared<ModelRegistry>();
-  std::shared_ptr<SpawnService> spawns = std::make_shared<SpawnService>();
+struct Fixture : testing::Fixture {
   std::shared_ptr<ProbeLog> probe = std::make_shared<ProbeLog>();
-  explicit Fixture(std::uint64_t seed = 7) : rt(opts(seed), kinds()) {
-    rt.services().put(kRegistryService, reg);
-    rt.services().put(kSpawnService, spawns);
-    rt.services().put("probe", probe);
-  }
-  static actors::RuntimeOptions opts(std::uint64_t seed) {
-    actors::RuntimeOptions o;
-    o.node_name = "pamet";
-    o.seed = seed;
-    o.deterministic = true;
-    return o;
-  }
-  void ok(const msg::ControlReply& r) { ASSERT_TRUE(r.ok()) << r.error(); }
+  explicit Fixture(std::uint64_t seed = 7) : testing::Fixture(seed, kinds()) { rt.services().put("probe", probe); }
 };
 
 TEST(PametModules, MoversEmitMaskedCommandsAt50HzOnlyWhileActive) {

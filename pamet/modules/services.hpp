@@ -60,14 +60,16 @@ class ModelRegistry {
   std::map<std::string, MoverDiagnostics> mover_diag;       // by modeller name
   struct Controller { std::string state_ref; std::vector<std::string> movers; std::vector<bool> axes; };
   std::map<std::string, Controller> controllers;            // by controller name
-  struct Actor { ActionModel model; std::uint64_t version = 1; std::string state_ref, controller; bool active = false;
+  // goal_ref: the goal state s_g a position-parameter actor reads ("" for position-constant).
+  struct Actor { ActionModel model; std::uint64_t version = 1; std::string state_ref, goal_ref, controller; bool active = false;
                  double onset_t = -1, end_t = -1; int activations = 0; bool expired = false; };
   std::map<std::string, Actor> actors;                      // by actor name
   struct Trigger { TriggerModel model; std::uint64_t version = 1; std::string stimulus_ref, actor; int firings = 0;
                    bool firing = false; };
   std::map<std::string, Trigger> triggers;                  // by trigger name
   std::vector<PametEvent> events;
-  std::set<std::string> action_modelled_states;             // state refs with an action modeller
+  std::set<std::string> action_modelled_states;             // state refs with a position-constant modeller
+  std::set<std::string> action_modelled_pairs;              // "state|goal" pairs with a position-parameter modeller
   std::set<std::string> trigger_modelled;                   // "actor|stimulus" pairs with a trigger modeller
 
   void log(double t, std::string what, std::string name, std::string detail = "") {
