@@ -12,6 +12,7 @@
 #include "pamet/age.hpp"
 #include "pamet/controller.hpp"
 #include "pamet/emotion.hpp"
+#include "pamet/modules/finger_body.hpp"
 #include "pamet/modules/services.hpp"
 #include "pamet/mover.hpp"
 #include "pamet/names.hpp"
@@ -1132,6 +1133,7 @@ void register_pamet_kinds(actors::KindRegistry& reg) {
   reg.add(kind<EmotionBody>("emo/sad", "pain and discomfort, 40 Hz leaky integrator (§5.4.2)", declare_emotion));
   reg.add(kind<KinematicBody>("pamet/kinematic-body", "stand-in arm+hand (8 joints) for runs without MuJoCo",
                               declare_kinematic_body));
+  register_finger_body(reg);
   reg.add(kind<TrainerBody>("pamet/trainer", "the scenario trainer's touch, objects and guiding hand", declare_trainer));
 }
 

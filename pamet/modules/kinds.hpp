@@ -22,6 +22,7 @@
 //   pamet/trigger                §5.3.4; STATE.in → AOUT.out (P(T|s)) to its actor
 //   emo/happy, emo/sad           §5.4.2, 40 Hz
 //   pamet/kinematic-body         stand-in body (6 arm + 2 hand joints) for runs without MuJoCo
+//   pamet/finger-body            the one-finger toy robot of §5.1 (finger_body.hpp)
 //   pamet/trainer                the scenario trainer's hands and objects (TrainerHook service)
 // Proto-modules wake when the age module's STATE.age reaches their wake age (§5.4.1).
 // Parameters starting with "child." on a proto-module or modeller are passed (without
