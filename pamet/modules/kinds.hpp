@@ -24,6 +24,7 @@
 //   pamet/kinematic-body         stand-in body (6 arm + 2 hand joints) for runs without MuJoCo
 //   pamet/finger-body            the one-finger toy robot of §5.1 (finger_body.hpp)
 //   pamet/trainer                the scenario trainer's hands and objects (TrainerHook service)
+// Implemented by family in kinds_movers/controllers/actions/triggers/bodies.cpp.
 // Proto-modules wake when the age module's STATE.age reaches their wake age (§5.4.1).
 // Parameters starting with "child." on a proto-module or modeller are passed (without
 // the prefix) to what it spawns.

@@ -1,0 +1,169 @@
+// emo/happy, emo/sad (thesis §5.4.2), pamet/kinematic-body, pamet/finger-body (§5.1) and pamet/trainer.
+#include <algorithm>
+#include <cmath>
+
+#include "common/hash.hpp"
+#include "pamet/emotion.hpp"
+#include "pamet/modules/finger_body.hpp"
+#include "pamet/modules/kinds.hpp"
+#include "pamet/modules/kinds_util.hpp"
+#include "pamet/names.hpp"
+#include "pamet/serialize.hpp"
+
+namespace cog::pamet {
+namespace {
+
+using namespace kinds_detail;
+
+// ---------------------------------------------------------------- emotions
+class EmotionBody : public Body {
+ public:
+  explicit EmotionBody(const msg::ModuleSpec& s) : happy_(s.kind() == "emo/happy") {}
+  void start(BodyContext& ctx) override {
+    if (happy_) in_a_ = ctx.port("STATE.tactile");
+    else {
+      in_a_ = ctx.port("STATE.pain");
+      in_b_ = ctx.port("STATE.discomfort");
+    }
+    out_ = ctx.port("STATE.reward");
+  }
+  void on_tick(BodyContext& ctx) override {
+    auto clean = [](std::vector<double> v) {
+      for (auto& x : v) x = std::isfinite(x) ? std::max(0.0, x) : 0.0;
+      return v;
+    };
+    const double in = happy_ ? happy_input(clean(values(ctx, in_a_)))
+                             : sad_input(clean(values(ctx, in_a_)), clean(values(ctx, in_b_)));
+    const double r = step_emotion(p_, st_, in);
+    ctx.emit(out_, vec(ctx.now(), {r}));
+  }
+
+ private:
+  bool happy_;
+  EmotionParams p_;
+  EmotionState st_;
+  std::size_t in_a_ = 0, in_b_ = 0, out_ = 0;
+};
+
+ModuleDecl declare_emotion(const msg::ModuleSpec& s) {
+  ModuleDecl d;
+  if (s.kind() == "emo/sad") {
+    d.ports.push_back(inport("STATE.pain", vector_type(0)));
+    d.ports.push_back(inport("STATE.discomfort", vector_type(0)));
+  } else {
+    d.ports.push_back(inport("STATE.tactile", vector_type(0)));
+  }
+  d.ports.push_back(outport("STATE.reward", vector_type(1)));
+  d.rate_hz = 40;
+  return d;
+}
+
+// ---------------------------------------------------------- kinematic body
+// Joint velocity 0.1 × commanded muscle velocity; uncommanded joints relax to 0 at
+// `relax` 1/s; limits ±1.2 rad; potentiometer noise; a guiding hand pulls joints to its
+// target at 3/s. Joints: ShA ShB ShC El WrA WrB (STATE.arm), Paddle Thumb (STATE.hand).
+class KinematicBody : public Body {
+ public:
+  explicit KinematicBody(const msg::ModuleSpec& s)
+      : relax_(param_double(s, "relax", 0.2)), noise_(param_double(s, "noise", 0.0005)),
+        gain_(param_double(s, "gain", 0.1)) {}
+  void start(BodyContext& ctx) override {
+    cmd_ = ctx.port("CMD.muscles");
+    guide_ = ctx.port("CTL.guide");
+    arm_ = ctx.port("STATE.arm");
+    hand_ = ctx.port("STATE.hand");
+  }
+  void on_tick(BodyContext& ctx) override {
+    static const int kSlot[8] = {0, 1, 2, 3, 4, 5, 7, 8};  // meso muscle of each joint
+    const auto* c = ctx.latest(cmd_).as<msg::MaskedCommand>();
+    const bool live = c && c->t() >= ctx.now() - kRecent;
+    const auto g = values(ctx, guide_);
+    double gt;
+    std::vector<double> gv;
+    const bool guided = actors::payload_values(ctx.latest(guide_), gt, gv) && gt >= ctx.now() - kRecent && g.size() == 16;
+    for (int j = 0; j < 8; ++j) {
+      double& q = q_[j];
+      const int m = kSlot[j];
+      if (guided && g[8 + j] > 0) q += 3.0 * (g[j] - q) * kDt;
+      else if (live && (c->mask() >> m & 1u) && m < c->velocity_size()) q += gain_ * c->velocity(m) * kDt;
+      else q -= relax_ * q * kDt;
+      q = std::clamp(q + noise_ * ctx.rng().normal(), -1.2, 1.2);
+    }
+    ctx.emit(arm_, vec(ctx.now(), std::vector<double>(q_, q_ + 6)));
+    ctx.emit(hand_, vec(ctx.now(), std::vector<double>(q_ + 6, q_ + 8)));
+  }
+
+ private:
+  double relax_, noise_, gain_;
+  double q_[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  std::size_t cmd_ = 0, guide_ = 0, arm_ = 0, hand_ = 0;
+};
+
+ModuleDecl declare_kinematic_body(const msg::ModuleSpec& s) {
+  COG_REQUIRE(param_double(s, "relax", 0.2) >= 0 && param_double(s, "noise", 0.0005) >= 0,
+              s.name() << ": relax and noise must be >= 0");
+  ModuleDecl d;
+  d.ports.push_back(inport("CMD.muscles", type_of("cog.msg.MaskedCommand"), "masked_merge", {{"stale", "0.03"}}));
+  d.ports.push_back(inport("CTL.guide", vector_type(16)));
+  d.ports.push_back(outport("STATE.arm", vector_type(6, {"ShA", "ShB", "ShC", "El", "WrA", "WrB"})));
+  d.ports.push_back(outport("STATE.hand", vector_type(2, {"Paddle", "Thumb"})));
+  d.rate_hz = 50;
+  return d;
+}
+
+// ------------------------------------------------------------------ trainer
+class TrainerBody : public Body {
+ public:
+  explicit TrainerBody(const msg::ModuleSpec&) {}
+  void start(BodyContext& ctx) override {
+    arm_ = ctx.port("STATE.arm");
+    hand_ = ctx.port("STATE.hand");
+    tactile_ = ctx.port("STATE.tactile");
+    visual_ = ctx.port("STATE.visual");
+    guide_ = ctx.port("CTL.guide");
+    scale_ = ctx.port("CTL.rate_scale");
+  }
+  void on_tick(BodyContext& ctx) override {
+    auto hook = service<TrainerHook>(ctx, kTrainerService);
+    TrainerInput in{ctx.now(), values(ctx, arm_), values(ctx, hand_)};
+    const auto out = hook->step(in);
+    ctx.emit(tactile_, vec(ctx.now(), out.tactile));
+    ctx.emit(visual_, vec(ctx.now(), out.visual));
+    if (out.guide_target.size() == 8 && out.guide_weight.size() == 8) {
+      auto g = out.guide_target;
+      g.insert(g.end(), out.guide_weight.begin(), out.guide_weight.end());
+      ctx.emit(guide_, vec(ctx.now(), g));
+    }
+    if (out.mover_rate_scale >= 0) ctx.emit(scale_, vec(ctx.now(), {out.mover_rate_scale}));
+  }
+
+ private:
+  std::size_t arm_ = 0, hand_ = 0, tactile_ = 0, visual_ = 0, guide_ = 0, scale_ = 0;
+};
+
+ModuleDecl declare_trainer(const msg::ModuleSpec& s) {
+  const long vdim = param_int(s, "visual_dim", 4);
+  COG_REQUIRE(vdim >= 1 && vdim <= 64, s.name() << ": visual_dim must be 1..64");
+  ModuleDecl d;
+  d.ports.push_back(inport("STATE.arm", vector_type(6)));
+  d.ports.push_back(inport("STATE.hand", vector_type(2)));
+  d.ports.push_back(outport("STATE.tactile", vector_type(6)));
+  d.ports.push_back(outport("STATE.visual", vector_type(static_cast<std::uint32_t>(vdim))));
+  d.ports.push_back(outport("CTL.guide", vector_type(16)));
+  d.ports.push_back(outport("CTL.rate_scale", vector_type(1)));
+  d.rate_hz = 50;
+  return d;
+}
+
+}  // namespace
+
+void register_body_and_emotion_kinds(actors::KindRegistry& reg) {
+  reg.add(kind<EmotionBody>("emo/happy", "reward from touch, 40 Hz leaky integrator (§5.4.2)", declare_emotion));
+  reg.add(kind<EmotionBody>("emo/sad", "pain and discomfort, 40 Hz leaky integrator (§5.4.2)", declare_emotion));
+  reg.add(kind<KinematicBody>("pamet/kinematic-body", "stand-in arm+hand (8 joints) for runs without MuJoCo",
+                              declare_kinematic_body));
+  register_finger_body(reg);
+  reg.add(kind<TrainerBody>("pamet/trainer", "the scenario trainer's touch, objects and guiding hand", declare_trainer));
+}
+
+}  // namespace cog::pamet

@@ -1,0 +1,273 @@
+// pamet/movers, pamet/proto-mover-modeller, pamet/mover-modeller (thesis §5.3.1, §6.1, Table 7.1).
+#include <algorithm>
+#include <cmath>
+
+#include "common/hash.hpp"
+#include "pamet/mover.hpp"
+#include "pamet/mover_modeller.hpp"
+#include "pamet/modules/kinds_util.hpp"
+#include "pamet/names.hpp"
+#include "pamet/serialize.hpp"
+
+namespace cog::pamet {
+namespace kinds_detail {
+
+MoverGroupParams group_params(const msg::ModuleSpec& s) {
+  const auto g = param_string(s, "group", "right_arm");
+  MoverGroupParams p;
+  if (g == "right_arm") p = right_arm_group();
+  else if (g == "hand") p = hand_group();
+  else if (g == "finger") p = make_mover_group("finger", {"Finger"}, {{"curl", {-0.6}}, {"extend", {0.6}}});
+  else COG_REQUIRE(false, s.name() << ": unknown mover group '" << g << "' (right_arm, hand, finger)");
+  p.base_rate = param_double(s, "base_rate", p.base_rate);
+  p.stiffness = param_double(s, "stiffness", p.stiffness);
+  p.velocity_scale = param_double(s, "velocity_scale", p.velocity_scale);
+  validate(p);
+  return p;
+}
+
+}  // namespace kinds_detail
+
+namespace {
+
+using namespace kinds_detail;
+
+// Index of each group muscle in the MaskedCommand (meso's muscle order; finger: 0).
+std::vector<int> muscle_slots(const MoverGroupParams& p, int& total) {
+  std::vector<int> slots;
+  if (p.group == "finger") {
+    total = 1;
+    return {0};
+  }
+  // meso's muscle order (meso/cog_body.hpp cog_muscle_names()), kept here so the modules
+  // do not link the muscle model.
+  static const std::vector<std::string> names = {"ShA",  "ShB",  "ShC",  "El",   "WrA",  "WrB",
+                                                 "Biceps", "Paddle", "Thumb", "HipA", "HipB", "Yoke",
+                                                 "LShA", "LShB", "LShC", "LEl", "LWrA", "LWrB"};
+  total = static_cast<int>(names.size());
+  for (const auto& m : p.muscles) {
+    const auto it = std::find(names.begin(), names.end(), m);
+    COG_CHECK(it != names.end(), "muscle " << m << " not in meso's order");
+    slots.push_back(static_cast<int>(it - names.begin()));
+  }
+  return slots;
+}
+
+class MoversBody : public Body {
+ public:
+  explicit MoversBody(const msg::ModuleSpec& s) : p_(group_params(s)), slots_(muscle_slots(p_, total_)) {}
+  void start(BodyContext& ctx) override {
+    st_ = init_mover_group(p_);
+    if (!ctx.params().empty()) load_into(st_, ctx.params(), mover_group_state_from_bytes);
+    for (const auto& m : p_.movers) {
+      act_.push_back(ctx.port("ACT." + m.name));
+      aout_.push_back(ctx.port("AOUT." + m.name));
+    }
+    cmd_ = ctx.port("CMD.muscles");
+    scale_ = ctx.port("CTL.rate_scale");
+  }
+  void on_input(BodyContext& ctx, std::size_t port) override {
+    if (port != scale_) return;
+    const auto v = values(ctx, scale_);
+    ctx.take(scale_);
+    if (v.size() == 1 && std::isfinite(v[0]) && v[0] >= 0 && v[0] <= 1) st_.rate_scale = v[0];
+  }
+  void on_tick(BodyContext& ctx) override {
+    std::vector<std::optional<double>> ext(p_.movers.size());
+    for (std::size_t i = 0; i < ext.size(); ++i) ext[i] = recent_activation(ctx, act_[i]);
+    const auto out = step_mover_group(p_, st_, ext, kDt, ctx.rng());
+    const double t = ctx.now();
+    if (out.active >= 0) {
+      ctx.emit(aout_[static_cast<std::size_t>(out.active)], activation(t, out.activation));
+      msg::MaskedCommand c;
+      c.set_t(t);
+      std::vector<double> v(static_cast<std::size_t>(total_), 0.0), k(static_cast<std::size_t>(total_), 0.0);
+      std::uint64_t mask = 0;
+      for (std::size_t j = 0; j < slots_.size(); ++j)
+        if (out.command.mask >> j & 1u) {
+          mask |= std::uint64_t{1} << slots_[j];
+          v[static_cast<std::size_t>(slots_[j])] = out.command.velocity[j];
+          k[static_cast<std::size_t>(slots_[j])] = out.command.stiffness[j];
+        }
+      c.set_mask(mask);
+      c.mutable_velocity()->Add(v.begin(), v.end());
+      c.mutable_stiffness()->Add(k.begin(), k.end());
+      ctx.emit(cmd_, actors::make_payload(std::move(c)));
+    }
+    if (++ticks_ % 50 == 0) ctx.save_params(to_bytes(st_));
+    if (out.active != last_) {
+      ctx.set_status(out.active < 0 ? "idle"
+                                    : "active=" + p_.movers[static_cast<std::size_t>(out.active)].name +
+                                          (out.spontaneous ? " (spontaneous)" : " (external)"));
+      last_ = out.active;
+    }
+  }
+
+ private:
+  MoverGroupParams p_;
+  int total_ = 0;
+  std::vector<int> slots_;
+  MoverGroupState st_;
+  std::vector<std::size_t> act_, aout_;
+  std::size_t cmd_ = 0, scale_ = 0;
+  long ticks_ = 0;
+  int last_ = -2;
+};
+
+ModuleDecl declare_movers(const msg::ModuleSpec& s) {
+  const auto p = group_params(s);
+  ModuleDecl d;
+  for (const auto& m : p.movers) {
+    d.ports.push_back(inport("ACT." + m.name, type_of("cog.msg.Activation")));
+    d.ports.push_back(outport("AOUT." + m.name, type_of("cog.msg.Activation")));
+  }
+  d.ports.push_back(outport("CMD.muscles", type_of("cog.msg.MaskedCommand")));
+  d.ports.push_back(inport("CTL.rate_scale", vector_type(1)));
+  d.rate_hz = 50;
+  return d;
+}
+
+// movers=MODULE:GROUP,...  states=MODULE:PORT,...
+class ProtoMoverModellerBody : public ProtoBody {
+ public:
+  explicit ProtoMoverModellerBody(const msg::ModuleSpec& s) : ProtoBody(s, "proto-mover-modeller"), spec_(s) {}
+  void work(BodyContext& ctx, ModelRegistry&, SpawnService& sp) override {
+    if (done_ || ctx.params() == "spawned") {
+      done_ = true;
+      return;
+    }
+    int n = 0;
+    for (const auto& st : split(param_string(spec_, "states", ""), ','))
+      for (const auto& mg : split(param_string(spec_, "movers", ""), ',')) {
+        const auto colon = mg.find(':');
+        msg::ModuleSpec gs;
+        (*gs.mutable_params())["group"] = mg.substr(colon + 1);
+        const auto module = mg.substr(0, colon);
+        for (const auto& m : group_params(gs).movers) {
+          const auto name = hashed_name(prefix::kMoverModeller, mover_modeller_description(m.name, st));
+          auto params = child_params(spec_);
+          params["mover"] = m.name;
+          params["mover_module"] = module;
+          params["state"] = st;
+          sp.spawn("pamet/mover-modeller", name, params);
+          sp.connect(module + ":AOUT." + m.name, name + ":ACT.mover");
+          sp.connect(st, name + ":STATE.in");
+          ++n;
+        }
+      }
+    ctx.save_params("spawned");
+    done_ = true;
+    ctx.set_status("spawned " + std::to_string(n) + " mover modellers");
+  }
+
+ private:
+  msg::ModuleSpec spec_;
+  bool done_ = false;
+};
+
+ModuleDecl declare_proto_mover_modeller(const msg::ModuleSpec& s) {
+  auto d = declare_proto(s, "proto-mover-modeller");
+  for (const auto& mg : split(param_string(s, "movers", ""), ',')) {
+    const auto colon = mg.find(':');
+    COG_REQUIRE(colon != std::string::npos && colon > 0, s.name() << ": movers entries are MODULE:GROUP, got '" << mg << "'");
+    msg::ModuleSpec gs;
+    gs.set_name(s.name());
+    (*gs.mutable_params())["group"] = mg.substr(colon + 1);
+    group_params(gs);
+  }
+  for (const auto& st : split(param_string(s, "states", ""), ',')) actors::split_port_ref(st);
+  COG_REQUIRE(!split(param_string(s, "movers", ""), ',').empty() && !split(param_string(s, "states", ""), ',').empty(),
+              s.name() << ": needs movers=MODULE:GROUP,... and states=MODULE:PORT,...");
+  return d;
+}
+
+// ---------------------------------------------------------- mover modeller
+MoverModellerParams mover_modeller_params(const msg::ModuleSpec& s) {
+  MoverModellerParams p;
+  p.batch_s = param_double(s, "batch_s", p.batch_s);
+  p.max_batches = static_cast<int>(param_int(s, "max_batches", p.max_batches));
+  p.r2_threshold = param_double(s, "r2_threshold", p.r2_threshold);
+  validate(p);
+  return p;
+}
+
+class MoverModellerBody : public Body {
+ public:
+  explicit MoverModellerBody(const msg::ModuleSpec& s)
+      : p_(mover_modeller_params(s)),
+        mover_(param_string(s, "mover", "")),
+        module_(param_string(s, "mover_module", "")),
+        state_(param_string(s, "state", "")) {}
+  void start(BodyContext& ctx) override {
+    act_ = ctx.port("ACT.mover");
+    in_ = ctx.port("STATE.in");
+    auto& reg = *service<ModelRegistry>(ctx, kRegistryService);
+    auto& d = reg.mover_diag[ctx.spec().name()];
+    d.mover = mover_;
+    d.state_ref = state_;
+    if (!ctx.params().empty()) {  // a model found before a restart: register it again
+      const auto m = mover_model_from_bytes(ctx.params());
+      reg.movers[ctx.spec().name()] = RegisteredMover{m, ctx.spec().name(), module_, state_};
+      done_ = true;
+      d.found = true;
+    }
+  }
+  void on_input(BodyContext& ctx, std::size_t port) override {
+    if (port != in_ || done_) return;
+    const auto s = values(ctx, in_);
+    ctx.take(in_);
+    if (s.empty()) return;
+    if (!record_mover_sample(p_, st_, recent_activation(ctx, act_), s)) return;
+    auto& reg = *service<ModelRegistry>(ctx, kRegistryService);
+    auto& d = reg.mover_diag[ctx.spec().name()];
+    d.r2 = regress_mover(p_, st_.episodes).r2;
+    ++d.batches;
+    auto episodes = st_.episodes;
+    const auto r = analyse_mover_batch(p_, st_, mover_, state_);
+    if (r.model) {
+      d.episodes = std::move(episodes);
+      reg.movers[ctx.spec().name()] = RegisteredMover{*r.model, ctx.spec().name(), module_, state_};
+      reg.log(ctx.now(), "mover-model", ctx.spec().name(), mover_ + " on " + state_);
+      ctx.save_params(to_bytes(*r.model));
+      d.found = done_ = true;
+      ctx.set_status("model registered");
+    } else if (r.give_up) {
+      d.gave_up = done_ = true;
+      reg.log(ctx.now(), "mover-gave-up", ctx.spec().name(), mover_ + " on " + state_);
+      service<SpawnService>(ctx, kSpawnService)->exit(ctx.spec().name());
+    } else {
+      ctx.set_status("no model after " + std::to_string(st_.batches_tried) + " batches");
+    }
+  }
+
+ private:
+  MoverModellerParams p_;
+  std::string mover_, module_, state_;
+  MoverModellerState st_;
+  std::size_t act_ = 0, in_ = 0;
+  bool done_ = false;
+};
+
+ModuleDecl declare_mover_modeller(const msg::ModuleSpec& s) {
+  mover_modeller_params(s);
+  COG_REQUIRE(!param_string(s, "mover", "").empty() && !param_string(s, "state", "").empty(),
+              s.name() << ": needs mover= and state=");
+  ModuleDecl d;
+  d.ports.push_back(inport("ACT.mover", type_of("cog.msg.Activation")));
+  d.ports.push_back(inport("STATE.in", vector_type(0)));
+  return d;
+}
+
+}  // namespace
+
+void register_mover_kinds(actors::KindRegistry& reg) {
+  reg.add(kind<MoversBody>("pamet/movers", "a mutually-inhibiting group of Table 7.1 movers (group=right_arm|hand|finger)",
+                           declare_movers));
+  reg.add(kind<ProtoMoverModellerBody>("pamet/proto-mover-modeller",
+                                       "spawns a mover modeller per (state parameter x mover)",
+                                       declare_proto_mover_modeller));
+  reg.add(kind<MoverModellerBody>("pamet/mover-modeller", "learns one mover's effect on one state (§6.1)",
+                                  declare_mover_modeller));
+}
+
+}  // namespace cog::pamet
