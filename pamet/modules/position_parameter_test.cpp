@@ -247,6 +247,37 @@ TEST(PositionParameter, ModelOfTheOffsetAndAnActorThatTracksTheMovingGoal) {
   std::filesystem::remove_all(db);
 }
 
+// Regression: an expired actor exits; its sources must forget the connection, else the
+// next checkpoint lists a connection to a module that is gone and RESTORE refuses it.
+TEST(PositionParameter, AnExitedModuleLeavesNoConnectionInTheCheckpoint) {
+  const auto db = ::testing::TempDir() + "cog_exit_" + std::to_string(::getpid());
+  std::filesystem::remove_all(db);
+  {
+    testing::Fixture f(1, kinds());
+    f.rt.services().put("track", std::make_shared<TrackLog>());
+    f.ok(f.rt.spawn("test/goal", "goal"));
+    f.ok(f.rt.spawn("test/tracking-trainer", "trainer"));
+    f.ok(f.rt.connect("goal:OUT", "trainer:GOAL"));
+    f.rt.advance(0.5, 0.005);
+    f.spawns->exit("trainer");
+    advance_with_spawns(f.rt, *f.spawns, 0.5, 0.1, 0.005);
+    ASSERT_TRUE(f.spawns->errors.empty()) << f.spawns->errors[0];
+    msg::ControlRequest dump;
+    dump.set_op(msg::ControlRequest::DUMP);
+    dump.set_db(db);
+    f.ok(f.rt.control(dump));
+  }
+  testing::Fixture back(1, kinds());
+  msg::ControlRequest restore;
+  restore.set_op(msg::ControlRequest::RESTORE);
+  restore.set_db(db);
+  back.ok(back.rt.control(restore));
+  const auto listing = back.rt.ls();
+  ASSERT_EQ(listing.modules_size(), 1);
+  EXPECT_EQ(listing.modules(0).connections_size(), 0);
+  std::filesystem::remove_all(db);
+}
+
 TEST(PositionParameter, BadParametersAreRefused) {
   testing::Fixture f(1, kinds());
   const auto r = f.rt.spawn("pamet/proto-action-modeller", "p", {{"goals", "nocolon"}});
@@ -254,6 +285,30 @@ TEST(PositionParameter, BadParametersAreRefused) {
   EXPECT_NE(r.error().find("goals entries are MODULE:PORT"), std::string::npos) << r.error();
   EXPECT_FALSE(f.rt.spawn("pamet/proto-action-modeller", "p", {{"position_constant", "2"}}).ok());
   EXPECT_EQ(f.rt.ls().modules_size(), 0);
+  // A goal whose dimension differs from the state's is not modelled (and says so).
+  f.ok(f.rt.spawn("pamet/kinematic-body", "body"));
+  f.ok(f.rt.spawn("test/goal", "goal"));
+  f.ok(f.rt.spawn("pamet/action-modeller", "m", {{"state", "body:STATE.arm"}, {"controller", "c"}, {"goal", "goal:OUT"}}));
+  f.ok(f.rt.connect("body:STATE.arm", "m:STATE.in"));
+  f.ok(f.rt.connect("goal:OUT", "m:STATE.goal"));
+  f.rt.advance(1.0, 0.005);
+  std::string status;
+  const auto listing = f.rt.ls();
+  for (const auto& mi : listing.modules())
+    if (mi.spec().name() == "m") status = mi.status();
+  EXPECT_EQ(status, "goal has 2 axes, state 6: not modelled");
+  // A position-parameter actor's STATE.goal takes only its model's dimension.
+  ActionModel pm;
+  pm.kind = ActionKind::kPositionParameter;
+  pm.state = kHand;
+  pm.goal_state = "goal:OUT";
+  pm.axes = {true, false};
+  pm.area = {0.2, 0.0};
+  pm.rewarded = {{0.3}, {0.01}};
+  pm.unrewarded = {{0.0}, {0.2}};
+  f.ok(f.rt.spawn("pamet/actor", "a", {{"model", to_hex(to_bytes(pm))}}));
+  EXPECT_TRUE(f.rt.connect("goal:OUT", "a:STATE.goal").ok());
+  EXPECT_FALSE(f.rt.connect("body:STATE.arm", "a:STATE.goal").ok()) << "Vector[6] into Vector[2]";
 }
 
 }  // namespace
