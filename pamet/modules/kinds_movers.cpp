@@ -10,7 +10,9 @@
 #include "pamet/serialize.hpp"
 
 namespace cog::pamet {
-namespace kinds_detail {
+namespace {
+
+using namespace kinds_detail;
 
 MoverGroupParams group_params(const msg::ModuleSpec& s) {
   const auto g = param_string(s, "group", "right_arm");
@@ -25,12 +27,6 @@ MoverGroupParams group_params(const msg::ModuleSpec& s) {
   validate(p);
   return p;
 }
-
-}  // namespace kinds_detail
-
-namespace {
-
-using namespace kinds_detail;
 
 // Index of each group muscle in the MaskedCommand (meso's muscle order; finger: 0).
 std::vector<int> muscle_slots(const MoverGroupParams& p, int& total) {

@@ -15,7 +15,6 @@
 #include "common/check.hpp"
 #include "messages/payloads.pb.h"
 #include "pamet/age.hpp"
-#include "pamet/mover.hpp"
 #include "pamet/modules/services.hpp"
 
 namespace cog::pamet {
@@ -140,10 +139,6 @@ inline ModuleDecl declare_proto(const msg::ModuleSpec& s, const std::string& tab
   d.rate_hz = 1;
   return d;
 }
-
-/// Reads a mover group's params (group=right_arm|hand|finger, base_rate, stiffness,
-/// velocity_scale); throws InputError naming the module (kinds_movers.cpp).
-MoverGroupParams group_params(const msg::ModuleSpec& s);
 
 }  // namespace kinds_detail
 }  // namespace cog::pamet
