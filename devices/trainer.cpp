@@ -48,6 +48,14 @@ int present_eq(const CogSim& sim, const std::string& object) {
   return require_id(sim, mjOBJ_EQUALITY, "present_" + object);
 }
 
+// A toy's geoms collide with the robot (contype 2) or not; the room and toys (contype 1) always.
+void toy_touches_robot(CogSim& sim, const std::string& object, bool on) {
+  mjModel* m = sim.model.get();
+  const int body = require_id(sim, mjOBJ_BODY, object);
+  for (int g = m->body_geomadr[body]; g < m->body_geomadr[body] + m->body_geomnum[body]; ++g)
+    m->geom_conaffinity[g] = on ? (m->geom_conaffinity[g] | 2) : (m->geom_conaffinity[g] & ~2);
+}
+
 void apply_touch(Trainer& tr, CogSim& sim, double t) {
   const mjModel* m = sim.model.get();
   mjData* d = sim.data.get();
@@ -150,6 +158,7 @@ void apply_present(Trainer& tr, CogSim& sim, double t) {
   for (auto it = tr.presents.begin(); it != tr.presents.end();) {
     if (it->started && t >= end(*it)) {
       m->eq_active[present_eq(sim, it->object)] = 0;
+      toy_touches_robot(sim, it->object, true);
       park_mocap(sim, require_id(sim, mjOBJ_BODY, "trainer_present"));
       it = tr.presents.erase(it);
     } else {
@@ -168,6 +177,7 @@ void apply_present(Trainer& tr, CogSim& sim, double t) {
                                a.distance * std::cos(a.tilt) * std::sin(a.pan), a.distance * std::sin(a.tilt)};
       for (int r = 0; r < 3; ++r) a.to[r] = c[r] + R[3 * r] * local[0] + R[3 * r + 1] * local[1] + R[3 * r + 2] * local[2];
       m->eq_active[present_eq(sim, a.object)] = 1;
+      toy_touches_robot(sim, a.object, false);
       a.started = true;
     }
     const double u = t - a.t_start;

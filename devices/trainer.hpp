@@ -48,7 +48,9 @@ struct GrabAction {
   bool started = false;
 };
 
-/// A pending or running presentation of a toy.
+/// A pending or running presentation of a toy. While the trainer carries it the toy does
+/// not collide with the robot (it still rests on the room): dragged on its weld along a
+/// straight path through a raised arm it blew up MuJoCo's solver.
 struct PresentAction {
   std::string object;  ///< toy body name
   double t_start = 0, move_s = 0, hold_s = 0;  ///< s

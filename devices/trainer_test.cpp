@@ -118,10 +118,16 @@ TEST(Trainer, PresentsAToyAtAPlaceInViewAndWithdrawsIt) {
   double goal[3];
   for (int r = 0; r < 3; ++r) goal[r] = c[r] + R[3 * r] * local[0] + R[3 * r + 1] * local[1] + R[3 * r + 2] * local[2];
   present_object(tr, *sim, "red_ball", 0.1, pan, tilt, d, 1.0, 1.0);
+  const int ball = require_id(*sim, mjOBJ_GEOM, "red_ball");
+  const int robot = require_id(*sim, mjOBJ_GEOM, "r_forearm");
+  auto touches_robot = [&] { return (sim->model->geom_conaffinity[ball] & sim->model->geom_contype[robot]) != 0; };
+  EXPECT_TRUE(touches_robot());
   run(tr, *sim, 1.5);  // mid-hold
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(body_pos(*sim, "red_ball")[k], goal[k], 0.02) << k;
+  EXPECT_FALSE(touches_robot());  // carried: it passes through the robot
   run(tr, *sim, 2.0);  // withdrawn and put down
   EXPECT_FALSE(trainer_busy(tr, sim_time(*sim)));
+  EXPECT_TRUE(touches_robot());
   // Back on the table where it was (it may roll a little once put down).
   for (int k = 0; k < 2; ++k) EXPECT_NEAR(body_pos(*sim, "red_ball")[k], rest[k], 0.03) << k;
   EXPECT_NEAR(body_pos(*sim, "red_ball")[2], rest[2], 0.005);
