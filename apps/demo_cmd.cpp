@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "actors/generic_kinds.hpp"
 #include "actors/runtime.hpp"
@@ -44,7 +46,7 @@ int example_demo(std::uint64_t seed) {
 // One row per curriculum stage: its criteria, rewards given, robot time, report.
 void print_summary(const nlohmann::json& j) {
   std::cout << "\nchapter-7 curriculum summary\n";
-  std::printf("  %-16s %-10s %8s %10s  %s\n", "stage", "criteria", "rewards", "robot_s", "metrics");
+  std::printf("  %-20s %-10s %-10s %8s %10s  %s\n", "stage", "body", "criteria", "rewards", "robot_s", "metrics");
   for (auto it = j.begin(); it != j.end(); ++it) {
     if (!it->is_object()) continue;
     const auto& st = *it;
@@ -64,11 +66,12 @@ void print_summary(const nlohmann::json& j) {
       }
     const double rewards = st.contains("rewards") && st["rewards"].is_number() ? st["rewards"].get<double>() : 0;
     const double robot_s = st.contains("robot_time_s") ? st["robot_time_s"].get<double>() : 0;
-    std::printf("  %-16s %3d/%-6d %8.0f %10.0f  %s\n", it.key().c_str(), pass, total, rewards, robot_s,
-                metrics.c_str());
-    if (st.contains("report")) std::cout << "  " << std::string(16, ' ') << " report: " << st["report"].get<std::string>() << "\n";
+    const std::string body = st.contains("body") && st["body"].is_string() ? st["body"].get<std::string>() : "?";
+    std::printf("  %-20s %-10s %3d/%-6d %8.0f %10.0f  %s\n", it.key().c_str(), body.c_str(), pass, total, rewards,
+                robot_s, metrics.c_str());
+    if (st.contains("report")) std::cout << "  " << std::string(20, ' ') << " report: " << st["report"].get<std::string>() << "\n";
     if (st.contains("db"))
-      std::cout << "  " << std::string(16, ' ') << " checkpoint: " << st["db"]["dir"].get<std::string>() << " id "
+      std::cout << "  " << std::string(20, ' ') << " checkpoint: " << st["db"]["dir"].get<std::string>() << " id "
                 << st["db"]["checkpoint_id"].dump() << "\n";
   }
 }
@@ -89,14 +92,32 @@ int cmd_demo(int argc, char** argv) {
   ctx.body = args.get("body", "");
   const auto names = reg.names();
   if (std::find(names.begin(), names.end(), "curriculum") != names.end()) {
-    // The curriculum's stages, one by one with a progress line each.
+    // The curriculum's stages, one by one with a progress line each. Without --body the
+    // demo first lets the simulated Cog (MuJoCo, meso's muscles) discover its movers in
+    // the fast variant, then runs every stage at full length on each scenario file's body.
+    struct Stage {
+      std::string key, experiment;
+      ExperimentContext ctx;
+    };
+    std::vector<Stage> stages;
+    if (ctx.body.empty()) {
+      ExperimentContext on_cog = ctx;
+      on_cog.body = "cog";
+      on_cog.fast = true;
+      on_cog.out_dir = ctx.out_dir + "/cog";
+      on_cog.db = ctx.db.empty() ? "" : ctx.db + "/cog";
+      stages.push_back({"movers (Cog, fast)", "movers", on_cog});
+    }
+    for (const char* stage : {"movers", "pointing", "visual-triggers", "postures", "shaping"})
+      stages.push_back({stage, stage, ctx});
     nlohmann::json j = nlohmann::json::object();
-    for (const char* stage : {"movers", "pointing", "visual-triggers", "postures", "shaping"}) {
+    for (const auto& st : stages) {
       const auto s0 = std::chrono::steady_clock::now();
-      std::cout << "[demo] " << stage << ": " << reg.get(stage).description << " ..." << std::flush;
-      j[stage] = reg.get(stage).run(ctx);
+      std::cout << "[demo] " << st.key << ": " << reg.get(st.experiment).description << " ..." << std::flush;
+      j[st.key] = reg.get(st.experiment).run(st.ctx);
       std::cout << " done in " << std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count()
-                << " s (robot time " << j[stage].value("robot_time_s", 0.0) << " s)" << std::endl;
+                << " s (body " << j[st.key].value("body", std::string("?")) << ", robot time "
+                << j[st.key].value("robot_time_s", 0.0) << " s)" << std::endl;
     }
     if (args.flag("json")) std::cout << j.dump(2) << "\n";
     print_summary(j);
