@@ -77,15 +77,23 @@ std::vector<bool> stimulus_mask(const TriggerModellerParams& p, std::size_t n, c
       if (reward_action[e] >= 0) mark(out, static_cast<double>(events[e]) + lag, len);
     return out;
   }
-  std::vector<bool> sa(n, false), sr(n, false), rewarded(actions.size(), false);
-  for (int a : reward_action)
-    if (a >= 0) rewarded[static_cast<std::size_t>(a)] = true;
+  // A cue precedes its reward: each reward window ends at the (first) reward event it
+  // belongs to, so the trainer's squeeze is never taken for the cue of the action it rewards.
+  std::vector<bool> sa(n, false), sr(n, false);
+  std::vector<double> reward_at(actions.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t e = 0; e < events.size(); ++e)
+    if (reward_action[e] >= 0) {
+      auto& r = reward_at[static_cast<std::size_t>(reward_action[e])];
+      r = std::min(r, static_cast<double>(events[e]));
+    }
+  auto mark_before = [&](double from, double until) { mark(sr, from, std::min(len, until - from)); };
   for (std::size_t i = 0; i < actions.size(); ++i) {
     mark(sa, static_cast<double>(actions[i].onset) + lag, len);
-    if (rewarded[i]) mark(sr, static_cast<double>(actions[i].onset) + lag, len);
+    if (std::isfinite(reward_at[i])) mark_before(static_cast<double>(actions[i].onset) + lag, reward_at[i]);
   }
   for (std::size_t e = 0; e < events.size(); ++e)
-    if (reward_action[e] < 0) mark(sr, static_cast<double>(events[e]) - t_avg_s / dt + lag, len);
+    if (reward_action[e] < 0)
+      mark_before(static_cast<double>(events[e]) - t_avg_s / dt + lag, static_cast<double>(events[e]));
   for (std::size_t i = 0; i < n; ++i) out[i] = sa[i] && sr[i];
   return out;
 }

@@ -30,6 +30,14 @@ TEST(TriggerModel, StimulusMaskByHand) {
   // Onset basis, lag 1: S_A = S_R = [3, 5); the spurious window [15 − 5 + 1, 13) has no S_A.
   auto m = stimulus_mask(p, 20, ev, acts, assoc, 5.0, 1.0);
   for (std::size_t i = 0; i < 20; ++i) EXPECT_EQ(m[i], i == 3 || i == 4) << i;
+  // A reward ends its window (the squeeze is not the cue of the action it rewards): with
+  // a 4 s window S_R = [3, 7) stops at event 7 anyway; with the event at 4 it is [3, 4).
+  p.window_s = 4.0;
+  m = stimulus_mask(p, 20, ev, acts, assoc, 5.0, 1.0);
+  for (std::size_t i = 0; i < 20; ++i) EXPECT_EQ(m[i], i >= 3 && i < 7) << i;
+  m = stimulus_mask(p, 20, {4, 15}, acts, assoc, 5.0, 1.0);
+  for (std::size_t i = 0; i < 20; ++i) EXPECT_EQ(m[i], i == 3) << i;
+  p.window_s = 2.0;
   p.basis = TriggerBasis::kRewardCoincident;  // window [7 − 1, 8) around the associated reward
   m = stimulus_mask(p, 20, ev, acts, assoc, 5.0, -1.0);
   for (std::size_t i = 0; i < 20; ++i) EXPECT_EQ(m[i], i == 6 || i == 7) << i;

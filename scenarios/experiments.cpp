@@ -53,7 +53,7 @@ const std::vector<std::tuple<std::string, std::string, Criteria>>& table() {
   static const std::vector<std::tuple<std::string, std::string, Criteria>> t{
       {"movers", "§7.1: mover modellers find which joints each Table 7.1 mover drives (precision, recall, R²)",
        {{"precision", ">=", 0.9}, {"recall", ">=", 0.9}, {"elbow_r2", ">=", 0.8}, {"thumb_r2", "<=", 0.1}}},
-      {"pointing", "§7.2: learning to point at a red ball: action model, actor, trigger (hit and false rates)",
+      {"pointing", "§7.2: squeezes teach the hand to point; a touch to the outer finger becomes its trigger (hit and false rates)",
        {{"hit_rate", ">=", 0.95}, {"false_rate", "<=", 0.05}, {"rewards", ">", 0}}},
       {"visual-triggers", "§7.2-7.3: a red ball triggers the action, a green tube does not",
        {{"correct_rate", ">=", 0.9}, {"wrong_rate", "<=", 0.05}}},
@@ -76,6 +76,11 @@ void register_pamet_experiments(ExperimentRegistry& reg) {
              for (const auto& [name, desc, crit] : table()) out[name] = run_named(name, c, crit);
              return out;
            }});
+  // The arm variant of §7.2 (guided pointing, a red ball at the onset as its cue); not
+  // part of the curriculum, whose pointing is the thesis' touch paradigm.
+  const Criteria ball{{"hit_rate", ">=", 0.95}, {"false_rate", "<=", 0.05}, {"rewards", ">", 0}};
+  reg.add({"pointing-ball", "§7.2 on the arm: guided pointing becomes an action; a red ball shown at its onset its trigger",
+           [ball](const ExperimentContext& c) { return run_named("pointing-ball", c, ball); }});
 }
 
 }  // namespace cog::pamet

@@ -83,6 +83,8 @@ void validate(const Scenario& s) {
         validate_posture(r.reward_at_posture().posture(), where);
         if (r.reward_at_posture().has_posture_end()) validate_posture(r.reward_at_posture().posture_end(), where);
         if (!r.reward_at_posture().only_after().empty()) object_features(r.reward_at_posture().only_after());
+        COG_REQUIRE(r.reward_at_posture().dwell_s() >= 0 && std::isfinite(r.reward_at_posture().dwell_s()),
+                    where << ": dwell_s must be >= 0");
       } else if (r.has_guide()) {
         validate_posture(r.guide().posture(), where);
       } else if (r.has_present()) {
@@ -251,14 +253,24 @@ double measure(const Run& run, const scenario::Measurement& m, nlohmann::json& e
   const auto& reg = *run.reg;
   if (m.has_follows()) {
     const double within = m.follows().within_s() > 0 ? m.follows().within_s() : 5.0;
-    const auto ent = entries(tr, m.follows().posture(), t0, t1 + within);
-    int n = 0, hits = 0;
+    const auto& fp = m.follows().posture();
+    const auto ent = entries(tr, fp, t0, t1 + within);
+    int n = 0, hits = 0, already = 0;
     for (const auto& e : tr.events) {
       if (!in_phase(e) || !stimulus_match(e.kind, m.follows().stimulus())) continue;
+      // A presentation while the group is already in the posture cannot be followed by an
+      // entry: it is counted apart (<name>_already), not as a miss or a hit.
+      const auto at = std::upper_bound(tr.samples.begin(), tr.samples.end(), e.t,
+                                       [](double t, const TrainerSample& x) { return t < x.t; });
+      if (at != tr.samples.begin() && near_posture(fp, fp.group() == "hand" ? std::prev(at)->hand : std::prev(at)->arm)) {
+        ++already;
+        continue;
+      }
       ++n;
       hits += std::any_of(ent.begin(), ent.end(), [&](double x) { return x >= e.t && x <= e.t + within; });
     }
     extra[m.name() + "_n"] = n;
+    extra[m.name() + "_already"] = already;
     return n ? static_cast<double>(hits) / n : 0.0;
   }
   if (m.has_onsets()) {

@@ -2,6 +2,7 @@
 // experiments through the real modules with their criteria.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <unistd.h>
@@ -98,12 +99,25 @@ TEST(Experiments, MoversFastOnTheSimulatedCog) {
 
 namespace cog::pamet {
 namespace {
+// §7.2 as the thesis ran it: the hand's pointing from squeezes, a tap on the outer finger
+// as its cue. The trigger claims the outer-finger sensor (channel 3) and not the inner
+// pads the squeezes press (Fig. 7-10).
 TEST(Experiments, PointingFast) {
   const auto j = run_fast("pointing");
   SCOPED_TRACE(j.dump(2));
+  EXPECT_EQ(j["body"], "kinematic");
   EXPECT_GE(j["hit_rate"].get<double>(), 0.95);
+  EXPECT_GE(j["counts"]["hit_rate_n"].get<int>(), 15);
   EXPECT_LE(j["false_rate"].get<double>(), 0.05);
+  EXPECT_GE(j["counts"]["false_rate_windows"].get<int>(), 20);
   EXPECT_GT(j["rewards"].get<double>(), 0);
+  ASSERT_FALSE(j["triggers"].empty());
+  for (const auto& t : j["triggers"]) {
+    const auto axes = t["axes"].get<std::vector<int>>();
+    EXPECT_NE(std::find(axes.begin(), axes.end(), 3), axes.end()) << t.dump();
+    EXPECT_EQ(std::find(axes.begin(), axes.end(), 0), axes.end()) << t.dump();
+    EXPECT_EQ(std::find(axes.begin(), axes.end(), 2), axes.end()) << t.dump();
+  }
   EXPECT_FALSE(j.contains("spawn_errors"));
 }
 }  // namespace

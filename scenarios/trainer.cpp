@@ -58,6 +58,7 @@ void ScenarioTrainer::begin_phase(int index, const scenario::Phase& p, double t,
   guide_next_.assign(static_cast<std::size_t>(p.rules_size()), 0.0);
   guide_sent_.assign(static_cast<std::size_t>(p.rules_size()), false);
   guide_ok_.assign(static_cast<std::size_t>(p.rules_size()), false);
+  near_since_.assign(static_cast<std::size_t>(p.rules_size()), std::nan(""));
   for (int i = 0; i < p.rules_size(); ++i) {
     const auto& r = p.rules(i);
     if (r.has_periodic_touch()) next_periodic_[i] = t + r.periodic_touch().offset_s();
@@ -129,8 +130,13 @@ TrainerOutput ScenarioTrainer::step(const TrainerInput& in) {
         const auto& rp = r.reward_at_posture();
         const auto target = rp.has_posture_end() ? lerp_posture(rp.posture(), rp.posture_end(), f) : rp.posture();
         const auto& q = target.group() == "hand" ? in.hand : in.arm;
-        bool ok = t >= cooldown_until_ && near_posture(target, q);
+        const bool near = near_posture(target, q);
+        double& since = near_since_[static_cast<std::size_t>(i)];
+        if (!near) since = std::nan("");
+        else if (std::isnan(since)) since = t;
+        bool ok = t >= cooldown_until_ && near && t - since >= rp.dwell_s();
         if (ok && rp.only_when_acting()) ok = t - last_acting_t_ < 2.0;
+        if (ok && rp.after_action()) ok = !acting && t - last_acting_t_ < 2.0;
         if (ok && !rp.only_after().empty()) {
           const double win = rp.cue_window_s() > 0 ? rp.cue_window_s() : 5.0;
           bool shown = false;
