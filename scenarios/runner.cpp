@@ -87,6 +87,7 @@ void validate(const Scenario& s) {
                     where << ": dwell_s must be >= 0");
       } else if (r.has_guide()) {
         validate_posture(r.guide().posture(), where);
+        if (r.guide().has_posture_end()) validate_posture(r.guide().posture_end(), where);
       } else if (r.has_present()) {
         object_features(r.present().object());
         COG_REQUIRE(r.present().when() != scenario::PresentObject::PERIODIC || r.present().period_s() > 0,
@@ -328,8 +329,15 @@ double measure(const Run& run, const scenario::Measurement& m, nlohmann::json& e
     const auto& w = m.count().what();
     if (w == "rewards" || w == "presentations") {
       int n = 0;
+      std::vector<int> per_phase(static_cast<std::size_t>(run.s.phases_size()), 0);
       for (const auto& e : tr.events)
-        if (in_phase(e) && (w == "rewards" ? e.kind == "reward" : e.kind.rfind("present:", 0) == 0)) ++n;
+        if (in_phase(e) && (w == "rewards" ? e.kind == "reward" : e.kind.rfind("present:", 0) == 0)) {
+          ++n;
+          if (e.phase >= 0 && e.phase < run.s.phases_size()) ++per_phase[static_cast<std::size_t>(e.phase)];
+        }
+      if (phase < 0)  // over the whole run: also per phase, as <name>_<phase>
+        for (int i = 0; i < run.s.phases_size(); ++i)
+          if (per_phase[static_cast<std::size_t>(i)] > 0) extra[m.name() + "_" + run.s.phases(i).name()] = per_phase[static_cast<std::size_t>(i)];
       return n;
     }
     if (w == "controllers") return static_cast<double>(reg.controllers.size());

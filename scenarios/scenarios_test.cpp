@@ -143,8 +143,10 @@ TEST(Experiments, ShapingFast) {
   SCOPED_TRACE(j.dump(2));
   EXPECT_GT(j["raise_rad"].get<double>(), 0);
   EXPECT_GT(j["triggered"].get<double>(), 0);
-  // The ball starts actions more often than the actors' own random onsets do.
+  // The green tube starts actions more often than the actors' own random onsets do (seed
+  // 1; seeds 2 and 3 do not show it yet, see scenarios/README.md "Findings").
   EXPECT_GT(j["triggered"].get<double>(), j["counts"]["triggered_baseline"].get<double>() + 0.2);
+  EXPECT_TRUE(j.contains("reached_baseline"));
 }
 }  // namespace
 }  // namespace cog::pamet

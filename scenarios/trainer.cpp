@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "common/check.hpp"
 #include "devices/vocabulary.hpp"
@@ -64,7 +65,9 @@ void ScenarioTrainer::begin_phase(int index, const scenario::Phase& p, double t,
     if (r.has_periodic_touch()) next_periodic_[i] = t + r.periodic_touch().offset_s();
     if (r.has_present() && r.present().when() == scenario::PresentObject::PERIODIC)
       next_periodic_[i] = t + r.present().offset_s();
-    if (r.has_guide()) guide_next_[i] = t + (r.guide().offset_s() > 0 ? r.guide().offset_s() : 1.0);
+    if (r.has_guide())
+      guide_next_[i] = r.guide().after_action() ? std::numeric_limits<double>::infinity()
+                                                : t + (r.guide().offset_s() > 0 ? r.guide().offset_s() : 1.0);
   }
 }
 
@@ -154,20 +157,23 @@ TrainerOutput ScenarioTrainer::step(const TrainerInput& in) {
         const auto& g = r.guide();
         const double every = g.every_s() > 0 ? g.every_s() : 20.0, move = g.move_s() > 0 ? g.move_s() : 2.0,
                      hold = g.hold_s() > 0 ? g.hold_s() : 1.0;
+        if (g.after_action() && end && !(t >= guide_next_[i] && t < guide_next_[i] + move + hold))
+          guide_next_[i] = t;  // the action just ended: take the arm from here
         const double c0 = guide_next_[i];
+        const auto posture = g.has_posture_end() ? lerp_posture(g.posture(), g.posture_end(), f) : g.posture();
         if (effector_ && t >= c0 && !guide_sent_[i]) {  // the trainer's hand takes the arm there
           std::vector<double> target = in.arm;
-          for (int j = 0; j < g.posture().joints_size() && target.size() == 6; ++j)
-            if (axis_counted(g.posture(), j)) target[static_cast<std::size_t>(j)] = g.posture().joints(j);
+          for (int j = 0; j < posture.joints_size() && target.size() == 6; ++j)
+            if (axis_counted(posture, j)) target[static_cast<std::size_t>(j)] = posture.joints(j);
           guide_sent_[i] = true;
           guide_ok_[i] = target.size() == 6 && effector_->guide(target, move, hold, t);
         }
         if (!effector_ && t >= c0 && t < c0 + move + hold) {
           std::vector<double> target(8, 0.0), w(8, 0.0);
-          const std::size_t off = g.posture().group() == "hand" ? 6 : 0;
-          for (int j = 0; j < g.posture().joints_size(); ++j) {  // only the posture's axes are guided
-            target[off + static_cast<std::size_t>(j)] = g.posture().joints(j);
-            w[off + static_cast<std::size_t>(j)] = axis_counted(g.posture(), j) ? 1.0 : 0.0;
+          const std::size_t off = posture.group() == "hand" ? 6 : 0;
+          for (int j = 0; j < posture.joints_size(); ++j) {  // only the posture's axes are guided
+            target[off + static_cast<std::size_t>(j)] = posture.joints(j);
+            w[off + static_cast<std::size_t>(j)] = axis_counted(posture, j) ? 1.0 : 0.0;
           }
           out.guide_target = target;
           out.guide_weight = w;
@@ -177,7 +183,7 @@ TrainerOutput ScenarioTrainer::step(const TrainerInput& in) {
             events.push_back({t, "guide", index_});
             touch(g.touch(), true, t);
           }
-          guide_next_[i] = c0 + every;
+          guide_next_[i] = g.after_action() ? std::numeric_limits<double>::infinity() : c0 + every;
           guide_sent_[i] = false;
         }
       } else if (r.has_present()) {
