@@ -124,26 +124,15 @@ ActionAnalysis analyse_position_parameter(const ActionModellerParams& p, const s
 }
 
 double model_distance(const ActionModel& a, const ActionModel& b) {
-  if (a.kind != b.kind || a.state != b.state || a.goal_state != b.goal_state || a.axes != b.axes)
+  if (a.kind != b.kind || a.state != b.state || a.goal_state != b.goal_state)
     return std::numeric_limits<double>::infinity();
-  double d2 = 0;
-  for (std::size_t k = 0; k < a.rewarded.mean.size(); ++k) {
-    const double dm = a.rewarded.mean[k] - b.rewarded.mean[k];
-    d2 += dm * dm / (0.5 * (a.rewarded.var[k] + b.rewarded.var[k]));
-  }
-  return std::sqrt(d2);
+  return shared_axes_distance(a.axes, a.rewarded, b.axes, b.rewarded);
 }
 
-void merge_into(ActionModel& a, const ActionModel& b) {
+void merge_into(ActionModel& a, const ActionModel& b, double area_threshold) {
   COG_REQUIRE(std::isfinite(model_distance(a, b)), "merge: models are not comparable");
-  auto avg = [](std::vector<double>& x, const std::vector<double>& y) {
-    for (std::size_t k = 0; k < x.size(); ++k) x[k] = 0.5 * (x[k] + y[k]);
-  };
-  avg(a.rewarded.mean, b.rewarded.mean);
-  avg(a.rewarded.var, b.rewarded.var);
-  avg(a.unrewarded.mean, b.unrewarded.mean);
-  avg(a.unrewarded.var, b.unrewarded.var);
-  avg(a.area, b.area);
+  merge_on_axes<2>(a.axes, a.area, {&a.rewarded, &a.unrewarded}, b.axes, b.area, {&b.rewarded, &b.unrewarded},
+                   area_threshold);
   a.merges += 1;
 }
 
@@ -152,7 +141,7 @@ MergeDecision incorporate(const ActionModellerParams& p, ActionModellerState& st
   validate(m);
   return merge_or_register(st.models, st.ids, st.next_id, m, p.merge_sigma,
                            [](const auto& a, const auto& b) { return model_distance(a, b); },
-                           [](auto& into, const auto& from) { merge_into(into, from); });
+                           [&p](auto& into, const auto& from) { merge_into(into, from, p.area_threshold); });
 }
 
 bool record_action_sample(const ActionModellerParams& p, ActionBatch& b, const std::vector<double>& s,

@@ -66,10 +66,13 @@ ActionAnalysis analyse_position_parameter(const ActionModellerParams& p, const s
                                           const std::string& state, const std::string& goal_state);
 
 /// Distance between two models' rewarded means in units of the averaged σ
-/// (sqrt(Σ Δμ²/((σ_a²+σ_b²)/2))); +inf when kind, states or claimed axes differ.
+/// (sqrt(Σ Δμ²/((σ_a²+σ_b²)/2))) over the axes both claim; +inf when kind or states
+/// differ or they claim no axis in common (see merge_models.hpp).
 double model_distance(const ActionModel& a, const ActionModel& b);
-/// Blends b into a: averages means and variances of both Gaussians, merges += 1.
-void merge_into(ActionModel& a, const ActionModel& b);
+/// Blends b into a: averages the CDF areas and, on the axes both claim, the means and
+/// variances of both Gaussians; an axis only one claims stays (with its values) when the
+/// averaged area exceeds area_threshold. merges += 1. Throws InputError unless comparable.
+void merge_into(ActionModel& a, const ActionModel& b, double area_threshold = 0.1);
 
 /// What happened to a new model offered to a modeller.
 struct MergeDecision {

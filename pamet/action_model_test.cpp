@@ -111,6 +111,53 @@ TEST(ActionModel, DistanceAndMergeByHand) {
   EXPECT_THROW(merge_into(m, other), InputError);
 }
 
+// Models on different axes of one state are compared on the axes both claim; the blend
+// keeps an axis only one claims when its averaged CDF area is still above the threshold.
+TEST(ActionModel, ModelsOnDifferentAxesCompareOnSharedAxes) {
+  ActionModel a;  // claims axes 0 and 1 (areas 0.5, 0.3)
+  a.state = "STATE.arm";
+  a.axes = {true, true, false};
+  a.area = {0.5, 0.3, 0.02};
+  a.rewarded = {{0.7, 0.2}, {0.01, 0.04}};
+  a.unrewarded = {{0.0, 0.0}, {0.1, 0.1}};
+  ActionModel b;  // claims axes 0 and 2 (areas 0.3, 0.4); axis 1's area 0.06
+  b.state = "STATE.arm";
+  b.axes = {true, false, true};
+  b.area = {0.3, 0.06, 0.4};
+  b.rewarded = {{0.8, -0.5}, {0.03, 0.02}};
+  b.unrewarded = {{0.1, 0.0}, {0.1, 0.2}};
+  // Shared axis 0: Δμ = 0.1, σ̄² = 0.02 → 0.1/√0.02 = 0.7071.
+  EXPECT_NEAR(model_distance(a, b), 0.1 / std::sqrt(0.02), 1e-12);
+  auto m = a;
+  merge_into(m, b, 0.1);
+  // Areas averaged: 0.4, 0.18, 0.21 → all three axes stay claimed.
+  EXPECT_EQ(m.axes, (std::vector<bool>{true, true, true}));
+  EXPECT_DOUBLE_EQ(m.area[1], 0.18);
+  ASSERT_EQ(m.rewarded.mean.size(), 3u);
+  EXPECT_DOUBLE_EQ(m.rewarded.mean[0], 0.75);   // averaged on the shared axis
+  EXPECT_DOUBLE_EQ(m.rewarded.var[0], 0.02);
+  EXPECT_DOUBLE_EQ(m.rewarded.mean[1], 0.2);    // a's own axis: a's values
+  EXPECT_DOUBLE_EQ(m.rewarded.mean[2], -0.5);   // b's own axis: b's values
+  EXPECT_DOUBLE_EQ(m.unrewarded.var[2], 0.2);
+  // With a stricter threshold axis 1 (0.18) and axis 2 (0.21) drop out of the blend.
+  m = a;
+  merge_into(m, b, 0.25);
+  EXPECT_EQ(m.axes, (std::vector<bool>{true, false, false}));
+  EXPECT_EQ(m.rewarded.mean.size(), 1u);
+  EXPECT_NO_THROW(validate(m));
+  // No shared axis: not comparable.
+  auto c = b;
+  c.axes = {false, false, true};
+  c.rewarded = {{-0.5}, {0.02}};
+  c.unrewarded = {{0.0}, {0.2}};
+  auto d = a;
+  d.axes = {false, true, false};
+  d.rewarded = {{0.2}, {0.04}};
+  d.unrewarded = {{0.0}, {0.1}};
+  EXPECT_TRUE(std::isinf(model_distance(d, c)));
+  EXPECT_THROW(merge_into(d, c), InputError);
+}
+
 TEST(ActionModel, IncorporateMergesOrRegisters) {
   ActionModellerParams p;
   ActionModellerState st;

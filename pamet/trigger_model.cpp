@@ -213,26 +213,17 @@ bool record_trigger_sample(const TriggerModellerParams& p, TriggerBatch& b, cons
 }
 
 double model_distance(const TriggerModel& a, const TriggerModel& b) {
+  // Same claimed axes only: a trigger keeps its own background over its model's axes
+  // (TriggerState), so a refinement must not change them.
   if (a.basis != b.basis || a.stimulus != b.stimulus || a.actor != b.actor || a.axes != b.axes)
     return std::numeric_limits<double>::infinity();
-  double d2 = 0;
-  for (std::size_t k = 0; k < a.stimulus_g.mean.size(); ++k) {
-    const double dm = a.stimulus_g.mean[k] - b.stimulus_g.mean[k];
-    d2 += dm * dm / (0.5 * (a.stimulus_g.var[k] + b.stimulus_g.var[k]));
-  }
-  return std::sqrt(d2);
+  return shared_axes_distance(a.axes, a.stimulus_g, b.axes, b.stimulus_g);
 }
 
 void merge_into(TriggerModel& a, const TriggerModel& b) {
   COG_REQUIRE(std::isfinite(model_distance(a, b)), "merge: trigger models are not comparable");
-  auto avg = [](std::vector<double>& x, const std::vector<double>& y) {
-    for (std::size_t k = 0; k < x.size(); ++k) x[k] = 0.5 * (x[k] + y[k]);
-  };
-  avg(a.stimulus_g.mean, b.stimulus_g.mean);
-  avg(a.stimulus_g.var, b.stimulus_g.var);
-  avg(a.background_g.mean, b.background_g.mean);
-  avg(a.background_g.var, b.background_g.var);
-  avg(a.area, b.area);
+  merge_on_axes<2>(a.axes, a.area, {&a.stimulus_g, &a.background_g}, b.axes, b.area, {&b.stimulus_g, &b.background_g},
+                   0.0);
   a.p_t = 0.5 * (a.p_t + b.p_t);
   a.merges += 1;
 }

@@ -100,9 +100,10 @@ bool record_trigger_sample(const TriggerModellerParams& p, TriggerBatch& b, cons
                            double r);
 
 /// Distance of stimulus means in units of σ from the mean of the variances; +inf when
-/// basis, names or claimed axes differ.
+/// basis, names or claimed axes differ (a trigger's own background covers its model's
+/// axes, so refinements keep them; action models compare on shared axes instead).
 double model_distance(const TriggerModel& a, const TriggerModel& b);
-/// Blends b into a: averages means, variances and priors; merges += 1.
+/// Blends b into a: averages means, variances, areas and priors; merges += 1.
 void merge_into(TriggerModel& a, const TriggerModel& b);
 
 /// The models one trigger modeller manages, with stable ids.

@@ -59,8 +59,8 @@ const std::vector<std::tuple<std::string, std::string, Criteria>>& table() {
        {{"correct_rate", ">=", 0.9}, {"wrong_rate", "<=", 0.05}}},
       {"postures", "§7.3: two guided-and-rewarded postures become two action models and actors",
        {{"actors_near_forward", ">=", 1}, {"actors_near_up", ">=", 1}}},
-      {"shaping", "§7.3, Fig. 7-20: a rewarded posture moved a little at a time raises the learned goal",
-       {{"raise_rad", ">", 0}, {"triggered", ">", 0}}},
+      {"shaping", "§7.3, Fig. 7-20: forward reshaped into forward-and-up in stages, the green tube still triggering it",
+       {{"raise_rad", ">", 0.1}, {"triggered", ">=", 0.8}, {"triggered_baseline", "<=", 0.2}}},
   };
   return t;
 }

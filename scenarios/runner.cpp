@@ -88,6 +88,9 @@ void validate(const Scenario& s) {
       } else if (r.has_guide()) {
         validate_posture(r.guide().posture(), where);
         if (r.guide().has_posture_end()) validate_posture(r.guide().posture_end(), where);
+        COG_REQUIRE(std::isfinite(r.guide().stretch_rad()) && r.guide().stretch_rad() >= 0, where << ": stretch_rad must be >= 0");
+        COG_REQUIRE(r.guide().stretch_rad() == 0 || (r.guide().after_action() && r.guide().has_posture_end()),
+                    where << ": stretch_rad needs after_action and posture_end");
       } else if (r.has_present()) {
         object_features(r.present().object());
         COG_REQUIRE(r.present().when() != scenario::PresentObject::PERIODIC || r.present().period_s() > 0,

@@ -56,6 +56,13 @@ TEST(Scenario, BadInputIsRefusedWithAClearLine) {
                InputError);
   EXPECT_NO_THROW(parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 rules { present { object: \"tap:finger_outer\" when: ACTION_ONSET } } }"));
   EXPECT_THROW(parse_scenario("name: \"x\" body: \"wooden\" phases { name: \"p\" duration_s: 1 }"), InputError);
+  // A guide's stretch needs after_action and posture_end; a dwell is not negative.
+  EXPECT_THROW(parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 rules { guide { posture { group: \"arm\" "
+                              "joints: [0, 0, 0, 0, 0, 0] } stretch_rad: 0.1 } } }"),
+               InputError);
+  EXPECT_THROW(parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 rules { reward_at_posture { posture { "
+                              "group: \"hand\" joints: [0, 0] } dwell_s: -1 } } }"),
+               InputError);
   {
     ScenarioOptions o;
     o.body = "cog";
@@ -138,15 +145,20 @@ TEST(Experiments, PosturesFast) {
   EXPECT_GE(j["actors_near_forward"].get<double>(), 1);
   EXPECT_GE(j["actors_near_up"].get<double>(), 1);
 }
+// Fig. 7-20: the forward posture ends higher (the one model refined, not replaced), and
+// the green tube still brings the arm to it; without the tube the arm rarely goes there.
 TEST(Experiments, ShapingFast) {
   const auto j = run_fast("shaping");
   SCOPED_TRACE(j.dump(2));
-  EXPECT_GT(j["raise_rad"].get<double>(), 0);
-  EXPECT_GT(j["triggered"].get<double>(), 0);
-  // The green tube starts actions more often than the actors' own random onsets do (seed
-  // 1; seeds 2 and 3 do not show it yet, see scenarios/README.md "Findings").
-  EXPECT_GT(j["triggered"].get<double>(), j["counts"]["triggered_baseline"].get<double>() + 0.2);
-  EXPECT_TRUE(j.contains("reached_baseline"));
+  EXPECT_GT(j["raise_rad"].get<double>(), 0.1);
+  EXPECT_GE(j["triggered"].get<double>(), 0.8);
+  EXPECT_GE(j["counts"]["triggered_n"].get<int>(), 10);
+  EXPECT_LE(j["triggered_baseline"].get<double>(), 0.2);
+  EXPECT_GE(j["counts"]["triggered_baseline_windows"].get<int>(), 10);
+  int merged = 0;
+  for (const auto& a : j["actors"]) merged += a["merges"].get<int>();
+  EXPECT_GE(merged, 2) << "the forward model was not refined";
+  EXPECT_FALSE(j.contains("spawn_errors"));
 }
 }  // namespace
 }  // namespace cog::pamet

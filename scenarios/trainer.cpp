@@ -60,6 +60,7 @@ void ScenarioTrainer::begin_phase(int index, const scenario::Phase& p, double t,
   guide_sent_.assign(static_cast<std::size_t>(p.rules_size()), false);
   guide_ok_.assign(static_cast<std::size_t>(p.rules_size()), false);
   near_since_.assign(static_cast<std::size_t>(p.rules_size()), std::nan(""));
+  guide_target_.assign(static_cast<std::size_t>(p.rules_size()), scenario::Posture());
   for (int i = 0; i < p.rules_size(); ++i) {
     const auto& r = p.rules(i);
     if (r.has_periodic_touch()) next_periodic_[i] = t + r.periodic_touch().offset_s();
@@ -157,10 +158,20 @@ TrainerOutput ScenarioTrainer::step(const TrainerInput& in) {
         const auto& g = r.guide();
         const double every = g.every_s() > 0 ? g.every_s() : 20.0, move = g.move_s() > 0 ? g.move_s() : 2.0,
                      hold = g.hold_s() > 0 ? g.hold_s() : 1.0;
-        if (g.after_action() && end && !(t >= guide_next_[i] && t < guide_next_[i] + move + hold))
+        auto& posture = guide_target_[static_cast<std::size_t>(i)];
+        if (g.after_action() && end && !(t >= guide_next_[i] && t < guide_next_[i] + move + hold)) {
           guide_next_[i] = t;  // the action just ended: take the arm from here
+          posture = g.posture();
+          const auto& q = g.posture().group() == "hand" ? in.hand : in.arm;
+          if (g.has_posture_end() && g.stretch_rad() > 0 && q.size() == static_cast<std::size_t>(posture.joints_size()))
+            for (int j = 0; j < posture.joints_size(); ++j) {  // a little further than the robot went
+              const double from = q[static_cast<std::size_t>(j)], to = g.posture_end().joints(j);
+              posture.set_joints(j, from + std::clamp(to - from, -g.stretch_rad(), g.stretch_rad()));
+            }
+        }
+        if (!g.after_action() || g.stretch_rad() <= 0)
+          posture = g.has_posture_end() ? lerp_posture(g.posture(), g.posture_end(), f) : g.posture();
         const double c0 = guide_next_[i];
-        const auto posture = g.has_posture_end() ? lerp_posture(g.posture(), g.posture_end(), f) : g.posture();
         if (effector_ && t >= c0 && !guide_sent_[i]) {  // the trainer's hand takes the arm there
           std::vector<double> target = in.arm;
           for (int j = 0; j < posture.joints_size() && target.size() == 6; ++j)

@@ -84,6 +84,7 @@ class ScenarioTrainer : public TrainerHook {
   std::vector<Showing> showing_;
   std::vector<double> next_periodic_;  // per rule
   double cooldown_until_ = 0;
+  std::vector<scenario::Posture> guide_target_;  // per rule: the current cycle's posture
   std::vector<double> near_since_;  // per rule: when the group entered the rule's posture (NaN: not near)
   bool acting_prev_ = false;
   double last_acting_t_ = -1e9;
