@@ -83,8 +83,14 @@ void validate(const Scenario& s) {
         validate_posture(r.reward_at_posture().posture(), where);
         if (r.reward_at_posture().has_posture_end()) validate_posture(r.reward_at_posture().posture_end(), where);
         if (!r.reward_at_posture().only_after().empty()) object_features(r.reward_at_posture().only_after());
+        COG_REQUIRE(r.reward_at_posture().dwell_s() >= 0 && std::isfinite(r.reward_at_posture().dwell_s()),
+                    where << ": dwell_s must be >= 0");
       } else if (r.has_guide()) {
         validate_posture(r.guide().posture(), where);
+        if (r.guide().has_posture_end()) validate_posture(r.guide().posture_end(), where);
+        COG_REQUIRE(std::isfinite(r.guide().stretch_rad()) && r.guide().stretch_rad() >= 0, where << ": stretch_rad must be >= 0");
+        COG_REQUIRE(r.guide().stretch_rad() == 0 || (r.guide().after_action() && r.guide().has_posture_end()),
+                    where << ": stretch_rad needs after_action and posture_end");
       } else if (r.has_present()) {
         object_features(r.present().object());
         COG_REQUIRE(r.present().when() != scenario::PresentObject::PERIODIC || r.present().period_s() > 0,
@@ -251,14 +257,24 @@ double measure(const Run& run, const scenario::Measurement& m, nlohmann::json& e
   const auto& reg = *run.reg;
   if (m.has_follows()) {
     const double within = m.follows().within_s() > 0 ? m.follows().within_s() : 5.0;
-    const auto ent = entries(tr, m.follows().posture(), t0, t1 + within);
-    int n = 0, hits = 0;
+    const auto& fp = m.follows().posture();
+    const auto ent = entries(tr, fp, t0, t1 + within);
+    int n = 0, hits = 0, already = 0;
     for (const auto& e : tr.events) {
       if (!in_phase(e) || !stimulus_match(e.kind, m.follows().stimulus())) continue;
+      // A presentation while the group is already in the posture cannot be followed by an
+      // entry: it is counted apart (<name>_already), not as a miss or a hit.
+      const auto at = std::upper_bound(tr.samples.begin(), tr.samples.end(), e.t,
+                                       [](double t, const TrainerSample& x) { return t < x.t; });
+      if (at != tr.samples.begin() && near_posture(fp, fp.group() == "hand" ? std::prev(at)->hand : std::prev(at)->arm)) {
+        ++already;
+        continue;
+      }
       ++n;
       hits += std::any_of(ent.begin(), ent.end(), [&](double x) { return x >= e.t && x <= e.t + within; });
     }
     extra[m.name() + "_n"] = n;
+    extra[m.name() + "_already"] = already;
     return n ? static_cast<double>(hits) / n : 0.0;
   }
   if (m.has_onsets()) {
@@ -316,8 +332,15 @@ double measure(const Run& run, const scenario::Measurement& m, nlohmann::json& e
     const auto& w = m.count().what();
     if (w == "rewards" || w == "presentations") {
       int n = 0;
+      std::vector<int> per_phase(static_cast<std::size_t>(run.s.phases_size()), 0);
       for (const auto& e : tr.events)
-        if (in_phase(e) && (w == "rewards" ? e.kind == "reward" : e.kind.rfind("present:", 0) == 0)) ++n;
+        if (in_phase(e) && (w == "rewards" ? e.kind == "reward" : e.kind.rfind("present:", 0) == 0)) {
+          ++n;
+          if (e.phase >= 0 && e.phase < run.s.phases_size()) ++per_phase[static_cast<std::size_t>(e.phase)];
+        }
+      if (phase < 0)  // over the whole run: also per phase, as <name>_<phase>
+        for (int i = 0; i < run.s.phases_size(); ++i)
+          if (per_phase[static_cast<std::size_t>(i)] > 0) extra[m.name() + "_" + run.s.phases(i).name()] = per_phase[static_cast<std::size_t>(i)];
       return n;
     }
     if (w == "controllers") return static_cast<double>(reg.controllers.size());

@@ -2,6 +2,7 @@
 // experiments through the real modules with their criteria.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <unistd.h>
@@ -55,6 +56,13 @@ TEST(Scenario, BadInputIsRefusedWithAClearLine) {
                InputError);
   EXPECT_NO_THROW(parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 rules { present { object: \"tap:finger_outer\" when: ACTION_ONSET } } }"));
   EXPECT_THROW(parse_scenario("name: \"x\" body: \"wooden\" phases { name: \"p\" duration_s: 1 }"), InputError);
+  // A guide's stretch needs after_action and posture_end; a dwell is not negative.
+  EXPECT_THROW(parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 rules { guide { posture { group: \"arm\" "
+                              "joints: [0, 0, 0, 0, 0, 0] } stretch_rad: 0.1 } } }"),
+               InputError);
+  EXPECT_THROW(parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 rules { reward_at_posture { posture { "
+                              "group: \"hand\" joints: [0, 0] } dwell_s: -1 } } }"),
+               InputError);
   {
     ScenarioOptions o;
     o.body = "cog";
@@ -99,12 +107,25 @@ TEST(Experiments, MoversFastOnTheSimulatedCog) {
 
 namespace cog::pamet {
 namespace {
+// §7.2 as the thesis ran it: the hand's pointing from squeezes, a tap on the outer finger
+// as its cue. The trigger claims the outer-finger sensor (channel 3) and not the inner
+// pads the squeezes press (Fig. 7-10).
 TEST(Experiments, PointingFast) {
   const auto j = run_fast("pointing");
   SCOPED_TRACE(j.dump(2));
+  EXPECT_EQ(j["body"], "kinematic");
   EXPECT_GE(j["hit_rate"].get<double>(), 0.95);
+  EXPECT_GE(j["counts"]["hit_rate_n"].get<int>(), 15);
   EXPECT_LE(j["false_rate"].get<double>(), 0.05);
+  EXPECT_GE(j["counts"]["false_rate_windows"].get<int>(), 20);
   EXPECT_GT(j["rewards"].get<double>(), 0);
+  ASSERT_FALSE(j["triggers"].empty());
+  for (const auto& t : j["triggers"]) {
+    const auto axes = t["axes"].get<std::vector<int>>();
+    EXPECT_NE(std::find(axes.begin(), axes.end(), 3), axes.end()) << t.dump();
+    EXPECT_EQ(std::find(axes.begin(), axes.end(), 0), axes.end()) << t.dump();
+    EXPECT_EQ(std::find(axes.begin(), axes.end(), 2), axes.end()) << t.dump();
+  }
   EXPECT_FALSE(j.contains("spawn_errors"));
 }
 }  // namespace
@@ -125,13 +146,20 @@ TEST(Experiments, PosturesFast) {
   EXPECT_GE(j["actors_near_forward"].get<double>(), 1);
   EXPECT_GE(j["actors_near_up"].get<double>(), 1);
 }
+// Fig. 7-20: the forward posture ends higher (the one model refined, not replaced), and
+// the green tube still brings the arm to it; without the tube the arm rarely goes there.
 TEST(Experiments, ShapingFast) {
   const auto j = run_fast("shaping");
   SCOPED_TRACE(j.dump(2));
-  EXPECT_GT(j["raise_rad"].get<double>(), 0);
-  EXPECT_GT(j["triggered"].get<double>(), 0);
-  // The ball starts actions more often than the actors' own random onsets do.
-  EXPECT_GT(j["triggered"].get<double>(), j["counts"]["triggered_baseline"].get<double>() + 0.2);
+  EXPECT_GT(j["raise_rad"].get<double>(), 0.1);
+  EXPECT_GE(j["triggered"].get<double>(), 0.8);
+  EXPECT_GE(j["counts"]["triggered_n"].get<int>(), 10);
+  EXPECT_LE(j["triggered_baseline"].get<double>(), 0.2);
+  EXPECT_GE(j["counts"]["triggered_baseline_windows"].get<int>(), 10);
+  int merged = 0;
+  for (const auto& a : j["actors"]) merged += a["merges"].get<int>();
+  EXPECT_GE(merged, 2) << "the forward model was not refined";
+  EXPECT_FALSE(j.contains("spawn_errors"));
 }
 }  // namespace
 }  // namespace cog::pamet
