@@ -48,12 +48,17 @@ int present_eq(const CogSim& sim, const std::string& object) {
   return require_id(sim, mjOBJ_EQUALITY, "present_" + object);
 }
 
-// A toy's geoms collide with the robot (contype 2) or not; the room and toys (contype 1) always.
-void toy_touches_robot(CogSim& sim, const std::string& object, bool on) {
+// Picks a toy up out of collision (remembering its geoms' bits), or puts it back in.
+void carry(CogSim& sim, PresentAction& a, bool picked_up) {
   mjModel* m = sim.model.get();
-  const int body = require_id(sim, mjOBJ_BODY, object);
-  for (int g = m->body_geomadr[body]; g < m->body_geomadr[body] + m->body_geomnum[body]; ++g)
-    m->geom_conaffinity[g] = on ? (m->geom_conaffinity[g] | 2) : (m->geom_conaffinity[g] & ~2);
+  const int body = require_id(sim, mjOBJ_BODY, a.object);
+  const int g0 = m->body_geomadr[body], n = m->body_geomnum[body];
+  if (picked_up) a.collision.clear();
+  for (int g = g0; g < g0 + n; ++g) {
+    if (picked_up) a.collision.push_back({m->geom_contype[g], m->geom_conaffinity[g]});
+    m->geom_contype[g] = picked_up ? 0 : a.collision[g - g0][0];
+    m->geom_conaffinity[g] = picked_up ? 0 : a.collision[g - g0][1];
+  }
 }
 
 void apply_touch(Trainer& tr, CogSim& sim, double t) {
@@ -158,7 +163,13 @@ void apply_present(Trainer& tr, CogSim& sim, double t) {
   for (auto it = tr.presents.begin(); it != tr.presents.end();) {
     if (it->started && t >= end(*it)) {
       m->eq_active[present_eq(sim, it->object)] = 0;
-      toy_touches_robot(sim, it->object, true);
+      carry(sim, *it, false);
+      // Put down where it lay, at rest: released on its lagging weld it kept the carry's
+      // velocity, rolled off the table, and each later carry flung it further.
+      const int jnt = require_id(sim, mjOBJ_JOINT, it->object);
+      std::memcpy(d->qpos + m->jnt_qposadr[jnt], it->from.data(), 3 * sizeof(double));
+      std::memcpy(d->qpos + m->jnt_qposadr[jnt] + 3, it->quat.data(), 4 * sizeof(double));
+      std::fill(d->qvel + m->jnt_dofadr[jnt], d->qvel + m->jnt_dofadr[jnt] + 6, 0.0);
       park_mocap(sim, require_id(sim, mjOBJ_BODY, "trainer_present"));
       it = tr.presents.erase(it);
     } else {
@@ -177,7 +188,7 @@ void apply_present(Trainer& tr, CogSim& sim, double t) {
                                a.distance * std::cos(a.tilt) * std::sin(a.pan), a.distance * std::sin(a.tilt)};
       for (int r = 0; r < 3; ++r) a.to[r] = c[r] + R[3 * r] * local[0] + R[3 * r + 1] * local[1] + R[3 * r + 2] * local[2];
       m->eq_active[present_eq(sim, a.object)] = 1;
-      toy_touches_robot(sim, a.object, false);
+      carry(sim, a, true);
       a.started = true;
     }
     const double u = t - a.t_start;

@@ -48,15 +48,16 @@ struct GrabAction {
   bool started = false;
 };
 
-/// A pending or running presentation of a toy. While the trainer carries it the toy does
-/// not collide with the robot (it still rests on the room): dragged on its weld along a
-/// straight path through a raised arm it blew up MuJoCo's solver.
+/// A pending or running presentation of a toy. While the trainer carries it the toy
+/// collides with nothing: dragged on its weld along a straight path through the table,
+/// other toys or a raised arm it was launched or blew up MuJoCo's solver.
 struct PresentAction {
   std::string object;  ///< toy body name
   double t_start = 0, move_s = 0, hold_s = 0;  ///< s
   double pan = 0, tilt = 0, distance = 0;  ///< place relative to the head (rad, rad, m)
   std::array<double, 3> from{}, to{};  ///< world positions (m), set when it starts
   std::array<double, 4> quat{1, 0, 0, 0};
+  std::vector<std::array<int, 2>> collision;  ///< the toy's geoms' (contype, conaffinity) before pickup
   bool started = false;
 };
 

@@ -1,5 +1,6 @@
 #include "devices/trainer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -7,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "common/check.hpp"
+#include "common/rng.hpp"
 
 namespace cog::devices {
 namespace {
@@ -119,15 +121,18 @@ TEST(Trainer, PresentsAToyAtAPlaceInViewAndWithdrawsIt) {
   for (int r = 0; r < 3; ++r) goal[r] = c[r] + R[3 * r] * local[0] + R[3 * r + 1] * local[1] + R[3 * r + 2] * local[2];
   present_object(tr, *sim, "red_ball", 0.1, pan, tilt, d, 1.0, 1.0);
   const int ball = require_id(*sim, mjOBJ_GEOM, "red_ball");
-  const int robot = require_id(*sim, mjOBJ_GEOM, "r_forearm");
-  auto touches_robot = [&] { return (sim->model->geom_conaffinity[ball] & sim->model->geom_contype[robot]) != 0; };
-  EXPECT_TRUE(touches_robot());
+  const int robot = require_id(*sim, mjOBJ_GEOM, "r_forearm"), table = require_id(*sim, mjOBJ_GEOM, "table_top");
+  const mjModel* m = sim->model.get();
+  auto collides = [&](int other) {
+    return (m->geom_conaffinity[ball] & m->geom_contype[other]) || (m->geom_contype[ball] & m->geom_conaffinity[other]);
+  };
+  EXPECT_TRUE(collides(robot) && collides(table));
   run(tr, *sim, 1.5);  // mid-hold
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(body_pos(*sim, "red_ball")[k], goal[k], 0.02) << k;
-  EXPECT_FALSE(touches_robot());  // carried: it passes through the robot
+  EXPECT_FALSE(collides(robot) || collides(table));  // carried: it passes through everything
   run(tr, *sim, 2.0);  // withdrawn and put down
   EXPECT_FALSE(trainer_busy(tr, sim_time(*sim)));
-  EXPECT_TRUE(touches_robot());
+  EXPECT_TRUE(collides(robot) && collides(table));
   // Back on the table where it was (it may roll a little once put down).
   for (int k = 0; k < 2; ++k) EXPECT_NEAR(body_pos(*sim, "red_ball")[k], rest[k], 0.03) << k;
   EXPECT_NEAR(body_pos(*sim, "red_ball")[2], rest[2], 0.005);
@@ -236,4 +241,39 @@ TEST(Trainer, ClosingThePaddleOnAHeldToyReadsOnPaddleInner) {
   EXPECT_LT(joint_angle(*sim, "r_paddle"), joint_range(*sim, "r_paddle")[1] - 0.1);
 }
 
+}  // namespace cog::devices
+
+namespace cog::devices {
+namespace {
+
+// Regression: toys carried on the trainer's weld through the table, each other and the
+// flailing arm were launched off the table and, presentations later, blew up the solver
+// (the red ball's QACC; MuJoCo reset the sim). 60 presentations while the arm swings.
+TEST(Trainer, ManyPresentationsWithTheArmSwingingStayStableAndPutToysBack) {
+  auto sim = make_cog_sim(CogSimParams{});
+  Trainer tr = make_trainer(*sim);
+  const std::array<double, 3> rest = {body_pos(*sim, "red_ball")[0], body_pos(*sim, "red_ball")[1],
+                                      body_pos(*sim, "red_ball")[2]};
+  Rng rng(3);
+  std::array<double, 6> target{};
+  for (int k = 0; k < 60; ++k) {
+    present_object(tr, *sim, k % 2 ? "green_tube" : "red_ball", sim_time(*sim) + 0.01, 0.0, 0.1, 0.15, 0.4, 1.0);
+    for (auto& a : target) a = rng.uniform(-0.3, 1.2);
+    for (int i = 0; i < 2000; ++i) {
+      for (std::size_t j = 0; j < kTorqueJoints.size(); ++j) {
+        const auto name = kTorqueJoints[j];
+        const auto r = joint_range(*sim, name);
+        const double q = j < 6 ? std::clamp(target[j], r[0], r[1]) : 0.0;
+        const double kp = j >= kFirstEncoderJoint ? 800.0 : 60.0, kd = j >= kFirstEncoderJoint ? 80.0 : 3.0;
+        set_torque(*sim, name, kp * (q - joint_angle(*sim, name)) - kd * joint_velocity(*sim, name));
+      }
+      trainer_step(tr, *sim, 1);
+    }
+    ASSERT_EQ(sim->data->warning[mjWARN_BADQACC].number + sim->data->warning[mjWARN_BADQPOS].number, 0) << "presentation " << k;
+  }
+  for (int k = 0; k < 2; ++k) EXPECT_NEAR(body_pos(*sim, "red_ball")[k], rest[k], 0.05) << k;  // still on the table
+  EXPECT_NEAR(body_pos(*sim, "red_ball")[2], rest[2], 0.01);
+}
+
+}  // namespace
 }  // namespace cog::devices
