@@ -30,6 +30,8 @@ nlohmann::json run_named(const std::string& name, const ExperimentContext& ctx,
   out["report"] = r["report"];
   out["actors"] = r["actors"];
   out["triggers"] = r["triggers"];
+  if (r.contains("module_status") && r["module_status"].contains("sim/world"))
+    out["sim_status"] = r["module_status"]["sim/world"];  // says UNSTABLE if MuJoCo ever reset the sim
   if (r.contains("db")) out["db"] = r["db"];
   if (const char* trace = std::getenv("COG_SCENARIO_TRACE")) {
     std::ofstream f(std::string(trace) + "/" + name + ".json");

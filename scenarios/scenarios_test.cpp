@@ -99,7 +99,8 @@ TEST(Experiments, MoversFastOnTheSimulatedCog) {
   EXPECT_GE(j["elbow_r2"].get<double>(), 0.8);
   EXPECT_LE(j["thumb_r2"].get<double>(), 0.1);
   EXPECT_FALSE(j.contains("spawn_errors"));
-  EXPECT_EQ(j["module_status"]["sim/world"].get<std::string>().find("UNSTABLE"), std::string::npos);
+  ASSERT_TRUE(j.contains("sim_status"));
+  EXPECT_EQ(j["sim_status"].get<std::string>().find("UNSTABLE"), std::string::npos);
 }
 
 }  // namespace
