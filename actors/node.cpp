@@ -165,13 +165,10 @@ std::string do_spawn(node_actor* self, msg::ModuleSpec spec, const std::string& 
   auto shell = spawn_shell(self, st.ctx, spec, cell);
   self->monitor(shell);
   const auto sub = subsystem_of(spec.kind());
-  {
-    std::lock_guard<std::mutex> g(st.shared->m);
-    st.shared->modules[spec.name()] = SupShared::Module{spec, cell, sub};
-  }
   st.modules[spec.name()] = ModuleEntry{shell, spec, std::move(decl), cell, sub};
-  // Hand the shell to its subsystem supervisor, which restarts it if it crashes or is killed.
-  if (auto sup = st.shared->subsystem(sub)) {
+  // Hand the shell to its subsystem supervisor, which restarts it if it crashes or is
+  // killed; a supervisor still starting (just after the node) adopts it itself.
+  if (auto sup = st.shared->place(spec.name(), SupShared::Module{spec, cell, sub, {}}, shell)) {
     const auto name = spec.name();
     self->request(sup, std::chrono::seconds(10), supervision::start_child_atom::value,
                   module_child(st.ctx, self->address(), spec, cell, shell))

@@ -37,9 +37,11 @@ struct Latch {
     count = 0;
     target = n;
   }
-  void wait() {
+  /// Waits for the target; false after 60 s without it (a lost message: the benchmark
+  /// reports an error instead of hanging `make bench`).
+  bool wait() {
     std::unique_lock<std::mutex> g(m);
-    cv.wait(g, [&] { return count >= target; });
+    return cv.wait_for(g, std::chrono::seconds(60), [&] { return count >= target; });
   }
 };
 
@@ -146,7 +148,7 @@ void BM_RawCafThroughput(benchmark::State& state) {
   for (auto _ : state) {
     latch->arm(kBurst);
     caf::anon_send(source, tick_atom::value);
-    latch->wait();
+    if (!latch->wait()) return state.SkipWithError("the latch never filled: messages were lost");
   }
   state.SetItemsProcessed(state.iterations() * kBurst);
   caf::anon_send_exit(source, caf::exit_reason::user_shutdown);
@@ -169,7 +171,7 @@ void port_throughput(benchmark::State& state, const std::string& arb, RuntimeOpt
   for (auto _ : state) {
     latch->arm(kBurst);
     poke(src, 0);
-    latch->wait();
+    if (!latch->wait()) return state.SkipWithError("the latch never filled: messages were lost");
   }
   state.SetItemsProcessed(state.iterations() * kBurst);
 }
@@ -214,7 +216,7 @@ void BM_RawCafRoundTrip(benchmark::State& state) {
   for (auto _ : state) {
     latch->arm(kRounds);
     caf::anon_send(ping, tick_atom::value);
-    latch->wait();
+    if (!latch->wait()) return state.SkipWithError("the latch never filled: messages were lost");
   }
   state.SetItemsProcessed(state.iterations() * kRounds);
   state.counters["us_per_round_trip"] =
@@ -237,7 +239,7 @@ void BM_PortRoundTrip(benchmark::State& state) {
   for (auto _ : state) {
     latch->arm(kRounds);
     poke(ping, 0);
-    latch->wait();
+    if (!latch->wait()) return state.SkipWithError("the latch never filled: messages were lost");
     rt.control([] {
       msg::ControlRequest r;
       r.set_op(msg::ControlRequest::SUSPEND);

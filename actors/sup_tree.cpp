@@ -1,5 +1,7 @@
 #include "actors/sup_tree.hpp"
 
+#include <utility>
+
 namespace cog::actors {
 
 const std::vector<std::string>& subsystems() {
@@ -23,6 +25,15 @@ caf::actor SupShared::subsystem(const std::string& name) {
   std::lock_guard<std::mutex> g(m);
   auto it = subsystems.find(name);
   return it == subsystems.end() ? caf::actor{} : caf::actor_cast<caf::actor>(it->second);
+}
+
+caf::actor SupShared::place(const std::string& name, Module mod, caf::actor shell) {
+  std::lock_guard<std::mutex> g(m);
+  auto it = subsystems.find(mod.subsystem);
+  caf::actor sup = it == subsystems.end() ? caf::actor{} : caf::actor_cast<caf::actor>(it->second);
+  if (!sup) mod.unadopted = std::move(shell);
+  modules[name] = std::move(mod);
+  return sup;
 }
 
 supervision::ChildSpec module_child(NodeContextPtr ctx, caf::actor_addr node, const msg::ModuleSpec& spec,
@@ -52,19 +63,19 @@ supervision::ChildSpec subsystem_child(const std::string& sub, NodeContextPtr ct
   c.restart = supervision::RestartType::permanent;
   c.shutdown = supervision::ShutdownPolicy::infinity();
   c.start = [=](caf::local_actor* parent) {
+    // Collecting the modules and registering the supervisor happen under one lock, so
+    // a module the node places meanwhile is either adopted here or handed over by the
+    // node (SupShared::place), never both and never neither.
+    std::lock_guard<std::mutex> g(shared->m);
     std::vector<supervision::ChildSpec> kids;
-    {
-      std::lock_guard<std::mutex> g(shared->m);
-      for (auto& [name, m] : shared->modules)
-        if (m.subsystem == sub) kids.push_back(module_child(ctx, node, m.spec, m.cell));
-    }
+    for (auto& [name, m] : shared->modules)
+      if (m.subsystem == sub) kids.push_back(module_child(ctx, node, m.spec, m.cell, std::exchange(m.unadopted, {})));
     supervision::SupervisorFlags f;
     f.name = sub;
     f.strategy = supervision::Strategy::one_for_one;
     f.max_restarts = ctx->restart_max;
     f.period_s = ctx->restart_window_s;
     auto s = supervision::spawn_supervisor(parent, f, std::move(kids));
-    std::lock_guard<std::mutex> g(shared->m);
     shared->subsystems[sub] = s.address();
     return s;
   };

@@ -39,11 +39,19 @@ struct SupShared {
     msg::ModuleSpec spec;
     ParamCellPtr cell;
     std::string subsystem;
+    /// A shell the node spawned before this module's subsystem supervisor existed: the
+    /// supervisor adopts it when it starts (instead of spawning a second shell).
+    caf::actor unadopted;
   };
   std::mutex m;
   std::map<std::string, Module> modules;          // modules placed in the tree
   std::map<std::string, caf::actor_addr> subsystems;  // current subsystem supervisors (weak: no cycle)
   caf::actor subsystem(const std::string& name);
+  /// Places a module and says who supervises its node-spawned `shell`: the current
+  /// subsystem supervisor (returned; the caller hands the shell over with start_child),
+  /// or, while that supervisor has not started yet, nobody yet (null returned; the
+  /// supervisor adopts the shell when it starts). One lock, so exactly one of the two.
+  caf::actor place(const std::string& name, Module m, caf::actor shell);
 };
 using SupSharedPtr = std::shared_ptr<SupShared>;
 

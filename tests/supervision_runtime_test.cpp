@@ -3,6 +3,7 @@
 // parameter memory it last reported; `sok tree` shows restart counts.
 #include <gtest/gtest.h>
 
+#include "actors/atoms.hpp"
 #include "actors/generic_kinds.hpp"
 #include "actors/runtime.hpp"
 #include "actors/shell.hpp"
@@ -145,6 +146,79 @@ TEST(SupervisionRuntime, ExitedModuleLeavesTheTreeAndBadKillsAreRefused) {
   ASSERT_TRUE(rt.spawn("accumulator", "down").ok());
   rt.run();
   EXPECT_NE(tree_line(rt, "down").find("restarts=0"), std::string::npos);
+}
+
+// A module spawned while the node's subsystem supervisors are still starting (a real
+// node serves requests at once) is adopted by its supervisor: one shell, one body.
+// Before, the supervisor spawned a second shell from the shared table and the node's
+// own shell lived on unsupervised; the locator could name either (the cause of
+// actors_bench BM_PortThroughput hanging: it poked the shell without the connection).
+TEST(SupervisionRuntime, ModuleSpawnedBeforeTheTreeStartedHasOneShell) {
+  static int starts = 0;
+  struct Counted : Body {
+    void start(BodyContext&) override { ++starts; }
+  };
+  KindRegistry reg;
+  register_generic_kinds(reg);
+  reg.add({"counted", "", [](const msg::ModuleSpec&) { return ModuleDecl{}; },
+           [](const msg::ModuleSpec&) { return std::make_unique<Counted>(); }});
+  caf::actor_system_config cfg;
+  add_cog_types(cfg);
+  cfg.set("scheduler.policy", caf::atom("testing"));
+  cfg.set("logger.verbosity", caf::atom("quiet"));
+  caf::actor_system sys{cfg};
+  auto& sched = dynamic_cast<caf::scheduler::test_coordinator&>(sys.scheduler());
+  auto ctx = std::make_shared<NodeContext>();
+  ctx->node_name = "test";
+  ctx->kinds = &reg;
+  ctx->deterministic = true;
+  ctx->epoch = sys.clock().now();
+  auto node = spawn_node(sys, ctx);
+  // The spawn is queued before anything ran: the node serves it right after its own
+  // start, before its tree's supervisors have started.
+  auto ask = [&](msg::ControlRequest::Op o, const std::string& kind = {}, const std::string& name = {}) {
+    msg::ControlRequest r;
+    r.set_op(o);
+    r.mutable_spec()->set_kind(kind);
+    r.mutable_spec()->set_name(name);
+    auto out = std::make_shared<msg::ControlReply>();
+    sys.spawn([=](caf::event_based_actor* self) {
+      self->request(node, caf::infinite, control_atom::value, r.SerializeAsString())
+          .then([=](const std::string& b) { out->ParseFromString(b); });
+    });
+    return out;
+  };
+  msg::ControlRequest sp;
+  sp.set_op(msg::ControlRequest::SPAWN);
+  sp.mutable_spec()->set_kind("counted");
+  sp.mutable_spec()->set_name("early");
+  caf::anon_send(node, control_atom::value, sp.SerializeAsString());
+  sched.run();
+  ASSERT_EQ(starts, 1);
+  auto ls = ask(msg::ControlRequest::LS);
+  sched.run();
+  ASSERT_TRUE(ls->ok()) << ls->error();
+  ASSERT_EQ(ls->modules_size(), 1);
+  EXPECT_EQ(ls->modules(0).spec().name(), "early");
+  auto tree = ask(msg::ControlRequest::TREE);
+  sched.run();
+  ASSERT_TRUE(tree->ok()) << tree->error();
+  EXPECT_NE(tree->text().find("early"), std::string::npos) << tree->text();
+  // The supervisor holds the node's shell: killing it restarts it once, from the tree.
+  msg::ControlRequest k;
+  k.set_op(msg::ControlRequest::KILL);
+  k.set_module("early");
+  k.set_shell(true);
+  auto killed = std::make_shared<msg::ControlReply>();
+  sys.spawn([=](caf::event_based_actor* self) {
+    self->request(node, caf::infinite, control_atom::value, k.SerializeAsString())
+        .then([=](const std::string& b) { killed->ParseFromString(b); });
+  });
+  sched.run();
+  ASSERT_TRUE(killed->ok()) << killed->error();
+  EXPECT_EQ(starts, 2);
+  caf::anon_send_exit(node, caf::exit_reason::user_shutdown);
+  sched.run();
 }
 
 }  // namespace
