@@ -10,9 +10,9 @@
 namespace cog::actors {
 
 using data_atom = caf::atom_constant<caf::atom("data")>;        // (data, port, conn, Payload) → shell
-using input_atom = caf::atom_constant<caf::atom("input")>;      // (input, port, Payload) shell → body
-using tick_atom = caf::atom_constant<caf::atom("tick")>;        // body's loop timer
-using timer_atom = caf::atom_constant<caf::atom("timer")>;      // body's after() timers
+using input_atom = caf::atom_constant<caf::atom("input")>;      // (input, port, Payload) shell → detached body
+using tick_atom = caf::atom_constant<caf::atom("tick")>;        // (tick, generation) body loop timer
+using timer_atom = caf::atom_constant<caf::atom("timer")>;      // (timer, incarnation, tag) body after() timers
 using routes_atom = caf::atom_constant<caf::atom("routes")>;    // shell → body: outport routes
 using params_atom = caf::atom_constant<caf::atom("params")>;    // body → shell: parameter memory
 using status_atom = caf::atom_constant<caf::atom("status")>;    // body → shell: status line

@@ -3,6 +3,7 @@
 #include <deque>
 
 #include "actors/arbitrator.hpp"
+#include "actors/body_core.hpp"
 #include "actors/atoms.hpp"
 #include "actors/checkpointing.hpp"
 #include "actors/payload_inspect.hpp"
@@ -25,184 +26,6 @@ using clock_dur = caf::actor_clock::duration_type;
 
 clock_dur seconds(double s) {
   return std::chrono::duration_cast<clock_dur>(std::chrono::duration<double>(s));
-}
-
-// ---------------------------------------------------------------- body ----
-
-struct BodyState {
-  static inline const char* name = "cog.body";
-};
-
-class BodyRuntime final : public BodyContext {
- public:
-  BodyRuntime(caf::event_based_actor* self, NodeContextPtr ctx, msg::ModuleSpec spec, const ModuleDecl& decl,
-              std::string params)
-      : self_(self),
-        ctx_(std::move(ctx)),
-        spec_(std::move(spec)),
-        decl_(decl),
-        params_(std::move(params)),
-        rng_(Rng::for_module(ctx_->seed, spec_.name())),
-        latest_(decl.ports.size()),
-        fresh_(decl.ports.size(), false),
-        routes_(std::make_shared<RouteTable>(decl.ports.size())) {}
-
-  double now() const override { return ctx_->robot_time(self_->clock().now()); }
-  Rng& rng() override { return rng_; }
-  const msg::ModuleSpec& spec() const override { return spec_; }
-  std::size_t port(std::string_view name) const override {
-    for (std::size_t i = 0; i < decl_.ports.size(); ++i)
-      if (decl_.ports[i].name() == name) return i;
-    COG_CHECK(false, spec_.name() << " has no port " << name);
-    return 0;
-  }
-  void emit(std::size_t outport, Payload p) override {
-    COG_CHECK(outport < decl_.ports.size() && !decl_.ports[outport].inport(),
-              spec_.name() << ": emit on port " << outport << " which is not an outport");
-    if (copy_to_shell_) self_->send(shell_, data_atom::value, static_cast<std::uint32_t>(outport), std::uint64_t{0}, p);
-    // Queued per destination; flush() sends them when the callback returns.
-    for (const Route& r : (*routes_)[outport]) {
-      auto it = std::find_if(pending_.begin(), pending_.end(), [&](const auto& d) { return d.first == r.dst; });
-      if (it == pending_.end()) {
-        pending_.emplace_back(r.dst, Batch{});
-        it = pending_.end() - 1;
-      }
-      it->second.items.push_back(Delivery{r.dst_port, r.conn, p});
-    }
-  }
-  /// Sends what the last callback emitted: one message per destination (a Batch when
-  /// there is more than one item), in emission order per destination.
-  void flush() {
-    for (auto& [dst, batch] : pending_) {
-      if (batch.items.size() == 1) {
-        auto& d = batch.items.front();
-        self_->send(dst, data_atom::value, d.port, d.conn, std::move(d.payload));
-      } else if (!batch.items.empty()) {
-        self_->send(dst, batch_atom::value, std::move(batch));
-      }
-    }
-    pending_.clear();
-  }
-  const Payload& latest(std::size_t inport) const override { return latest_.at(inport); }
-  bool fresh(std::size_t inport) const override { return fresh_.at(inport); }
-  const Payload& take(std::size_t inport) override {
-    fresh_.at(inport) = false;
-    return latest_.at(inport);
-  }
-  const std::string& params() const override { return params_; }
-  void save_params(std::string bytes) override {
-    params_ = std::move(bytes);
-    if (shell_) self_->send(shell_, params_atom::value, params_);
-  }
-  void set_status(std::string status) override {
-    if (status == status_) return;
-    status_ = std::move(status);
-    if (shell_) self_->send(shell_, status_atom::value, status_);
-  }
-  void after(double delay_s, int tag) override {
-    COG_CHECK(delay_s >= 0 && std::isfinite(delay_s), "after(" << delay_s << ")");
-    self_->delayed_send(self_, seconds(delay_s), timer_atom::value, tag);
-  }
-
-  Services& services() override { return *ctx_->services; }
-
-  void deliver(std::uint32_t port, Payload p) {
-    latest_.at(port) = std::move(p);
-    fresh_.at(port) = true;
-  }
-  void set_routes(RouteTablePtr r) { routes_ = std::move(r); }
-  void set_shell(caf::actor shell) { shell_ = std::move(shell); }
-  // Outport traffic is copied to the shell only while it has taps on outports.
-  void set_copy_to_shell(bool on) { copy_to_shell_ = on; }
-
- private:
-  caf::event_based_actor* self_;
-  NodeContextPtr ctx_;
-  msg::ModuleSpec spec_;
-  const ModuleDecl& decl_;
-  std::string params_;
-  std::string status_;
-  Rng rng_;
-  std::vector<Payload> latest_;
-  std::vector<bool> fresh_;
-  RouteTablePtr routes_;
-  caf::actor shell_;
-  bool copy_to_shell_ = false;
-  std::vector<std::pair<caf::actor, Batch>> pending_;
-};
-
-// The body actor. Ticks carry a generation so suspend/resume never doubles a loop.
-caf::behavior body_fun(caf::event_based_actor* self, caf::actor shell, NodeContextPtr ctx, msg::ModuleSpec spec,
-                       std::shared_ptr<const ModuleDecl> decl, std::string params, RouteTablePtr routes,
-                       std::vector<Payload> last_in, bool suspended) {
-  // An exception in the user's code ends the body with the exception's message as the
-  // exit reason; the shell sees it in its down message and respawns the body.
-  self->set_exception_handler([](caf::scheduled_actor*, std::exception_ptr& eptr) -> caf::error {
-    try {
-      std::rethrow_exception(eptr);
-    } catch (const std::exception& e) {
-      return caf::make_error(caf::sec::runtime_error, std::string("body crashed: ") + e.what());
-    } catch (...) {
-      return caf::make_error(caf::sec::runtime_error, "body crashed: unknown exception");
-    }
-  });
-  const ModuleKind& kind = ctx->kinds->get(spec.kind());
-  auto rt = std::make_shared<BodyRuntime>(self, ctx, spec, *decl, std::move(params));
-  rt->set_routes(std::move(routes));
-  for (std::uint32_t i = 0; i < last_in.size(); ++i)
-    if (!last_in[i].empty()) rt->deliver(i, last_in[i]);
-  std::shared_ptr<Body> body = kind.make_body(spec);
-  auto gen = std::make_shared<std::uint64_t>(0);
-  auto running = std::make_shared<bool>(!suspended);
-  const clock_dur period = decl->rate_hz > 0 ? seconds(1.0 / decl->rate_hz) : clock_dur{0};
-  auto start_loop = [=] {
-    ++*gen;
-    if (period.count() > 0) self->delayed_send(self, period, tick_atom::value, *gen);
-  };
-  rt->set_shell(shell);  // parameter memory and status go to the shell
-  // A body never outlives its shell (a shell killed outright cannot tell it to stop).
-  self->monitor(shell);
-  self->set_down_handler([=](caf::down_msg& dm) {
-    if (dm.source == shell.address()) self->quit(dm.reason);
-  });
-  body->start(*rt);
-  rt->flush();
-  if (*running) start_loop();
-  return {
-      [=](input_atom, std::uint32_t port, Payload& p) {
-        rt->deliver(port, std::move(p));
-        if (*running) body->on_input(*rt, port);
-        rt->flush();
-      },
-      [=](batch_atom, Batch& b) {
-        for (auto& d : b.items) {
-          rt->deliver(d.port, std::move(d.payload));
-          if (*running) body->on_input(*rt, d.port);
-        }
-        rt->flush();
-      },
-      [=](tick_atom, std::uint64_t g) {
-        if (g != *gen || !*running) return;
-        self->delayed_send(self, period, tick_atom::value, g);
-        body->on_tick(*rt);
-        rt->flush();
-      },
-      [=](timer_atom, int tag) {
-        if (*running) body->on_timer(*rt, tag);
-        rt->flush();
-      },
-      [=](routes_atom, RouteTablePtr& r) { rt->set_routes(std::move(r)); },
-      [=](tap_atom, bool copy_to_shell) { rt->set_copy_to_shell(copy_to_shell); },
-      [=](suspend_atom) {
-        *running = false;
-        ++*gen;
-      },
-      [=](resume_atom) {
-        if (*running) return;
-        *running = true;
-        start_loop();
-      },
-  };
 }
 
 // --------------------------------------------------------------- shell ----
@@ -231,7 +54,9 @@ struct ShellState {
   std::vector<Tap> taps;
   std::string params;
   std::string status;
-  caf::actor body;
+  caf::actor body;                  // a detached body's own actor (real time), or null
+  std::unique_ptr<BodyCore> core;   // a body running inside the shell, or null
+  std::uint64_t incarnation = 0;    // of the body in `core` (tells its timers from earlier ones')
   std::string state = "running";
   std::string last_exit;
   std::uint32_t restarts = 0;
@@ -260,22 +85,90 @@ bool has_outport_taps(const ShellState& st) {
   return false;
 }
 
+bool has_body(const ShellState& st) { return st.body || st.core; }
+
 void push_routes(shell_actor* self) {
-  if (self->state.body) self->send(self->state.body, routes_atom::value, build_routes(self->state));
+  auto& st = self->state;
+  if (st.body) self->send(st.body, routes_atom::value, build_routes(st));
+  if (st.core) st.core->set_routes(build_routes(st));
+}
+
+void set_copy_to_shell(shell_actor* self, bool on) {
+  auto& st = self->state;
+  if (st.body) self->send(st.body, tap_atom::value, on);
+  if (st.core) st.core->set_copy_to_shell(on);
+}
+
+void body_down(shell_actor* self, const caf::error& reason);
+
+// Runs `f` on the body inside the shell; an exception from the user's code is a crash
+// of the body (the shell lives on and respawns it).
+template <class F>
+void run_body(shell_actor* self, F f) {
+  try {
+    f();
+  } catch (...) {
+    const auto reason = crash_reason(std::current_exception());
+    body_down(self, reason);
+  }
+}
+
+// Copies outport traffic of the body to the shell's taps on that port.
+void tap_outport(shell_actor* self, std::uint32_t port, const Payload& p) {
+  for (const auto& t : self->state.taps)
+    if (t.port == port) self->send(t.who, data_atom::value, port, std::uint64_t{0}, p);
 }
 
 void spawn_body(shell_actor* self) {
   auto& st = self->state;
   auto routes = build_routes(st);
-  if (st.decl->detached && !st.ctx->deterministic)
-    st.body = self->spawn<caf::monitored + caf::detached>(body_fun, caf::actor_cast<caf::actor>(self), st.ctx,
-                                                         st.spec, st.decl, st.params, routes, st.last_in,
-                                                         st.suspended);
-  else
-    st.body = self->spawn<caf::monitored>(body_fun, caf::actor_cast<caf::actor>(self), st.ctx, st.spec, st.decl,
-                                          st.params, routes, st.last_in, st.suspended);
-  if (has_outport_taps(st)) self->send(st.body, tap_atom::value, true);
   st.state = st.suspended ? "suspended" : "running";
+  if (st.decl->detached && !st.ctx->deterministic) {  // its own thread
+    st.body = spawn_body_actor(self, st.ctx, st.spec, st.decl, st.params, routes, st.last_in, st.suspended);
+    if (has_outport_taps(st)) self->send(st.body, tap_atom::value, true);
+    return;
+  }
+  // Inside the shell: inputs reach the body without a message (one hop less per port
+  // message than a body actor of its own; docs/cluster.md "Round trip").
+  const auto inc = ++st.incarnation;
+  BodyHooks hooks{[self](const std::string& p) {
+                    if (self->state.cell) self->state.cell->set_params(p);
+                    self->state.params = p;
+                  },
+                  [self](const std::string& s) { self->state.status = s; },
+                  [self](std::uint32_t port, const Payload& p) { tap_outport(self, port, p); }};
+  run_body(self, [&] {
+    st.core = std::make_unique<BodyCore>(self, st.ctx, st.spec, st.decl, st.params, routes, st.last_in,
+                                         st.suspended, std::move(hooks), inc);
+    if (has_outport_taps(st)) st.core->set_copy_to_shell(true);
+    st.core->start();
+  });
+}
+
+// The body is gone (`reason`): respawn it unless the module is leaving, held or has
+// used up its restart intensity.
+void body_down(shell_actor* self, const caf::error& reason) {
+  auto& st = self->state;
+  st.body = caf::actor{};
+  st.core.reset();
+  st.last_exit = caf::to_string(reason);
+  if (st.exiting) return;
+  if (st.held) {
+    st.state = "held";
+    return;
+  }
+  // Restart intensity: at most restart_max restarts within restart_window_s.
+  const double now = st.ctx->robot_time(self->clock().now());
+  while (!st.restart_times.empty() && now - st.restart_times.front() > st.ctx->restart_window_s)
+    st.restart_times.pop_front();
+  if (static_cast<int>(st.restart_times.size()) >= st.ctx->restart_max) {
+    st.state = "failed";
+    return;
+  }
+  st.restart_times.push_back(now);
+  ++st.restarts;
+  if (st.cell) st.cell->set_restarts(st.restarts);
+  spawn_body(self);
 }
 
 std::string info_bytes(shell_actor* self) {
@@ -354,46 +247,33 @@ caf::behavior shell_fun(shell_actor* self, NodeContextPtr ctx, msg::ModuleSpec s
   st.last_in.resize(st.decl->ports.size());
   self->set_down_handler([=](caf::down_msg& dm) {
     auto& st = self->state;
-    if (dm.source == st.body.address()) {
-      st.body = caf::actor{};
-      st.last_exit = caf::to_string(dm.reason);
-      if (st.exiting) return;
-      if (st.held) {
-        st.state = "held";
-        return;
-      }
-      // Restart intensity: at most restart_max restarts within restart_window_s.
-      const double now = st.ctx->robot_time(self->clock().now());
-      while (!st.restart_times.empty() && now - st.restart_times.front() > st.ctx->restart_window_s)
-        st.restart_times.pop_front();
-      if (static_cast<int>(st.restart_times.size()) >= st.ctx->restart_max) {
-        st.state = "failed";
-        return;
-      }
-      st.restart_times.push_back(now);
-      ++st.restarts;
-      if (st.cell) st.cell->set_restarts(st.restarts);
-      spawn_body(self);
+    if (st.body && dm.source == st.body.address()) {
+      body_down(self, dm.reason);
       return;
     }
     // A tap went away.
     auto& taps = st.taps;
     taps.erase(std::remove_if(taps.begin(), taps.end(), [&](const Tap& t) { return t.who.address() == dm.source; }),
                taps.end());
-    if (st.body && !has_outport_taps(st)) self->send(st.body, tap_atom::value, false);
+    if (!has_outport_taps(st)) set_copy_to_shell(self, false);
   });
   self->set_exit_handler([=](caf::exit_msg& em) {
     auto& st = self->state;
     st.exiting = true;
     if (st.body) self->send_exit(st.body, em.reason);
+    st.core.reset();
     self->quit(em.reason);
   });
   spawn_body(self);
   return {
       [=](data_atom, std::uint32_t port, std::uint64_t conn, Payload& p) {
         Payload out;
-        if (accept(self, port, conn, p, out) && self->state.body)
-          self->send(self->state.body, input_atom::value, port, std::move(out));
+        if (!accept(self, port, conn, p, out)) return;
+        auto& st = self->state;
+        if (st.core)
+          run_body(self, [&] { st.core->input(port, std::move(out)); });
+        else if (st.body)
+          self->send(st.body, input_atom::value, port, std::move(out));
       },
       [=](batch_atom, Batch& b) {
         Batch for_body;
@@ -401,11 +281,25 @@ caf::behavior shell_fun(shell_actor* self, NodeContextPtr ctx, msg::ModuleSpec s
           Payload out;
           if (accept(self, d.port, d.conn, d.payload, out)) for_body.items.push_back(Delivery{d.port, 0, std::move(out)});
         }
-        if (!self->state.body || for_body.items.empty()) return;
-        if (for_body.items.size() == 1)
-          self->send(self->state.body, input_atom::value, for_body.items[0].port, std::move(for_body.items[0].payload));
-        else
-          self->send(self->state.body, batch_atom::value, std::move(for_body));
+        auto& st = self->state;
+        if (for_body.items.empty()) return;
+        if (st.core) {
+          run_body(self, [&] { st.core->batch(for_body); });
+        } else if (st.body) {
+          if (for_body.items.size() == 1)
+            self->send(st.body, input_atom::value, for_body.items[0].port, std::move(for_body.items[0].payload));
+          else
+            self->send(st.body, batch_atom::value, std::move(for_body));
+        }
+      },
+      // The loop and the timers of a body inside the shell.
+      [=](tick_atom, std::uint64_t g) {
+        auto& st = self->state;
+        if (st.core) run_body(self, [&] { st.core->tick(g); });
+      },
+      [=](timer_atom, std::uint64_t inc, int tag) {
+        auto& st = self->state;
+        if (st.core) run_body(self, [&] { st.core->timer(inc, tag); });
       },
       [=](params_atom, std::string& bytes) {
         if (self->state.cell) self->state.cell->set_params(bytes);
@@ -477,25 +371,28 @@ caf::behavior shell_fun(shell_actor* self, NodeContextPtr ctx, msg::ModuleSpec s
         if (port < 0) return input_error(st.spec.name() + " has no port " + port_name);
         self->monitor(who);
         st.taps.push_back(Tap{static_cast<std::uint32_t>(port), std::move(who)});
-        if (st.body && has_outport_taps(st)) self->send(st.body, tap_atom::value, true);
+        if (has_outport_taps(st)) set_copy_to_shell(self, true);
         return caf::unit;
       },
       [=](kill_atom, bool hold, double hold_for_s) -> caf::result<void> {
         auto& st = self->state;
-        if (!st.body) return input_error(st.spec.name() + "'s body is not running (" + st.state + ")");
+        if (!has_body(st)) return input_error(st.spec.name() + "'s body is not running (" + st.state + ")");
         st.held = hold;
         if (hold && hold_for_s > 0) {
           const auto g = ++st.hold_gen;
           self->delayed_send(self, seconds(hold_for_s), hold_end_atom::value, g);
         }
-        self->send_exit(st.body, caf::exit_reason::kill);
+        if (st.body)
+          self->send_exit(st.body, caf::exit_reason::kill);
+        else
+          body_down(self, caf::make_error(caf::exit_reason::kill));
         return caf::unit;
       },
       [=](hold_end_atom, std::uint64_t g) {
         auto& st = self->state;
         if (g != st.hold_gen || !st.held) return;
         st.held = false;
-        if (!st.body) {
+        if (!has_body(st)) {
           ++st.restarts;
           if (st.cell) st.cell->set_restarts(st.restarts);
           spawn_body(self);
@@ -504,8 +401,9 @@ caf::behavior shell_fun(shell_actor* self, NodeContextPtr ctx, msg::ModuleSpec s
       [=](suspend_atom) -> caf::result<void> {
         auto& st = self->state;
         st.suspended = true;
-        if (st.body) {
-          self->send(st.body, suspend_atom::value);
+        if (has_body(st)) {
+          if (st.body) self->send(st.body, suspend_atom::value);
+          if (st.core) st.core->suspend();
           st.state = "suspended";
         }
         return caf::unit;
@@ -513,16 +411,18 @@ caf::behavior shell_fun(shell_actor* self, NodeContextPtr ctx, msg::ModuleSpec s
       [=](resume_atom) -> caf::result<void> {
         auto& st = self->state;
         st.suspended = false;
-        if (st.held || !st.body) {
+        if (st.held || !has_body(st)) {
           st.held = false;
           ++st.hold_gen;
-          if (!st.body) {
+          if (!has_body(st)) {
             ++st.restarts;
             if (st.cell) st.cell->set_restarts(st.restarts);
             spawn_body(self);
           }
-        } else {
+        } else if (st.body) {
           self->send(st.body, resume_atom::value);
+        } else {
+          st.core->resume();
         }
         st.state = "running";
         return caf::unit;
@@ -531,6 +431,7 @@ caf::behavior shell_fun(shell_actor* self, NodeContextPtr ctx, msg::ModuleSpec s
         auto& st = self->state;
         st.exiting = true;
         if (st.body) self->send_exit(st.body, caf::exit_reason::user_shutdown);
+        st.core.reset();
         self->quit(caf::exit_reason::normal);
         return caf::unit;
       },

@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -24,6 +25,7 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <thread>
 
 #include "actors/atoms.hpp"
 #include "actors/cluster.hpp"
@@ -94,8 +96,23 @@ class EchoBody : public Body {
   void on_input(BodyContext& ctx, std::size_t port) override { ctx.emit(ctx.port("STATE.out"), ctx.take(port)); }
 };
 
+// Counts its loop ticks (the surviving node's loop rate).
+class TickBody : public Body {
+ public:
+  void start(BodyContext& ctx) override { ticks_ = ctx.services().get<std::atomic<long>>("bench.ticks"); }
+  void on_tick(BodyContext&) override { ticks_->fetch_add(1, std::memory_order_relaxed); }
+  std::shared_ptr<std::atomic<long>> ticks_;
+};
+
 KindRegistry net_kinds() {
   KindRegistry r;
+  r.add({"net/ticker", "",
+         [](const msg::ModuleSpec& s) {
+           ModuleDecl d;
+           d.rate_hz = param_double(s, "rate", 1000);
+           return d;
+         },
+         [](const msg::ModuleSpec&) { return std::make_unique<TickBody>(); }});
   auto decl = [](const msg::ModuleSpec&) {
     ModuleDecl d;
     d.ports = {inport("STATE.in", vector_type(0)), outport("STATE.out", vector_type(6))};
@@ -283,10 +300,16 @@ struct Child {
     if (line.rfind("ready ", 0) != 0) throw std::runtime_error("far end did not start: '" + line + "'");
     port = std::atoi(line.c_str() + 6);
   }
-  ~Child() {
-    close(to_child);
+  /// SIGKILLs the far end now (a node that dies without a goodbye).
+  void kill_now() {
+    if (pid <= 0) return;
     kill(pid, SIGKILL);
     waitpid(pid, nullptr, 0);
+    pid = -1;
+  }
+  ~Child() {
+    close(to_child);
+    kill_now();
   }
 };
 
@@ -396,6 +419,61 @@ void cog_ports(benchmark::State& state, Case c) {
   report(state, rounds.get());
 }
 
+// The loop rate of node a's 1 kHz module while node b, which it exchanges port traffic
+// with, runs and in the second after b is SIGKILLed (lost-node detection, routes to a
+// dead peer), and in the second after that. One iteration: 1 s with b, 2 s after.
+void BM_NetSurvivorLoopRate(benchmark::State& state) {
+  Case c{false, true, true, false};
+  const int base = next_base();
+  Child far(c, base);
+  static const auto kinds = net_kinds();
+  auto& rt = *new Runtime(runtime_opts(c, "a", rack_file(base)), kinds);  // leaked, as in cog_ports
+  if (!publish_node(rt.system(), rt.node(), "127.0.0.1", static_cast<std::uint16_t>(base)))
+    return state.SkipWithError("cannot publish node a");
+  auto rounds = std::make_shared<Rounds>();
+  auto ticks = std::make_shared<std::atomic<long>>(0);
+  rt.services().put("bench.rounds", rounds);
+  rt.services().put("bench.ticks", ticks);
+  {
+    caf::scoped_actor self{rt.system()};
+    bool up = false;
+    self->request(rt.node(), std::chrono::seconds(30), peer_atom::value, query_atom::value)
+        .receive([&](const std::string&) { up = true; }, [&](caf::error&) {});
+    if (!up) return state.SkipWithError("node b never connected");
+  }
+  if (!rt.spawn("net/ping", "ping").ok() || !rt.spawn("net/ticker", "ticker").ok())
+    return state.SkipWithError("spawn");
+  for (const auto& [src, dst] : {std::pair{"ping:STATE.out", "echo:STATE.in"}, {"echo:STATE.out", "ping:STATE.in"}}) {
+    const auto r = rt.connect(src, dst);
+    if (!r.ok()) return state.SkipWithError(("connect: " + r.error()).c_str());
+  }
+  rounds->arm(1L << 40);  // ping-pong with b for as long as b lives
+  caf::anon_send(rt.shell_of("ping"), data_atom::value, std::uint32_t{0}, std::uint64_t{1}, sample_payload());
+  using clk = std::chrono::steady_clock;
+  auto window = [&](std::chrono::milliseconds d) {  // ticks per second over d
+    const long t0 = ticks->load();
+    const auto w0 = clk::now();
+    std::this_thread::sleep_for(d);
+    return static_cast<double>(ticks->load() - t0) / std::chrono::duration<double>(clk::now() - w0).count();
+  };
+  double alive = 0, killed = 0, after = 0;
+  long trips = 0;
+  for (auto _ : state) {
+    alive = window(std::chrono::milliseconds(1000));
+    {
+      std::lock_guard<std::mutex> g(rounds->m);
+      trips = rounds->count;
+    }
+    far.kill_now();
+    killed = window(std::chrono::milliseconds(1000));
+    after = window(std::chrono::milliseconds(1000));
+  }
+  state.counters["loop_hz_peer_alive"] = alive;
+  state.counters["loop_hz_peer_killed"] = killed;
+  state.counters["loop_hz_next_second"] = after;
+  state.counters["round_trips_before_kill"] = static_cast<double>(trips);
+}
+
 void BM_NetTcpFloor(benchmark::State& s) { tcp_floor(s); }
 void BM_NetRawCafDefault(benchmark::State& s) { raw_caf(s, {false, false, false, false}); }
 void BM_NetRawCafTuned(benchmark::State& s) { raw_caf(s, {false, false, true, false}); }
@@ -410,6 +488,7 @@ BENCHMARK(BM_NetRawCafTunedTls)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_NetCogDefault)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_NetCogTuned)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_NetCogTunedTls)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_NetSurvivorLoopRate)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 Case parse_case(const std::string& spec) {
   Case c;
