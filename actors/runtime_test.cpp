@@ -58,10 +58,33 @@ class TripleBody : public Body {
   }
 };
 
+// Asks for one timer at start (after 0.5 s) and counts the timers it hears in its status.
+class TimerBody : public Body {
+ public:
+  void start(BodyContext& ctx) override { ctx.after(0.5, 7); }
+  void on_timer(BodyContext& ctx, int tag) override {
+    ++heard_;
+    ctx.set_status("timers=" + std::to_string(heard_) + " tag=" + std::to_string(tag));
+  }
+  int heard_ = 0;
+};
+
+// Throws in start(): a body that can never come up.
+class BrokenStartBody : public Body {
+ public:
+  void start(BodyContext&) override { throw std::runtime_error("broken at start"); }
+};
+
 KindRegistry& kinds() {
   static KindRegistry reg = [] {
     KindRegistry r;
     register_generic_kinds(r);
+    r.add(ModuleKind{"test/timer", "one after() timer per start",
+                     [](const msg::ModuleSpec&) { return ModuleDecl{}; },
+                     [](const msg::ModuleSpec&) { return std::make_unique<TimerBody>(); }});
+    r.add(ModuleKind{"test/broken", "throws in start()",
+                     [](const msg::ModuleSpec&) { return ModuleDecl{}; },
+                     [](const msg::ModuleSpec&) { return std::make_unique<BrokenStartBody>(); }});
     r.add(ModuleKind{"test/fragile", "throws on negative input",
                      [](const msg::ModuleSpec&) {
                        ModuleDecl d;
@@ -240,6 +263,40 @@ TEST(Runtime, CrashingBodyIsRespawnedAndIntensityLimitsRestarts) {
   m = info(rt, "frag");
   EXPECT_EQ(m.state(), "failed");
   EXPECT_EQ(m.restarts(), 20u);
+}
+
+// Bodies run inside their shells: a killed body's loop and timers must not reach the
+// body that replaces it (ticks carry a generation, timers the body's incarnation).
+TEST(Runtime, ARespawnedBodyHearsNoneOfTheKilledBodysTicksOrTimers) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("signal", "src", {{"shape", "constant"}, {"rate", "10"}}).ok());
+  ASSERT_TRUE(rt.spawn("accumulator", "acc").ok());
+  ASSERT_TRUE(rt.connect("src:STATE.out", "acc:STATE.in").ok());
+  ASSERT_TRUE(rt.spawn("test/timer", "tim").ok());
+  rt.advance(0.25);
+  ASSERT_TRUE(rt.control(op(msg::ControlRequest::KILL, "src")).ok());
+  ASSERT_TRUE(rt.control(op(msg::ControlRequest::KILL, "tim")).ok());  // its timer was due at 0.5 s
+  rt.run();
+  EXPECT_EQ(info(rt, "src").restarts(), 1u);
+  const double at_kill = sum_of(rt.ls(), "acc");
+  rt.advance(1.0);
+  // One loop at 10 Hz, not two.
+  EXPECT_NEAR(sum_of(rt.ls(), "acc") - at_kill, 10.0, 1.0);
+  // At 1.25 s only the new body's timer (due 0.75 s) has fired.
+  EXPECT_EQ(info(rt, "tim").status(), "timers=1 tag=7");
+}
+
+// A body that throws in start() is respawned until the restart intensity gives up; the
+// shell stays up and answers.
+TEST(Runtime, ABodyThatCannotStartEndsFailed) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("test/broken", "b").ok());
+  rt.run();
+  auto m = info(rt, "b");
+  EXPECT_EQ(m.state(), "failed");
+  EXPECT_EQ(m.restarts(), 20u);
+  EXPECT_NE(m.last_exit().find("body crashed: broken at start"), std::string::npos) << m.last_exit();
+  EXPECT_FALSE(rt.control(op(msg::ControlRequest::KILL, "b")).ok());  // nothing to kill
 }
 
 TEST(Runtime, SuspendStopsTheLoopAndResumeRestartsIt) {
