@@ -84,6 +84,12 @@ class PingBody : public Body {
   std::shared_ptr<Latch> latch_;
 };
 
+// Hits the latch when it starts: a restart is done when the new body is up.
+class StartBody : public Body {
+ public:
+  void start(BodyContext& ctx) override { ctx.services().get<Latch>("bench.latch")->hit(); }
+};
+
 KindRegistry bench_kinds() {
   KindRegistry r;
   register_generic_kinds(r);
@@ -106,6 +112,8 @@ KindRegistry bench_kinds() {
            return d;
          },
          [](const msg::ModuleSpec&) { return std::make_unique<EchoBody>(); }});
+  r.add({"bench/start", "", [](const msg::ModuleSpec&) { return ModuleDecl{}; },
+         [](const msg::ModuleSpec&) { return std::make_unique<StartBody>(); }});
   r.add({"bench/ping", "", [=](const msg::ModuleSpec&) {
            ModuleDecl d;
            d.ports = {vec_in("STATE.in"), outport("STATE.out", vector_type(6))};
@@ -258,6 +266,40 @@ void BM_PortRoundTrip(benchmark::State& state) {
       benchmark::Counter(state.iterations() * kRounds, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_PortRoundTrip)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// ------------------------------------------------------- body restart ----
+
+// `cog sok kill` of a body, threaded: the kill request goes node → shell, the shell
+// respawns the body (inside itself) and the new body's start() releases the latch.
+// Erlang/OTP's one-for-one restart on this machine: ~224 µs (docs/benchmarks.md). Each
+// module is restarted 15 times (inside the restart intensity, 20 in 10 s), then a fresh
+// one is spawned outside the timing.
+void BM_BodyRestartThreaded(benchmark::State& state) {
+  static auto* kinds = new KindRegistry(bench_kinds());
+  auto& rt = *new Runtime(real_opts(), *kinds);  // leaked: see port_throughput
+  auto latch = std::make_shared<Latch>();
+  rt.services().put("bench.latch", latch);
+  msg::ControlRequest kill;
+  kill.set_op(msg::ControlRequest::KILL);
+  int left = 0, made = 0;
+  for (auto _ : state) {
+    if (left == 0) {
+      state.PauseTiming();
+      kill.set_module("r" + std::to_string(made++));
+      latch->arm(1);
+      rt.spawn("bench/start", kill.module());
+      if (!latch->wait()) return state.SkipWithError("the body never started");
+      left = 15;
+      state.ResumeTiming();
+    }
+    latch->arm(1);
+    const auto r = rt.control(kill);
+    if (!r.ok()) return state.SkipWithError(r.error().c_str());
+    if (!latch->wait()) return state.SkipWithError("the body never came back");
+    --left;
+  }
+}
+BENCHMARK(BM_BodyRestartThreaded)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // ------------------------------------------------------ spawn and memory ----
 

@@ -1,8 +1,10 @@
 #pragma once
 // The module shell: owns the module's name, declared ports, connections, inport
-// arbitrators and parameter memory, and spawns the body that computes. Killing or
-// crashing the body loses none of these; the shell respawns it (at most
-// NodeContext::restart_max times in restart_window_s, then the module is "failed").
+// arbitrators and parameter memory, and runs the body that computes — inside itself
+// (actors/body_core.hpp: a port message reaches the body with no further hop), or, for
+// a detached body in real time, on an actor of its own. Killing or crashing the body
+// loses none of these; the shell respawns it (at most NodeContext::restart_max times in
+// restart_window_s, then the module is "failed").
 //
 // Protocol (requests answered with the value shown, or an error):
 //   (data, port, conn, Payload)                 a message for inport `port`

@@ -481,12 +481,14 @@ void BM_NetRawCafTunedTls(benchmark::State& s) { raw_caf(s, {false, false, true,
 void BM_NetCogDefault(benchmark::State& s) { cog_ports(s, {false, true, false, false}); }
 void BM_NetCogTuned(benchmark::State& s) { cog_ports(s, {false, true, true, false}); }
 void BM_NetCogTunedTls(benchmark::State& s) { cog_ports(s, {false, true, true, true}); }
+// Raw CAF and cog side by side per configuration: each case leaks its actor system
+// (see raw_caf), so a case runs beside the idle leftovers of the cases before it.
 BENCHMARK(BM_NetTcpFloor)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_NetRawCafDefault)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_NetRawCafTuned)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_NetRawCafTunedTls)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_NetCogDefault)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_NetRawCafTuned)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_NetCogTuned)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_NetRawCafTunedTls)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_NetCogTunedTls)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_NetSurvivorLoopRate)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
