@@ -51,6 +51,7 @@ TriggerModellerParams trigger_modeller_params(const msg::ModuleSpec& s) {
   p.lag_min_s = param_double(s, "lag_min_s", p.lag_min_s);
   p.lag_max_s = param_double(s, "lag_max_s", p.lag_max_s);
   p.window_s = param_double(s, "window_s", p.window_s);
+  p.var_floor = param_double(s, "var_floor", p.var_floor);
   validate(p);
   return p;
 }
@@ -128,6 +129,7 @@ TriggerParams trigger_params(const msg::ModuleSpec& s) {
   TriggerParams p;
   p.lambda = param_double(s, "lambda", p.lambda);
   p.half_life_s = param_double(s, "half_life_s", p.half_life_s);
+  p.var_floor = param_double(s, "var_floor", p.var_floor);
   validate(p);
   return p;
 }

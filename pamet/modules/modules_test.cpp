@@ -2,6 +2,8 @@
 // the proto-mover-modeller's spawned modellers finding models, controller arbitration.
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <cmath>
 
 #include "actors/generic_kinds.hpp"
@@ -235,6 +237,15 @@ TEST(PametModules, BadParametersAreRefusedAndChangeNothing) {
   EXPECT_FALSE(f.rt.spawn("pamet/controller", "c", {{"models", "zz"}}).ok());
   EXPECT_FALSE(f.rt.spawn("pamet/proto-mover-modeller", "p", {{"movers", "nogroup"}, {"states", "a:B"}}).ok());
   EXPECT_FALSE(f.rt.spawn("pamet/trigger-modeller", "t", {{"stimulus", "a:B"}, {"actor", "x"}, {"basis", "sideways"}}).ok());
+  const auto floor = f.rt.spawn("pamet/trigger-modeller", "t", {{"stimulus", "a:B"}, {"actor", "x"}, {"var_floor", "0"}});
+  EXPECT_FALSE(floor.ok());
+  EXPECT_NE(floor.error().find("var_floor"), std::string::npos) << floor.error();
+  for (const auto& [kind, key, value] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"pamet/trigger", "var_floor", "-1"}, {"pamet/mover-modeller", "saturation_margin", "0.7"}}) {
+    const auto r = f.rt.spawn(kind, "x", {{key, value}});
+    EXPECT_FALSE(r.ok());
+    EXPECT_NE(r.error().find(key), std::string::npos) << kind << ": " << r.error();
+  }
   EXPECT_EQ(f.rt.ls().modules_size(), 0);
   EXPECT_THROW(from_hex("abc"), InputError);
   EXPECT_THROW(from_hex("zz"), InputError);
