@@ -44,6 +44,29 @@ void validate_posture(const scenario::Posture& p, const std::string& where) {
   for (double q : p.joints()) COG_REQUIRE(std::isfinite(q) && std::fabs(q) <= 1.2, where << ": joint targets must be in [-1.2, 1.2] rad");
   for (auto a : p.axes()) COG_REQUIRE(static_cast<int>(a) < n, where << ": axis " << a << " out of range");
   COG_REQUIRE(p.tolerance() >= 0, where << ": tolerance must be >= 0");
+  COG_REQUIRE(p.cog_joints_size() == 0 || p.cog_joints_size() == n,
+              where << ": a " << p.group() << " posture's cog_joints has " << n << " joints, got " << p.cog_joints_size());
+  for (double q : p.cog_joints())
+    COG_REQUIRE(std::isfinite(q) && std::fabs(q) <= 1.5, where << ": cog_joints must be in [-1.5, 1.5] rad (Cog's reach)");
+}
+
+// Every Posture in m (at any depth) with cog_joints takes them as its joints.
+void use_cog_joints(google::protobuf::Message& m) {
+  if (m.GetDescriptor() == scenario::Posture::descriptor()) {
+    auto& p = static_cast<scenario::Posture&>(m);
+    if (p.cog_joints_size() > 0) *p.mutable_joints() = p.cog_joints();
+    return;
+  }
+  const auto* r = m.GetReflection();
+  std::vector<const google::protobuf::FieldDescriptor*> fields;
+  r->ListFields(m, &fields);
+  for (const auto* f : fields) {
+    if (f->cpp_type() != google::protobuf::FieldDescriptor::CPPTYPE_MESSAGE || f->is_map()) continue;
+    if (f->is_repeated())
+      for (int i = 0; i < r->FieldSize(m, f); ++i) use_cog_joints(*r->MutableRepeatedMessage(&m, f, i));
+    else
+      use_cog_joints(*r->MutableMessage(&m, f));
+  }
 }
 
 const char* kModules[] = {"movers", "movers/arm", "movers/hand", "body", "proto-mover-modeller", "proto-controller",
@@ -120,6 +143,12 @@ void validate(const Scenario& s) {
       COG_REQUIRE(false, "measurement " << m.name() << ": no kind");
     }
   }
+}
+
+Scenario for_body(const Scenario& s, const std::string& body) {
+  Scenario out = s;
+  if (body == kCogBody) use_cog_joints(out);
+  return out;
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& origin) {
@@ -536,8 +565,9 @@ void save_db(actors::Runtime& rt, const Run& run, const std::string& dir, nlohma
 
 }  // namespace
 
-nlohmann::json run_scenario(const Scenario& s, const ScenarioOptions& o) {
-  validate(s);
+nlohmann::json run_scenario(const Scenario& file, const ScenarioOptions& o) {
+  validate(file);
+  const Scenario s = for_body(file, body_kind(file, o));
   Run run{s, o};
   for (const auto& [k, v] : s.params()) run.params[k] = v;
   if (o.fast)
@@ -587,11 +617,14 @@ nlohmann::json run_scenario(const Scenario& s, const ScenarioOptions& o) {
   must(rt.spawn("pamet/proto-mover-modeller", "proto-mover-modeller",
                 run.module_params("proto-mover-modeller", {{"movers", movers_csv}, {"states", states_csv}})), "proto-mover-modeller");
   must(rt.spawn("pamet/proto-controller", "proto-controller", run.module_params("proto-controller", {})), "proto-controller");
-  must(rt.spawn("pamet/proto-action-modeller", "proto-action-modeller", run.module_params("proto-action-modeller", {})),
+  std::map<std::string, std::string> reward;  // the body's reward conditioning, for the modellers they spawn
+  for (const auto& [k, v] : body.reward_params) reward["child." + k] = v;
+  must(rt.spawn("pamet/proto-action-modeller", "proto-action-modeller", run.module_params("proto-action-modeller", reward)),
        "proto-action-modeller");
+  reward["stimuli"] = stimuli;
   if (!stimuli.empty())
     must(rt.spawn("pamet/proto-trigger-modeller", "proto-trigger-modeller",
-                  run.module_params("proto-trigger-modeller", {{"stimuli", stimuli}})), "proto-trigger-modeller");
+                  run.module_params("proto-trigger-modeller", reward)), "proto-trigger-modeller");
   for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{
            {body.arm, "trainer:STATE.arm"}, {body.hand, "trainer:STATE.hand"}, {body.tactile, "emo/happy:STATE.tactile"},
            {"age:STATE.age", "proto-mover-modeller:STATE.age"}, {"age:STATE.age", "proto-controller:STATE.age"},

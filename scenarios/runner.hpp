@@ -21,6 +21,8 @@ scenario::Scenario parse_scenario(const std::string& text, const std::string& or
 scenario::Scenario load_scenario(const std::string& path);
 /// Throws cog::InputError unless the scenario is usable.
 void validate(const scenario::Scenario& s);
+/// The scenario as `body` is taught and tested on it: on "cog" each posture with cog_joints takes them.
+scenario::Scenario for_body(const scenario::Scenario& s, const std::string& body);
 
 struct ScenarioOptions {
   std::uint64_t seed = 1;

@@ -70,7 +70,7 @@ void boot_vision(actors::Runtime& rt) {
 
 ScenarioBody boot_cog(actors::Runtime& rt, bool visual, const std::map<std::string, std::string>& params) {
   static const std::vector<std::string> known = {"complex", "torso_k", "hold_return", "p_avail", "torso_p_avail",
-                                                 "squeeze_n", "distance_m", "tilt"};
+                                                 "squeeze_n", "distance_m", "tilt", "rise_threshold", "tap_s"};
   for (const auto& [k, v] : params)
     if (std::find(known.begin(), known.end(), k) == known.end()) {
       std::string list;
@@ -102,6 +102,12 @@ ScenarioBody boot_cog(actors::Runtime& rt, bool visual, const std::map<std::stri
   // unit per radian) the full table would swing a joint over its range in a second, so
   // the movers run at 0.15 of it (the stand-in's gain is 0.1 for the same reason).
   b.mover_params = {{"velocity_scale", "0.15"}};
+  // The trainer has one finger: its squeeze presses one pad, which touch normalises to 1
+  // and habituates, so emo/happy (τ 2 s) rises at most ≈0.46/s, under pamet's 0.5/s (set
+  // for the stand-in's two-pad squeeze, ≈1/s). The modellers' threshold here is 0.35.
+  const double rise = number(params, "rise_threshold", 0.35);
+  COG_REQUIRE(rise > 0, "scenario body: rise_threshold must be > 0");
+  b.reward_params = {{"rise_threshold", std::to_string(rise)}};
   // msprings runs at 500 Hz against the sim's pots: advanced in 5 ms ticks it sees stale
   // angles for several steps, and the light paddle chatters (its mover R² fell from 0.96
   // to 0.01); 1 ms ticks keep every loop at its rate.
@@ -117,7 +123,9 @@ ScenarioBody boot_cog(actors::Runtime& rt, bool visual, const std::map<std::stri
   ep.squeeze_force_n = number(params, "squeeze_n", ep.squeeze_force_n);
   ep.distance_m = number(params, "distance_m", ep.distance_m);
   ep.tilt = number(params, "tilt", ep.tilt);
-  COG_REQUIRE(ep.squeeze_force_n > 0 && ep.distance_m > 0, "scenario body: squeeze_n and distance_m must be > 0");
+  ep.tap_s = number(params, "tap_s", ep.tap_s);
+  COG_REQUIRE(ep.squeeze_force_n > 0 && ep.distance_m > 0 && ep.tap_s > 0,
+              "scenario body: squeeze_n, distance_m and tap_s must be > 0");
   b.effector = std::make_shared<SimEffector>(world, ep);
   b.world = world;
   return b;
@@ -142,8 +150,10 @@ double SimEffector::sim_start(double robot_t) const {
 
 bool SimEffector::touch(const std::vector<std::size_t>& channels, double level, double duration_s, double now) {
   if (channels.empty()) return false;
-  // One finger: a squeeze (several channels) presses the last, the finger's inner pads.
+  // One finger: a squeeze (several channels) presses the last, the finger's inner pads;
+  // a tap (one channel) is quick (tap_s).
   const std::size_t c = channels.back();
+  if (channels.size() == 1) duration_s = std::min(duration_s, p_.tap_s);
   auto lock = world_->lock();
   try {
     COG_REQUIRE(c < devices::kTactileChannels.size(), "tactile channel " << c << " out of range");

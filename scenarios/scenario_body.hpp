@@ -34,6 +34,7 @@ struct ScenarioBody {
   std::string visual;            ///< outport: the visual feature vector ("" when not booted)
   std::size_t visual_dim = 0;    ///< its length
   std::map<std::string, std::string> mover_params;  ///< what the movers need on this body (velocity_scale)
+  std::map<std::string, std::string> reward_params;  ///< the action and trigger modellers' reward conditioning here (rise_threshold)
   double tick_s = 0.005;         ///< the Runtime's tick to advance with (s): the sim's control loops need 1 ms
   std::shared_ptr<TrainerEffector> effector;  ///< the trainer's hands in the sim (null: stand-in)
   std::shared_ptr<devices::SimWorld> world;   ///< the sim (null on the stand-in)
@@ -42,7 +43,7 @@ struct ScenarioBody {
 /// Boots body `kind` (kCogBody, kKinematicBody) and the trainer module "trainer" into rt;
 /// `visual` asks for the cameras and the vision modules (cog body). `params` are the
 /// scenario's "body.<param>" parameters (stand-in: relax, noise, gain; cog: complex,
-/// torso_k, squeeze_n, tap_n). Throws cog::InputError naming what failed.
+/// torso_k, squeeze_n, rise_threshold, ...). Throws cog::InputError naming what failed.
 ScenarioBody boot_scenario_body(actors::Runtime& rt, const std::string& kind, bool visual,
                                 const std::map<std::string, std::string>& params);
 
@@ -55,6 +56,8 @@ class SimEffector final : public TrainerEffector {
  public:
   struct Params {
     double squeeze_force_n = 10.0;  ///< force of a squeeze at level 1 (N)
+    double tap_s = 0.1;             ///< a tap (one channel) lasts at most this (s): touch normalises each pad to
+                                    ///< 1, so only its brevity keeps a cue tap from feeling like the squeeze
     double move_s = 0.4;            ///< a toy's carry time into view (s)
     double pan = 0.0, tilt = 0.1;   ///< where toys are shown, relative to the head (rad)
     double distance_m = 0.15;       ///< how far in front of the head (m; perception's features experiment's:

@@ -10,6 +10,7 @@
 #include "messages/payloads.pb.h"
 #include "scenarios/runner.hpp"
 #include "scenarios/scenario_body.hpp"
+#include "pamet/reward.hpp"
 
 namespace cog::pamet {
 namespace {
@@ -80,11 +81,43 @@ TEST(CogBody, ATapOnTheOuterFingerIsFeltOnThatChannelOnly) {
   r.rt.advance(2.0);  // the normaliser settles on the untouched pads
   const double t0 = r.rt.now();
   ASSERT_TRUE(r.body.effector->touch({3}, 0.8, 0.5, t0));
-  EXPECT_FALSE(r.body.effector->touch({2}, 0.8, 0.5, t0 + 0.1)) << "one finger: overlapping touches are refused";
+  EXPECT_FALSE(r.body.effector->touch({2}, 0.8, 0.5, t0 + 0.05)) << "one finger: overlapping touches are refused (a tap lasts tap_s 0.1 s)";
   r.rt.advance(1.5);
   EXPECT_GT(r.peak(3, t0), 0.5) << "finger_outer";
   for (std::size_t c : {0u, 1u, 2u, 4u, 5u}) EXPECT_LT(r.peak(c, t0), 0.3) << "channel " << c;
   EXPECT_EQ(dynamic_cast<SimEffector&>(*r.body.effector).refused(), 1u);
+}
+
+// The trainer's squeeze through the pads, touch and emo/happy is a reward event to pamet's
+// modellers (reward_events with their default conditioning), a cue tap is not.
+TEST(CogBody, ASqueezeIsARewardEventAndATapIsNot) {
+  Rig r;
+  auto reward = std::make_shared<meso::testing::Sink>();
+  r.rt.services().put("reward", reward);
+  ok(r.rt.spawn("emo/happy", "emo/happy"));
+  ok(r.rt.spawn("test/sink", "reward", {{"channel", "reward"}, {"dim", "1"}}));
+  ok(r.rt.connect(r.body.tactile, "emo/happy:STATE.tactile"));
+  ok(r.rt.connect("emo/happy:STATE.reward", "reward:IN"));
+  r.rt.advance(2.0);
+  const double t_squeeze = r.rt.now() + 1.0, t_tap = t_squeeze + 4.0;
+  ASSERT_TRUE(r.body.effector->touch({0, 2}, 1.0, 0.5, t_squeeze));
+  ASSERT_TRUE(r.body.effector->touch({3}, 0.6, 0.3, t_tap));
+  r.rt.advance(8.0);
+  RewardParams rp;  // the modellers' conditioning on this body; R sampled at their rate
+  rp.rise_threshold = std::stod(r.body.reward_params.at("rise_threshold"));
+  std::vector<double> R;
+  std::vector<double> ts;
+  std::size_t k = 0;
+  double last = 0;
+  for (double t = reward->got.front().first; t < r.rt.now(); t += rp.dt) {
+    while (k < reward->got.size() && reward->got[k].first <= t) last = values(&reward->got[k++].second).at(0);
+    R.push_back(last);
+    ts.push_back(t);
+  }
+  std::vector<double> at;
+  for (auto e : reward_events(rp, R)) at.push_back(ts[e]);
+  ASSERT_EQ(at.size(), 1u) << "squeeze peak on finger_inner " << r.peak(2, t_squeeze - 0.5);
+  EXPECT_NEAR(at[0], t_squeeze, 0.5);
 }
 
 TEST(CogBody, GuidingTakesTheArmToThePosture) {

@@ -70,6 +70,24 @@ TEST(Scenario, BadInputIsRefusedWithAClearLine) {
         "name: \"x\" phases { name: \"p\" duration_s: 1 rules { guide { posture { group: \"hand\" joints: [0, 0] } } } }");
     EXPECT_THROW(run_scenario(s, o), InputError);
   }
+  // A per-body posture has the group's size and Cog's reach; on Cog it replaces joints everywhere, elsewhere not.
+  EXPECT_THROW(parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 rules { reward_at_posture { posture { "
+                              "group: \"hand\" joints: [0, 0] cog_joints: [0.5] } } } }"),
+               InputError);
+  EXPECT_THROW(parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 rules { reward_at_posture { posture { "
+                              "group: \"hand\" joints: [0, 0] cog_joints: [2, 0] } } } }"),
+               InputError);
+  {
+    const auto s = parse_scenario(
+        "name: \"x\" phases { name: \"p\" duration_s: 1 rules { reward_at_posture { posture { group: \"hand\" joints: "
+        "[0.25, -0.25] cog_joints: [0.75, -0.05] } } } } measurements { name: \"m\" follows { posture { group: \"hand\" "
+        "joints: [0.25, -0.25] cog_joints: [0.75, -0.05] } stimulus: \"tap\" } }");
+    const auto cog = for_body(s, "cog"), kin = for_body(s, "kinematic");
+    EXPECT_DOUBLE_EQ(cog.phases(0).rules(0).reward_at_posture().posture().joints(0), 0.75);
+    EXPECT_DOUBLE_EQ(cog.measurements(0).follows().posture().joints(1), -0.05);
+    EXPECT_DOUBLE_EQ(kin.phases(0).rules(0).reward_at_posture().posture().joints(0), 0.25);
+    EXPECT_DOUBLE_EQ(kin.measurements(0).follows().posture().joints(1), -0.25);
+  }
   // Every shipped scenario parses.
   for (const auto& e : std::filesystem::directory_iterator(scenarios_dir()))
     if (e.path().extension() == ".textproto") EXPECT_NO_THROW(load_scenario(e.path().string())) << e.path();

@@ -51,6 +51,7 @@ TriggerModellerParams trigger_modeller_params(const msg::ModuleSpec& s) {
   p.lag_min_s = param_double(s, "lag_min_s", p.lag_min_s);
   p.lag_max_s = param_double(s, "lag_max_s", p.lag_max_s);
   p.window_s = param_double(s, "window_s", p.window_s);
+  p.reward.rise_threshold = param_double(s, "rise_threshold", p.reward.rise_threshold);
   validate(p);
   return p;
 }
