@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <unistd.h>
@@ -129,10 +130,8 @@ namespace {
 // §7.2 as the thesis ran it: the hand's pointing from squeezes, a tap on the outer finger
 // as its cue. The trigger claims the outer-finger sensor (channel 3) and not the inner
 // pads the squeezes press (Fig. 7-10).
-TEST(Experiments, PointingFast) {
-  const auto j = run_fast("pointing");
-  SCOPED_TRACE(j.dump(2));
-  EXPECT_EQ(j["body"], "kinematic");
+void expect_pointing(const nlohmann::json& j, const std::string& body) {
+  EXPECT_EQ(j["body"], body);
   EXPECT_GE(j["hit_rate"].get<double>(), 0.95);
   EXPECT_GE(j["counts"]["hit_rate_n"].get<int>(), 15);
   EXPECT_LE(j["false_rate"].get<double>(), 0.05);
@@ -146,6 +145,29 @@ TEST(Experiments, PointingFast) {
     EXPECT_EQ(std::find(axes.begin(), axes.end(), 2), axes.end()) << t.dump();
   }
   EXPECT_FALSE(j.contains("spawn_errors"));
+}
+
+TEST(Experiments, PointingFast) {
+  const auto j = run_fast("pointing");
+  SCOPED_TRACE(j.dump(2));
+  expect_pointing(j, "kinematic");
+}
+
+// The same on the simulated Cog (about 1,150 robot-s, ~50 s wall): the trainer's finger
+// presses the FSR pads, the posture is the file's cog_joints, and the one pointing actor's
+// goal lies near it.
+TEST(Experiments, PointingFastOnTheSimulatedCog) {
+  const auto j = run_fast("pointing", "cog");
+  SCOPED_TRACE(j.dump(2));
+  expect_pointing(j, "cog");
+  int near = 0;
+  for (const auto& a : j["actors"]) {
+    const auto g = a["goal"].get<std::vector<double>>();
+    near += g.size() == 2 && std::fabs(g[0] - 0.75) < 0.15 && std::fabs(g[1] + 0.05) < 0.15;
+  }
+  EXPECT_GE(near, 1) << "an actor's goal near the cog posture (0.75, -0.05)";
+  ASSERT_TRUE(j.contains("sim_status"));
+  EXPECT_EQ(j["sim_status"].get<std::string>().find("UNSTABLE"), std::string::npos);
 }
 }  // namespace
 }  // namespace cog::pamet
