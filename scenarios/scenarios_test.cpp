@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <unistd.h>
@@ -70,6 +71,24 @@ TEST(Scenario, BadInputIsRefusedWithAClearLine) {
         "name: \"x\" phases { name: \"p\" duration_s: 1 rules { guide { posture { group: \"hand\" joints: [0, 0] } } } }");
     EXPECT_THROW(run_scenario(s, o), InputError);
   }
+  // A per-body posture has the group's size and Cog's reach; on Cog it replaces joints everywhere, elsewhere not.
+  EXPECT_THROW(parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 rules { reward_at_posture { posture { "
+                              "group: \"hand\" joints: [0, 0] cog_joints: [0.5] } } } }"),
+               InputError);
+  EXPECT_THROW(parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 rules { reward_at_posture { posture { "
+                              "group: \"hand\" joints: [0, 0] cog_joints: [2, 0] } } } }"),
+               InputError);
+  {
+    const auto s = parse_scenario(
+        "name: \"x\" phases { name: \"p\" duration_s: 1 rules { reward_at_posture { posture { group: \"hand\" joints: "
+        "[0.25, -0.25] cog_joints: [0.75, -0.05] } } } } measurements { name: \"m\" follows { posture { group: \"hand\" "
+        "joints: [0.25, -0.25] cog_joints: [0.75, -0.05] } stimulus: \"tap\" } }");
+    const auto cog = for_body(s, "cog"), kin = for_body(s, "kinematic");
+    EXPECT_DOUBLE_EQ(cog.phases(0).rules(0).reward_at_posture().posture().joints(0), 0.75);
+    EXPECT_DOUBLE_EQ(cog.measurements(0).follows().posture().joints(1), -0.05);
+    EXPECT_DOUBLE_EQ(kin.phases(0).rules(0).reward_at_posture().posture().joints(0), 0.25);
+    EXPECT_DOUBLE_EQ(kin.measurements(0).follows().posture().joints(1), -0.25);
+  }
   // Every shipped scenario parses.
   for (const auto& e : std::filesystem::directory_iterator(scenarios_dir()))
     if (e.path().extension() == ".textproto") EXPECT_NO_THROW(load_scenario(e.path().string())) << e.path();
@@ -111,10 +130,8 @@ namespace {
 // §7.2 as the thesis ran it: the hand's pointing from squeezes, a tap on the outer finger
 // as its cue. The trigger claims the outer-finger sensor (channel 3) and not the inner
 // pads the squeezes press (Fig. 7-10).
-TEST(Experiments, PointingFast) {
-  const auto j = run_fast("pointing");
-  SCOPED_TRACE(j.dump(2));
-  EXPECT_EQ(j["body"], "kinematic");
+void expect_pointing(const nlohmann::json& j, const std::string& body) {
+  EXPECT_EQ(j["body"], body);
   EXPECT_GE(j["hit_rate"].get<double>(), 0.95);
   EXPECT_GE(j["counts"]["hit_rate_n"].get<int>(), 15);
   EXPECT_LE(j["false_rate"].get<double>(), 0.05);
@@ -128,6 +145,29 @@ TEST(Experiments, PointingFast) {
     EXPECT_EQ(std::find(axes.begin(), axes.end(), 2), axes.end()) << t.dump();
   }
   EXPECT_FALSE(j.contains("spawn_errors"));
+}
+
+TEST(Experiments, PointingFast) {
+  const auto j = run_fast("pointing");
+  SCOPED_TRACE(j.dump(2));
+  expect_pointing(j, "kinematic");
+}
+
+// The same on the simulated Cog (about 1,150 robot-s, ~50 s wall): the trainer's finger
+// presses the FSR pads, the posture is the file's cog_joints, and the one pointing actor's
+// goal lies near it.
+TEST(Experiments, PointingFastOnTheSimulatedCog) {
+  const auto j = run_fast("pointing", "cog");
+  SCOPED_TRACE(j.dump(2));
+  expect_pointing(j, "cog");
+  int near = 0;
+  for (const auto& a : j["actors"]) {
+    const auto g = a["goal"].get<std::vector<double>>();
+    near += g.size() == 2 && std::fabs(g[0] - 0.75) < 0.15 && std::fabs(g[1] + 0.05) < 0.15;
+  }
+  EXPECT_GE(near, 1) << "an actor's goal near the cog posture (0.75, -0.05)";
+  ASSERT_TRUE(j.contains("sim_status"));
+  EXPECT_EQ(j["sim_status"].get<std::string>().find("UNSTABLE"), std::string::npos);
 }
 }  // namespace
 }  // namespace cog::pamet
