@@ -93,8 +93,9 @@ int cmd_demo(int argc, char** argv) {
   const auto names = reg.names();
   if (std::find(names.begin(), names.end(), "curriculum") != names.end()) {
     // The curriculum's stages, one by one with a progress line each. Without --body the
-    // demo first lets the simulated Cog (MuJoCo, meso's muscles) discover its movers in
-    // the fast variant, then runs every stage at full length on each scenario file's body.
+    // demo first runs the simulated Cog (MuJoCo, meso's muscles, touch on its FSR pads):
+    // it discovers its movers (fast variant) and learns to point on a touch (full
+    // length); then every stage runs at full length on each scenario file's body.
     struct Stage {
       std::string key, experiment;
       ExperimentContext ctx;
@@ -107,6 +108,8 @@ int cmd_demo(int argc, char** argv) {
       on_cog.out_dir = ctx.out_dir + "/cog";
       on_cog.db = ctx.db.empty() ? "" : ctx.db + "/cog";
       stages.push_back({"movers (Cog, fast)", "movers", on_cog});
+      on_cog.fast = false;
+      stages.push_back({"pointing (Cog)", "pointing", on_cog});
     }
     for (const char* stage : {"movers", "pointing", "visual-triggers", "postures", "shaping"})
       stages.push_back({stage, stage, ctx});
