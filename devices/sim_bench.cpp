@@ -22,17 +22,21 @@ void hold(CogSim& sim) {
   }
 }
 
-// One robot-second: torques every 1 ms step (the boards' command rate here).
-void BM_Physics(benchmark::State& state) {
-  auto sim = make_cog_sim(CogSimParams{});
+// One robot-second per iteration: torques every 1 ms step (the boards' command rate here).
+void hold_robot_seconds(benchmark::State& state, CogSim& sim) {
   for (auto _ : state) {
     for (int i = 0; i < 1000; ++i) {
-      hold(*sim);
-      step(*sim, 1);
+      hold(sim);
+      step(sim, 1);
     }
-    benchmark::DoNotOptimize(sim->data->qpos[0]);
+    benchmark::DoNotOptimize(sim.data->qpos[0]);
   }
   state.counters["x_realtime"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_Physics(benchmark::State& state) {
+  auto sim = make_cog_sim(CogSimParams{});
+  hold_robot_seconds(state, *sim);
 }
 BENCHMARK(BM_Physics)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -40,20 +44,9 @@ BENCHMARK(BM_Physics)->Unit(benchmark::kMillisecond)->UseRealTime();
 // Jacobian and condim 3 on the box toys (dense Jacobian, all toys condim 6).
 void BM_PhysicsDenseBaseline(benchmark::State& state) {
   auto sim = make_cog_sim(CogSimParams{});
-  mjModel* m = sim->model.get();
-  m->opt.jacobian = mjJAC_DENSE;
-  for (int g = 0; g < m->ngeom; ++g)
-    if (m->geom_condim[g] == 3 && m->geom_contype[g] == 1 && m->geom_type[g] == mjGEOM_BOX && m->body_mocapid[m->geom_bodyid[g]] < 0 &&
-        m->body_jntnum[m->geom_bodyid[g]] == 1)
-      m->geom_condim[g] = 6;
-  for (auto _ : state) {
-    for (int i = 0; i < 1000; ++i) {
-      hold(*sim);
-      step(*sim, 1);
-    }
-    benchmark::DoNotOptimize(sim->data->qpos[0]);
-  }
-  state.counters["x_realtime"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+  sim->model->opt.jacobian = mjJAC_DENSE;
+  for (const char* box : {"yellow_block", "purple_cube"}) sim->model->geom_condim[require_id(*sim, mjOBJ_GEOM, box)] = 6;
+  hold_robot_seconds(state, *sim);
 }
 BENCHMARK(BM_PhysicsDenseBaseline)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -280,10 +280,16 @@ TEST(Robot, SensorsHeadAndJlimitsAreWired) {
   EXPECT_NE(r.info("motor/jlimits").status().find("known=17/17"), std::string::npos);
 }
 
-TEST(Robot, FramegrabbersPublishRenderedFrames) {
+// Options that render the given cameras (all four by default).
+RobotOptions rendering(std::vector<std::string> cameras = RobotOptions{}.cameras) {
   RobotOptions o;
   o.render = true;
-  Robot r(o);
+  o.cameras = std::move(cameras);
+  return o;
+}
+
+TEST(Robot, FramegrabbersPublishRenderedFrames) {
+  Robot r(rendering());
   auto img = r.sink("glue/framegrabber/left_wide:STATE.image", "cog.msg.Image");
   r.rt.advance(0.2);
   ASSERT_GE(img->got.size(), 5u);
@@ -294,10 +300,7 @@ TEST(Robot, FramegrabbersPublishRenderedFrames) {
 }
 
 TEST(Robot, RendersOnlyTheCamerasAsked) {
-  RobotOptions o;
-  o.render = true;
-  o.cameras = {"right_wide"};
-  Robot r(o);
+  Robot r(rendering({"right_wide"}));
   auto img = r.sink("glue/framegrabber/right_wide:STATE.image", "cog.msg.Image");
   r.rt.advance(0.2);
   EXPECT_GE(img->got.size(), 5u);
@@ -312,10 +315,7 @@ TEST(Robot, RendersOnlyTheCamerasAsked) {
 }
 
 TEST(Robot, ClosedEyesRenderNothingUntilOpened) {
-  RobotOptions o;
-  o.render = true;
-  o.cameras = {"left_wide"};
-  Robot r(o);
+  Robot r(rendering({"left_wide"}));
   auto img = r.sink("glue/framegrabber/left_wide:STATE.image", "cog.msg.Image");
   {
     auto lk = r.world->lock();
@@ -348,11 +348,8 @@ TEST(Robot, ASimResetByMuJoCoShowsInTheWorldsStatus) {
 TEST(Robot, UnknownOrNoCamerasAreRefusedAndNothingIsLeft) {
   for (const std::vector<std::string>& cams : {std::vector<std::string>{"right_wide", "third_eye"}, std::vector<std::string>{}}) {
     actors::Runtime rt(det(), kinds());
-    RobotOptions o;
-    o.render = true;
-    o.cameras = cams;
     try {
-      boot_body(rt, o);
+      boot_body(rt, rendering(cams));
       FAIL() << "accepted cameras " << cams.size();
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(cams.empty() ? "camera" : "third_eye"), std::string::npos) << e.what();

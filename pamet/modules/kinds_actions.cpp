@@ -21,7 +21,7 @@ using namespace kinds_detail;
 class ProtoActionModellerBody : public ProtoBody {
  public:
   explicit ProtoActionModellerBody(const msg::ModuleSpec& s)
-      : ProtoBody(s, "proto-action-modeller"), spec_(s), goals_(split(param_string(s, "goals", ""), ',')),
+      : ProtoBody(s, "proto-action-modeller"), spec_(s), goals_(param_list(s, "goals", "")),
         constant_(param_int(s, "position_constant", 1) != 0) {}
   void work(BodyContext& ctx, ModelRegistry& reg, SpawnService& sp) override {
     const auto reward = param_string(spec_, "reward", "emo/happy:STATE.reward");
@@ -64,7 +64,7 @@ class ProtoActionModellerBody : public ProtoBody {
 
 ModuleDecl declare_proto_action_modeller(const msg::ModuleSpec& s) {
   auto d = declare_proto(s, "proto-action-modeller");
-  for (const auto& g : split(param_string(s, "goals", ""), ',')) {
+  for (const auto& g : param_list(s, "goals", "")) {
     const auto colon = g.rfind(':');
     COG_REQUIRE(colon != std::string::npos && colon > 0 && colon + 1 < g.size(),
                 s.name() << ": goals entries are MODULE:PORT, got '" << g << "'");

@@ -90,7 +90,7 @@ class ProtoControllerBody : public ProtoBody {
 // --------------------------------------------------------------- controller
 std::vector<MoverModel> decode_models(const msg::ModuleSpec& s) {
   std::vector<MoverModel> out;
-  for (const auto& h : split(param_string(s, "models", ""), ',')) out.push_back(mover_model_from_bytes(from_hex(h)));
+  for (const auto& h : param_list(s, "models", "")) out.push_back(mover_model_from_bytes(from_hex(h)));
   COG_REQUIRE(!out.empty(), s.name() << ": a controller needs models=HEX,...");
   return out;
 }

@@ -133,8 +133,8 @@ class ProtoMoverModellerBody : public ProtoBody {
       return;
     }
     int n = 0;
-    for (const auto& st : split(param_string(spec_, "states", ""), ','))
-      for (const auto& mg : split(param_string(spec_, "movers", ""), ',')) {
+    for (const auto& st : param_list(spec_, "states", ""))
+      for (const auto& mg : param_list(spec_, "movers", "")) {
         const auto colon = mg.find(':');
         msg::ModuleSpec gs;
         (*gs.mutable_params())["group"] = mg.substr(colon + 1);
@@ -163,7 +163,7 @@ class ProtoMoverModellerBody : public ProtoBody {
 
 ModuleDecl declare_proto_mover_modeller(const msg::ModuleSpec& s) {
   auto d = declare_proto(s, "proto-mover-modeller");
-  for (const auto& mg : split(param_string(s, "movers", ""), ',')) {
+  for (const auto& mg : param_list(s, "movers", "")) {
     const auto colon = mg.find(':');
     COG_REQUIRE(colon != std::string::npos && colon > 0, s.name() << ": movers entries are MODULE:GROUP, got '" << mg << "'");
     msg::ModuleSpec gs;
@@ -171,8 +171,8 @@ ModuleDecl declare_proto_mover_modeller(const msg::ModuleSpec& s) {
     (*gs.mutable_params())["group"] = mg.substr(colon + 1);
     group_params(gs);
   }
-  for (const auto& st : split(param_string(s, "states", ""), ',')) actors::split_port_ref(st);
-  COG_REQUIRE(!split(param_string(s, "movers", ""), ',').empty() && !split(param_string(s, "states", ""), ',').empty(),
+  for (const auto& st : param_list(s, "states", "")) actors::split_port_ref(st);
+  COG_REQUIRE(!param_list(s, "movers", "").empty() && !param_list(s, "states", "").empty(),
               s.name() << ": needs movers=MODULE:GROUP,... and states=MODULE:PORT,...");
   return d;
 }

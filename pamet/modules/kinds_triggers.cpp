@@ -21,7 +21,7 @@ class ProtoTriggerModellerBody : public ProtoBody {
     const auto reward = param_string(spec_, "reward", "emo/happy:STATE.reward");
     for (const auto& [an, a] : reg.actors) {
       if (a.expired) continue;
-      for (const auto& stim : split(param_string(spec_, "stimuli", ""), ',')) {
+      for (const auto& stim : param_list(spec_, "stimuli", "")) {
         const auto key = an + "|" + stim;
         if (reg.trigger_modelled.count(key)) continue;
         const auto name = hashed_name(prefix::kPositionTriggerModeller, trigger_description(stim, an, 0));

@@ -6,7 +6,6 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -37,6 +36,7 @@ using actors::ModuleKind;
 using actors::outport;
 using actors::param_double;
 using actors::param_int;
+using actors::param_list;
 using actors::param_string;
 using actors::Payload;
 using actors::type_of;
@@ -44,15 +44,6 @@ using actors::vector_type;
 
 inline constexpr double kRecent = 0.03;  // a 50 Hz stream counts as "on" if its last message is this fresh (s)
 inline constexpr double kDt = 0.02;      // pamet's 50 Hz loop period (s)
-
-inline std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::string cur;
-  std::istringstream in(s);
-  while (std::getline(in, cur, sep))
-    if (!cur.empty()) out.push_back(cur);
-  return out;
-}
 
 inline std::map<std::string, std::string> child_params(const msg::ModuleSpec& s) {
   std::map<std::string, std::string> out;
