@@ -3,6 +3,9 @@
 // all four eye cameras rendered at 30 frames per robot-second through EGL/llvmpipe.
 #include <benchmark/benchmark.h>
 
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <cmath>
 
 #include "devices/cog_sim.hpp"
@@ -88,18 +91,43 @@ void BM_PhysicsAndFourCameras(benchmark::State& state) {
 }
 BENCHMARK(BM_PhysicsAndFourCameras)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// One 128x128 frame.
-void BM_RenderOneFrame(benchmark::State& state) {
-  auto sim = make_cog_sim(CogSimParams{});
-  Renderer renderer(*sim);
+// Process CPU time so far (s), every thread's: llvmpipe rasterises on threads of its own,
+// which the benchmark's CPU column (the calling thread only) leaves out.
+double process_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+void render_frames(benchmark::State& state, CogSim& sim) {
+  Renderer renderer(sim);
   Image frame;
+  const double cpu0 = process_cpu_s();
   for (auto _ : state) {
-    renderer.render_into(*sim, "right_wide", frame);
+    renderer.render_into(sim, "right_wide", frame);
     benchmark::DoNotOptimize(frame.rgb.data());
   }
   state.counters["frames_per_s"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["process_cpu_ms_per_frame"] =
+      1e3 * (process_cpu_s() - cpu0) / static_cast<double>(std::max<benchmark::IterationCount>(1, state.iterations()));
+}
+
+// One 128x128 frame.
+void BM_RenderOneFrame(benchmark::State& state) {
+  auto sim = make_cog_sim(CogSimParams{});
+  render_frames(state, *sim);
 }
 BENCHMARK(BM_RenderOneFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Baseline for BM_RenderOneFrame: MuJoCo's default tessellation (28 slices, 16 stacks)
+// instead of cog.xml's 12 / 6.
+void BM_RenderOneFrameFineMeshBaseline(benchmark::State& state) {
+  auto sim = make_cog_sim(CogSimParams{});
+  sim->model->vis.quality.numslices = 28;
+  sim->model->vis.quality.numstacks = 16;
+  render_frames(state, *sim);
+}
+BENCHMARK(BM_RenderOneFrameFineMeshBaseline)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

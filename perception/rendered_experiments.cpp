@@ -440,7 +440,8 @@ ToyFeatures toy_features(std::uint64_t seed, const std::string& toy, bool fast, 
 
 nlohmann::json attention_experiment(const ExperimentContext& ctx) {
   const std::string dir = ensure_dir(ctx.out_dir + "/attention");
-  const double duration = ctx.fast ? 2.0 : 12.0;
+  // Fast: the person's walk over 4 s (over 2 s it crossed the room at 3.7 m/s), the arm's swing over 2 s.
+  const double walk = ctx.fast ? 4.0 : 12.0, swing = ctx.fast ? 2.0 : 12.0;
   nlohmann::json j;
   SvgChart chart("Centre of attention on the person (Fig. 4-7) and on the hand (Fig. 4-8)", "robot time (s)",
                  "1 = on target");
@@ -448,8 +449,8 @@ nlohmann::json attention_experiment(const ExperimentContext& ctx) {
     // Figure 4-7: the head still, a person walks across the room in front of the robot.
     Rig rig(ctx.seed);
     rig.set_head(pose_of(-0.05));
-    devices::walk_person(rig.trainer, {{0.0, 2.3, 1.6}, {duration * 0.5, 2.0, -1.4}, {duration, 2.4, 1.2}});
-    const SceneResult r = attention_scene(rig, dir, "person", duration, duration * 0.3, {rig.body("person")}, 3.0,
+    devices::walk_person(rig.trainer, {{0.0, 2.3, 1.6}, {walk * 0.5, 2.0, -1.4}, {walk, 2.4, 1.2}});
+    const SceneResult r = attention_scene(rig, dir, "person", walk, walk * 0.3, {rig.body("person")}, 3.0,
                                           chart, "#1f77b4");
     j["person"] = {{"frames", r.frames}, {"fraction_on_person", r.fraction()}, {"figures", r.files}};
     j["fraction_on_person"] = r.fraction();
@@ -468,7 +469,7 @@ nlohmann::json attention_experiment(const ExperimentContext& ctx) {
     };
     std::vector<int> hand = {rig.body("r_hand"), rig.body("r_thumb_digit"), rig.body("r_finger_digit"),
                              rig.body("r_paddle_digit")};
-    const SceneResult r = attention_scene(rig, dir, "arm", duration, duration * 0.4, hand, 4.0, chart, "#d62728");
+    const SceneResult r = attention_scene(rig, dir, "arm", swing, swing * 0.4, hand, 4.0, chart, "#d62728");
     j["arm"] = {{"frames", r.frames}, {"fraction_on_hand", r.fraction()}, {"figures", r.files}};
     j["fraction_on_hand"] = r.fraction();
   }

@@ -32,14 +32,22 @@ TEST(RenderedExperiments, AttentionLandsOnThePersonAndOnTheHand) {
   }
 }
 
+// A fast run is 87 frames, three seconds of one carry: one seed's time on target swings
+// by ±0.2 with any change to the rendered pixels, so the criterion is on three seeds' mean.
 TEST(RenderedExperiments, TrackingHoldsTheToyMostOfTheTime) {
-  const auto j = tracking_experiment(fast_ctx());
-  EXPECT_GT(j.at("frames").get<long>(), 50) << j.dump();
-  EXPECT_GT(j.at("time_on_target").get<double>(), 0.5) << j.dump();
-  EXPECT_LT(j.at("rms_error_deg").get<double>(), 30.0) << j.dump();
-  // time_on_target counts the ball's own image only; with the carrying hand it can only grow.
-  EXPECT_GE(j.at("time_on_ball_or_hand").get<double>(), j.at("time_on_target").get<double>());
-  EXPECT_TRUE(std::filesystem::exists(j.at("trace").get<std::string>()));
+  double on_target = 0;
+  for (std::uint64_t seed : {1, 2, 3}) {
+    ExperimentContext c = fast_ctx();
+    c.seed = seed;
+    const auto j = tracking_experiment(c);
+    EXPECT_GT(j.at("frames").get<long>(), 50) << j.dump();
+    EXPECT_LT(j.at("rms_error_deg").get<double>(), 30.0) << j.dump();
+    // time_on_target counts the ball's own image only; with the carrying hand it can only grow.
+    EXPECT_GE(j.at("time_on_ball_or_hand").get<double>(), j.at("time_on_target").get<double>());
+    EXPECT_TRUE(std::filesystem::exists(j.at("trace").get<std::string>()));
+    on_target += j.at("time_on_target").get<double>() / 3;
+  }
+  EXPECT_GT(on_target, 0.5);
 }
 
 TEST(RenderedExperiments, TrackingIsDeterministic) {

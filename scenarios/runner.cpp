@@ -544,6 +544,25 @@ void write_report(const Run& run, const nlohmann::json& result, const std::strin
   f << "</table></body></html>\n";
 }
 
+// $COG_SCENARIO_RECORD=DIR: the body's arm and hand, emo/happy's reward, the visual
+// features and the body's other streams as CSV (time, values), one file each, for plots.
+void record_streams(actors::Runtime& rt, const ScenarioBody& body, const std::string& dir) {
+  auto must = [](const msg::ControlReply& r, const std::string& what) {
+    COG_REQUIRE(r.ok(), "scenario: recording " << what << ": " << r.error());
+  };
+  std::map<std::string, std::string> streams = body.streams;
+  streams["arm"] = body.arm;
+  streams["hand"] = body.hand;
+  streams["happy"] = "emo/happy:STATE.reward";
+  if (!body.visual.empty()) streams["features"] = body.visual;
+  for (const auto& [name, port] : streams) {
+    const std::string rec = "record/" + name, file = dir + "/" + name + ".csv";
+    std::filesystem::remove(file);  // the recorder appends; a run's files hold that run
+    must(rt.spawn("recorder", rec, {{"file", file}}), rec);
+    must(rt.connect(port, rec + ":STATE.in"), rec);
+  }
+}
+
 void save_db(actors::Runtime& rt, const Run& run, const std::string& dir, nlohmann::json& result) {
   msg::ControlRequest req;
   req.set_op(msg::ControlRequest::DUMP);
@@ -631,6 +650,7 @@ nlohmann::json run_scenario(const Scenario& file, const ScenarioOptions& o) {
            {"age:STATE.age", "proto-action-modeller:STATE.age"}})
     must(rt.connect(a, b), "connect " + a + " -> " + b);
   if (!stimuli.empty()) must(rt.connect("age:STATE.age", "proto-trigger-modeller:STATE.age"), "connect age");
+  if (const char* dir = std::getenv("COG_SCENARIO_RECORD")) record_streams(rt, body, dir);
 
   double total = 0;
   for (const auto& p : s.phases()) total += o.fast && p.fast_duration_s() > 0 ? p.fast_duration_s() : p.duration_s();

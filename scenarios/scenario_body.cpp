@@ -59,13 +59,6 @@ void boot_vision(actors::Runtime& rt) {
            {"eye/vision:STATE.vergence", "head/control:STATE.vergence"},
            {"head/control:STATE.velocity", "glue/head:VEL.head"}})
     must(rt.connect(a, b), a + " -> " + b);
-  // $COG_SCENARIO_RECORD=DIR: the vision loop's streams as CSV (time, values) for plots.
-  if (const char* dir = std::getenv("COG_SCENARIO_RECORD"))
-    for (const std::string port : {"features", "tracker"}) {
-      const std::string rec = "record/" + port;
-      must(rt.spawn("recorder", rec, {{"file", std::string(dir) + "/" + port + ".csv"}}), rec);
-      must(rt.connect("eye/vision:STATE." + port, rec + ":STATE.in"), rec);
-    }
 }
 
 ScenarioBody boot_cog(actors::Runtime& rt, bool visual, const std::map<std::string, std::string>& params) {
@@ -118,6 +111,7 @@ ScenarioBody boot_cog(actors::Runtime& rt, bool visual, const std::map<std::stri
     devices::walk_person(world->trainer(), {{0.0, -2.5, 0.0}});
     b.visual = "eye/vision:STATE.features";
     b.visual_dim = 6;
+    b.streams["tracker"] = "eye/vision:STATE.tracker";
   }
   SimEffector::Params ep;
   ep.squeeze_force_n = number(params, "squeeze_n", ep.squeeze_force_n);

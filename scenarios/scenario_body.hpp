@@ -35,6 +35,7 @@ struct ScenarioBody {
   std::size_t visual_dim = 0;    ///< its length
   std::map<std::string, std::string> mover_params;  ///< what the movers need on this body (velocity_scale)
   std::map<std::string, std::string> reward_params;  ///< the action and trigger modellers' reward conditioning here (rise_threshold)
+  std::map<std::string, std::string> streams;  ///< more outports worth recording, by name (tracker)
   double tick_s = 0.005;         ///< the Runtime's tick to advance with (s): the sim's control loops need 1 ms
   std::shared_ptr<TrainerEffector> effector;  ///< the trainer's hands in the sim (null: stand-in)
   std::shared_ptr<devices::SimWorld> world;   ///< the sim (null on the stand-in)

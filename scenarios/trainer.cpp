@@ -42,6 +42,12 @@ bool near_posture(const scenario::Posture& p, const std::vector<double>& q) {
   return true;
 }
 
+bool is_squeeze(const scenario::Touch& tc) { return tc.kind().empty() || tc.kind() == "squeeze"; }
+
+double touch_duration(const scenario::Touch& tc) {
+  return tc.duration_s() > 0 ? tc.duration_s() : (is_squeeze(tc) ? 0.5 : 1.0);
+}
+
 scenario::Posture lerp_posture(const scenario::Posture& a, const scenario::Posture& b, double f) {
   scenario::Posture out = a;
   if (b.joints_size() != a.joints_size()) return out;
@@ -59,6 +65,7 @@ void ScenarioTrainer::begin_phase(int index, const scenario::Phase& p, double t,
   guide_next_.assign(static_cast<std::size_t>(p.rules_size()), 0.0);
   guide_sent_.assign(static_cast<std::size_t>(p.rules_size()), false);
   guide_ok_.assign(static_cast<std::size_t>(p.rules_size()), false);
+  guide_squeezed_.assign(static_cast<std::size_t>(p.rules_size()), false);
   near_since_.assign(static_cast<std::size_t>(p.rules_size()), std::nan(""));
   guide_target_.assign(static_cast<std::size_t>(p.rules_size()), scenario::Posture());
   for (int i = 0; i < p.rules_size(); ++i) {
@@ -73,11 +80,11 @@ void ScenarioTrainer::begin_phase(int index, const scenario::Phase& p, double t,
 }
 
 bool ScenarioTrainer::touch(const scenario::Touch& tc, bool reward, double now) {
-  const bool squeeze = tc.kind().empty() || tc.kind() == "squeeze";
+  const bool squeeze = is_squeeze(tc);
   Touching t;
   t.channels = squeeze ? std::vector<std::size_t>{0, 2} : std::vector<std::size_t>{tc.channel()};
   t.level = tc.level() > 0 ? tc.level() : (squeeze ? 1.0 : 0.6);
-  const double dur = tc.duration_s() > 0 ? tc.duration_s() : (squeeze ? 0.5 : 1.0);
+  const double dur = touch_duration(tc);
   t.until = now + dur;
   if (effector_ && !effector_->touch(t.channels, std::min(1.0, t.level), dur, now)) return false;
   touching_.push_back(t);
@@ -158,8 +165,12 @@ TrainerOutput ScenarioTrainer::step(const TrainerInput& in) {
         const auto& g = r.guide();
         const double every = g.every_s() > 0 ? g.every_s() : 20.0, move = g.move_s() > 0 ? g.move_s() : 2.0,
                      hold = g.hold_s() > 0 ? g.hold_s() : 1.0;
+        // The trainer holds the arm there through the squeeze and lets go after it: a
+        // spring-driven arm (Cog's) springs back at once, and the reward's window would
+        // catch the way back.
+        const double let_go = move + hold + touch_duration(g.touch());
         auto& posture = guide_target_[static_cast<std::size_t>(i)];
-        if (g.after_action() && end && !(t >= guide_next_[i] && t < guide_next_[i] + move + hold)) {
+        if (g.after_action() && end && !(t >= guide_next_[i] && t < guide_next_[i] + let_go)) {
           guide_next_[i] = t;  // the action just ended: take the arm from here
           posture = g.posture();
           const auto& q = g.posture().group() == "hand" ? in.hand : in.arm;
@@ -177,9 +188,9 @@ TrainerOutput ScenarioTrainer::step(const TrainerInput& in) {
           for (int j = 0; j < posture.joints_size() && target.size() == 6; ++j)
             if (axis_counted(posture, j)) target[static_cast<std::size_t>(j)] = posture.joints(j);
           guide_sent_[i] = true;
-          guide_ok_[i] = target.size() == 6 && effector_->guide(target, move, hold, t);
+          guide_ok_[i] = target.size() == 6 && effector_->guide(target, move, let_go - move, t);
         }
-        if (!effector_ && t >= c0 && t < c0 + move + hold) {
+        if (!effector_ && t >= c0 && t < c0 + let_go) {
           std::vector<double> target(8, 0.0), w(8, 0.0);
           const std::size_t off = posture.group() == "hand" ? 6 : 0;
           for (int j = 0; j < posture.joints_size(); ++j) {  // only the posture's axes are guided
@@ -189,13 +200,17 @@ TrainerOutput ScenarioTrainer::step(const TrainerInput& in) {
           out.guide_target = target;
           out.guide_weight = w;
         }
-        if (t >= c0 + move + hold) {
+        if (t >= c0 + move + hold && !guide_squeezed_[i]) {
           if (!effector_ || guide_ok_[i]) {
             events.push_back({t, "guide", index_});
             touch(g.touch(), true, t);
           }
+          guide_squeezed_[i] = true;
+        }
+        if (t >= c0 + let_go) {
           guide_next_[i] = g.after_action() ? std::numeric_limits<double>::infinity() : c0 + every;
           guide_sent_[i] = false;
+          guide_squeezed_[i] = false;
         }
       } else if (r.has_present()) {
         const auto& p = r.present();

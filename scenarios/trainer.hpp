@@ -23,6 +23,10 @@ bool axis_counted(const scenario::Posture& p, int j);
 /// Whether joints q of posture p's group are near it.
 bool near_posture(const scenario::Posture& p, const std::vector<double>& q);
 /// The posture's target moved a fraction f of the way to `end` (shaping).
+/// Whether a Touch is a squeeze (its kind empty or "squeeze") rather than a tap.
+bool is_squeeze(const scenario::Touch& tc);
+/// How long a Touch lasts (s): its duration_s, else 0.5 for a squeeze and 1 for a tap.
+double touch_duration(const scenario::Touch& tc);
 scenario::Posture lerp_posture(const scenario::Posture& a, const scenario::Posture& b, double f);
 
 struct TrainerEvent {
@@ -92,6 +96,7 @@ class ScenarioTrainer : public TrainerHook {
   std::vector<double> guide_next_;
   std::vector<bool> guide_sent_;  // per rule: the effector has the current cycle
   std::vector<bool> guide_ok_;    // per rule: the effector took the current cycle's guidance
+  std::vector<bool> guide_squeezed_;  // per rule: the current cycle's squeeze is given
   std::shared_ptr<TrainerEffector> effector_;
   double next_log_ = 0;
   std::map<std::string, bool> actor_active_;

@@ -14,7 +14,10 @@
   <statistic extent="2" center="0.5 0 1"/>
   <visual>
     <global offwidth="128" offheight="128"/>
-    <quality offsamples="0" shadowsize="0"/>
+    <!-- Spheres, capsules and cylinders drawn with 12 slices and 6 stacks:
+         at 128x128 pixels MuJoCo's defaults (28 / 16) only cost llvmpipe time
+         (devices_bench BM_RenderOneFrame against BM_RenderOneFrameFineMeshBaseline). -->
+    <quality offsamples="0" shadowsize="0" numslices="12" numstacks="6"/>
     <map znear="0.005" zfar="50"/>
     <headlight ambient="0.35 0.35 0.35" diffuse="0.45 0.45 0.45" specular="0 0 0"/>
   </visual>
@@ -170,27 +173,30 @@
       </body>
     </body>
 
-    <!-- The room: a table in front of Cog and its toys. -->
-    <body name="table" pos="0.7 0 0">
+    <!-- The room: a table in front of Cog and its toys. Its near edge (x 0.6) is out of the
+         right hand's reach with the torso leant forward: at x 0.45 the babbling and guided
+         hand hit it at 0.45-0.52 (hip_a 0.15-0.35), and those touches were rewards. The red ball
+         and the green tube lie near that edge, where the head's view of the table finds them. -->
+    <body name="table" pos="0.85 0 0">
       <geom name="table_top" class="room" type="box" size="0.25 0.5 0.02" pos="0 0 0.7" rgba="0.55 0.4 0.25 1"/>
       <geom class="visual" type="box" size="0.02 0.02 0.34" pos="0.2 0.45 0.34" rgba="0.45 0.32 0.2 1"/>
       <geom class="visual" type="box" size="0.02 0.02 0.34" pos="0.2 -0.45 0.34" rgba="0.45 0.32 0.2 1"/>
       <geom class="visual" type="box" size="0.02 0.02 0.34" pos="-0.2 0.45 0.34" rgba="0.45 0.32 0.2 1"/>
       <geom class="visual" type="box" size="0.02 0.02 0.34" pos="-0.2 -0.45 0.34" rgba="0.45 0.32 0.2 1"/>
     </body>
-    <body name="red_ball" pos="0.6 -0.2 0.755">
+    <body name="red_ball" pos="0.65 -0.2 0.755">
       <freejoint name="red_ball"/>
       <geom name="red_ball" class="toy" type="sphere" size="0.035" mass="0.1" rgba="0.9 0.05 0.05 1"/>
     </body>
-    <body name="green_tube" pos="0.65 0.15 0.78">
+    <body name="green_tube" pos="0.7 0.15 0.78">
       <freejoint name="green_tube"/>
       <geom name="green_tube" class="toy" type="cylinder" size="0.02 0.06" mass="0.08" rgba="0.1 0.75 0.15 1"/>
     </body>
-    <body name="yellow_block" pos="0.75 -0.35 0.75">
+    <body name="yellow_block" pos="0.9 -0.35 0.75">
       <freejoint name="yellow_block"/>
       <geom name="yellow_block" class="toy" type="box" condim="3" size="0.03 0.03 0.03" mass="0.1" rgba="0.95 0.85 0.1 1"/>
     </body>
-    <body name="purple_cube" pos="0.8 0.35 0.745">
+    <body name="purple_cube" pos="0.95 0.35 0.745">
       <freejoint name="purple_cube"/>
       <geom name="purple_cube" class="toy" type="box" condim="3" size="0.025 0.025 0.025" mass="0.08" rgba="0.55 0.15 0.7 1"/>
     </body>
