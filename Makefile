@@ -23,7 +23,11 @@ build: configure
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(CTEST_JOBS) --timeout 600
 
-bench: build
+# deps-bench.sh adds ROS 1 (net_roundtrip_bench's baseline); cmake again to find it.
+bench: configure
+	@scripts/deps-bench.sh
+	@cmake $(BUILD) >/dev/null
+	@cmake --build $(BUILD) -j $(JOBS)
 	@cmake --build $(BUILD) --target benches -j $(JOBS)
 	@scripts/bench.sh $(BUILD)
 

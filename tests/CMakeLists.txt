@@ -13,3 +13,19 @@ cog_test(tls_process_test SOURCES tls_process_test.cpp DEPS cog_test_process nlo
 add_dependencies(tls_process_test cog)
 cog_bench(net_roundtrip_bench SOURCES net_roundtrip_bench.cpp DEPS cog_actors)
 add_dependencies(net_roundtrip_bench cog)
+
+# The ROS 1 baseline of net_roundtrip_bench (BM_NetRos1), only where roscpp is installed:
+# `make bench` installs it (scripts/deps-bench.sh); the tests do not need it.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(ROSCPP QUIET IMPORTED_TARGET roscpp)
+endif()
+if(ROSCPP_FOUND)
+  add_executable(ros1_pingpong ros1_pingpong.cpp)
+  target_link_libraries(ros1_pingpong PRIVATE PkgConfig::ROSCPP Threads::Threads)
+  target_sources(net_roundtrip_bench PRIVATE net_roundtrip_ros1.cpp)
+  target_compile_definitions(net_roundtrip_bench PRIVATE COG_ROS1_BASELINE)
+  add_dependencies(net_roundtrip_bench ros1_pingpong)
+else()
+  message(STATUS "roscpp not found: net_roundtrip_bench without its ROS 1 baseline (scripts/deps-bench.sh installs it)")
+endif()

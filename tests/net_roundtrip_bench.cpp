@@ -2,8 +2,9 @@
 // process (this binary with --far-end) echoes. In the same run: raw CAF 0.17 (two actor
 // systems, the middleman, ping-pong between two plain actors) and cog (port → port on
 // another rack node and back), each with CAF's defaults and with cog's low-latency
-// tuning (actors/cluster.hpp NetOptions::low_latency), and with TLS. Figures and the
-// investigation: docs/cluster.md, "Round trip".
+// tuning (actors/cluster.hpp NetOptions::low_latency), and with TLS; and, where roscpp
+// is installed, ROS 1 (tests/net_roundtrip_ros1.cpp). Figures and the investigation:
+// docs/cluster.md, "Round trip".
 //
 // $COG_NET_SET="key=value;key=value" adds CAF settings to both ends (for exploring).
 #include <arpa/inet.h>
@@ -33,48 +34,34 @@
 #include "actors/payload_inspect.hpp"
 #include "actors/runtime.hpp"
 #include "messages/payloads.pb.h"
+#include "tests/net_rounds.hpp"
+
+namespace cog::netbench {
+
+// This run's scratch directory (the far end inherits it through $COG_NET_SCRATCH).
+std::filesystem::path scratch() {
+  namespace fs = std::filesystem;
+  static const fs::path d = [] {
+    if (const char* s = std::getenv("COG_NET_SCRATCH")) return fs::path(s);
+    const char* b = std::getenv("COG_BINARY_DIR");
+    fs::path p = fs::path(b ? b : fs::temp_directory_path().string()) / "scratch" / ("net_bench_" + std::to_string(getpid()));
+    fs::create_directories(p);
+    setenv("COG_NET_SCRATCH", p.c_str(), 1);
+    return p;
+  }();
+  return d;
+}
+
+}  // namespace cog::netbench
 
 namespace cog::actors {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr int kRounds = 500;  // round trips per benchmark iteration
-
-/// Counts round trips and times each (the gap between two returns, µs); says whether
-/// another one is wanted.
-struct Rounds {
-  std::mutex m;
-  std::condition_variable cv;
-  long count = 0, target = 0;
-  std::chrono::steady_clock::time_point last;
-  std::vector<double> us;  // every round trip of the run
-  bool hit() {
-    const auto now = std::chrono::steady_clock::now();
-    std::lock_guard<std::mutex> g(m);
-    if (count > 0) us.push_back(std::chrono::duration<double, std::micro>(now - last).count());
-    last = now;
-    if (++count >= target) cv.notify_all();
-    return count < target;
-  }
-  void arm(long n) {
-    std::lock_guard<std::mutex> g(m);
-    count = 0;
-    target = n;
-  }
-  /// The q-quantile of the round trips so far (µs).
-  double quantile(double q) {
-    std::lock_guard<std::mutex> g(m);
-    if (us.empty()) return 0;
-    auto v = us;
-    const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
-    std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
-    return v[k];
-  }
-  void wait() {
-    std::unique_lock<std::mutex> g(m);
-    cv.wait(g, [&] { return count >= target; });
-  }
-};
+using netbench::kRounds;
+using netbench::report;
+using netbench::Rounds;
+using netbench::scratch;
 
 Payload sample_payload() {
   msg::Vector v;
@@ -131,19 +118,6 @@ struct Case {
   bool tuned = false;  // NetOptions::low_latency
   bool tls = false;
 };
-
-// This run's scratch directory (the far end inherits it through $COG_NET_SCRATCH).
-fs::path scratch() {
-  static const fs::path d = [] {
-    if (const char* s = std::getenv("COG_NET_SCRATCH")) return fs::path(s);
-    const char* b = std::getenv("COG_BINARY_DIR");
-    fs::path p = fs::path(b ? b : fs::temp_directory_path().string()) / "scratch" / ("net_bench_" + std::to_string(getpid()));
-    fs::create_directories(p);
-    setenv("COG_NET_SCRATCH", p.c_str(), 1);
-    return p;
-  }();
-  return d;
-}
 
 // The rack of a case: node a (this process) and b (the child), ports apart per case.
 std::string rack_file(int base) {
@@ -318,18 +292,6 @@ int next_base() {
   return base += 2;
 }
 
-// Mean round trip (µs) from the timing loop; median and 90th percentile of single
-// round trips when they were timed one by one (robust to a loaded machine).
-void report(benchmark::State& state, Rounds* r = nullptr) {
-  state.SetItemsProcessed(state.iterations() * kRounds);
-  state.counters["us_per_round_trip"] =
-      benchmark::Counter(state.iterations() * kRounds, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  if (r) {
-    state.counters["p50_us"] = r->quantile(0.5);
-    state.counters["p90_us"] = r->quantile(0.9);
-  }
-}
-
 // ------------------------------------------------------------- benches ----
 
 void tcp_floor(benchmark::State& state) {
@@ -475,6 +437,9 @@ void BM_NetSurvivorLoopRate(benchmark::State& state) {
 }
 
 void BM_NetTcpFloor(benchmark::State& s) { tcp_floor(s); }
+#ifdef COG_ROS1_BASELINE
+void BM_NetRos1(benchmark::State& s) { netbench::BM_NetRos1(s); }
+#endif
 void BM_NetRawCafDefault(benchmark::State& s) { raw_caf(s, {false, false, false, false}); }
 void BM_NetRawCafTuned(benchmark::State& s) { raw_caf(s, {false, false, true, false}); }
 void BM_NetRawCafTunedTls(benchmark::State& s) { raw_caf(s, {false, false, true, true}); }
@@ -484,6 +449,9 @@ void BM_NetCogTunedTls(benchmark::State& s) { cog_ports(s, {false, true, true, t
 // Raw CAF and cog side by side per configuration: each case leaks its actor system
 // (see raw_caf), so a case runs beside the idle leftovers of the cases before it.
 BENCHMARK(BM_NetTcpFloor)->Unit(benchmark::kMillisecond)->UseRealTime();
+#ifdef COG_ROS1_BASELINE  // roscpp found at configure time
+BENCHMARK(BM_NetRos1)->Unit(benchmark::kMillisecond)->UseRealTime();
+#endif
 BENCHMARK(BM_NetRawCafDefault)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_NetCogDefault)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_NetRawCafTuned)->Unit(benchmark::kMillisecond)->UseRealTime();
