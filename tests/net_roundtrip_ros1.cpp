@@ -51,6 +51,8 @@ class Proc {
     if (pid_ == 0) {  // only async-signal-safe calls until exec
       prctl(PR_SET_PDEATHSIG, SIGKILL);
       if (getppid() != parent) _exit(127);
+      signal(SIGINT, SIG_DFL);  // a background shell's "ignore" would be inherited
+      signal(SIGTERM, SIG_DFL);
       dup2(in[0], 0);
       dup2(out[1], 1);
       dup2(err, 2);
@@ -141,7 +143,7 @@ void BM_NetRos1(benchmark::State& state) {
   const int port = free_port();
   const auto env = ros_env(port, home);
   // Declared in start order, so destroyed ping, echo, master.
-  Proc core(master, {"--core", "-p", std::to_string(port)}, env, home / "rosmaster.log", SIGINT);
+  Proc core(master, {"--core", "-p", std::to_string(port)}, env, home / "rosmaster.log", SIGTERM);
   Proc echo(helper, {"echo"}, env, home / "echo.log", 0);
   Proc ping(helper, {"ping"}, env, home / "ping.log", 0);
   const auto echo_ready = echo.line(), ping_ready = ping.line();
