@@ -147,5 +147,12 @@ int main(int argc, char** argv) {
   reply = fdopen(dup(1), "w");
   dup2(2, 1);  // roscpp prints INFO on stdout: to the log with the rest
   ros::init(argc, argv, "cog_bench_" + mode);
+  for (int i = 0; !ros::master::check(); ++i) {  // the benchmark's rosmaster is starting
+    if (i == 600) {
+      std::cerr << "ros1_pingpong: no rosmaster at " << ros::master::getURI() << " after 60 s\n";
+      return 2;
+    }
+    ros::WallDuration(0.1).sleep();
+  }
   return mode == "echo" ? echo() : ping();
 }
