@@ -15,6 +15,7 @@
 #include <set>
 #include <sstream>
 
+#include "actors/wake_after_unlock.hpp"
 #include "common/check.hpp"
 
 namespace cog::actors {
@@ -138,9 +139,10 @@ void configure_network(caf::actor_system_config& cfg, const NetOptions& opts) {
   }
   if (opts.low_latency) {
     // See docs/cluster.md, "Round trip": idle scheduler threads block on a condition
-    // variable that every enqueue signals (work stealing polls with 50 µs sleeps), and
-    // the multiplexer thread deserializes incoming messages itself (no worker hop).
-    cfg.set("scheduler.policy", caf::atom("sharing"));
+    // variable that every enqueue signals (work stealing polls with 50 µs sleeps), after
+    // releasing the queue's lock (WakeAfterUnlock); and the multiplexer thread deserializes
+    // incoming messages itself (no worker hop). A scheduler.policy in caf_settings wins.
+    if (!opts.caf_settings.count("scheduler.policy")) cfg.load<WakeAfterUnlockScheduler>();
     cfg.set("middleman.workers", 0);
   }
   for (const auto& [key, text] : opts.caf_settings) {

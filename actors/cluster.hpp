@@ -65,7 +65,7 @@ TlsFiles load_tls(const std::string& dir, const std::string& name);
 /// How a process reaches other nodes. Fields left unset keep CAF's defaults.
 struct NetOptions {
   std::optional<TlsFiles> tls;   // set: TLS with certificates (caf-openssl); else plain TCP
-  bool low_latency = false;      // tune for round trips: sharing scheduler, no BASP workers (docs/cluster.md)
+  bool low_latency = false;      // tune for round trips: WakeAfterUnlock scheduler, no BASP workers (docs/cluster.md)
   std::map<std::string, std::string> caf_settings;  // more CAF settings, "key" → value text (applied last)
 };
 
