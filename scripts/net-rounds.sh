@@ -13,9 +13,11 @@ echo "round load ${benches[*]}"
 for r in $(seq "$rounds"); do
   row="$r $(cut -d' ' -f1 /proc/loadavg)"
   for b in "${benches[@]}"; do
-    out=$("$build/bench_bin/net_roundtrip_bench" --benchmark_filter="^$b/" 2>/dev/null | grep "^$b/" || true)
-    p50=$(sed -n 's/.*p50_us=\([0-9.k]*\).*/\1/p' <<<"$out")
-    p99=$(sed -n 's/.*p99_us=\([0-9.k]*\).*/\1/p' <<<"$out")
+    all=$("$build/bench_bin/net_roundtrip_bench" --benchmark_filter="^$b/" 2>&1) || echo "round $r $b: exit $?" >&2
+    # (from the whole output: a node's "peer b lost" can land inside the result line)
+    p50=$(sed -n 's/.*p50_us=\([0-9.k]*\).*/\1/p' <<<"$all")
+    p99=$(sed -n 's/.*p99_us=\([0-9.k]*\).*/\1/p' <<<"$all")
+    [ -n "$p50" ] || echo "round $r $b: $(tail -3 <<<"$all")" >&2
     row+=" ${p50:-?}/${p99:-?}"
   done
   echo "$row"
