@@ -2,7 +2,8 @@
 // other BM_Net* benchmarks. A private rosmaster on a free loopback port, an echo node and
 // a ping node (bin/ros1_pingpong, roscpp, tcp_nodelay): the ping node times each round
 // trip (one in flight) and hands the times to this process per iteration. Built only
-// where CMake found roscpp; every process it starts is stopped at the end.
+// where CMake found roscpp; every process it starts is stopped at the end. All ROS
+// addresses are 127.0.0.1 (roscpp's servers still listen on every interface).
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <netinet/in.h>
