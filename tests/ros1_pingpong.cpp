@@ -6,9 +6,9 @@
 //                        went round; then for each line "N" on stdin does N round trips,
 //                        one in flight, and prints the gaps between returns (µs) on one line
 //
-// Replies go to stdout, roscpp's own output to stderr. Both subscribe with TransportHints().tcpNoDelay() and exit when stdin closes. The
-// message is a std_msgs/Float64MultiArray of 6 values (cog's bench port carries a Vector
-// of 6 doubles).
+// Replies go to stdout, roscpp's own output to stderr. Both subscribe with
+// TransportHints().tcpNoDelay() and exit when stdin closes. The message is a
+// std_msgs/Float64MultiArray of 6 values (cog's bench port carries a Vector of 6 doubles).
 #include <ros/ros.h>
 #include <std_msgs/Float64MultiArray.h>
 
@@ -26,7 +26,7 @@
 namespace {
 
 using Msg = std_msgs::Float64MultiArray;
-constexpr double kWarmMark = -1;  // data[0] of warm-up messages, which are not echoed back
+constexpr double kWarmMark = -1;  // data[0] of warm-up messages, which the ping side drops
 FILE* reply = stdout;             // to the benchmark (stdout itself gets roscpp's INFO lines)
 
 void say(const std::string& s) {
@@ -99,7 +99,7 @@ int ping() {
   ros::Subscriber sub = nh.subscribe<Msg>("pong", 1, &Ping::on_pong, &p, ros::TransportHints().tcpNoDelay());
   ros::AsyncSpinner spinner(1);
   spinner.start();
-  // Until the links both ways are up: warm-up messages, which the callback does not echo.
+  // Until the links both ways are up: warm-up messages (on_pong drops them when back).
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   for (;;) {
     if (p.pub.getNumSubscribers() > 0) p.pub.publish(sample(kWarmMark));
