@@ -51,8 +51,8 @@ TEST(CogSim, ModelLoadsWithCogsJointsActuatorsSensorsAndCameras) {
     EXPECT_EQ(m->actuator_gaintype[require_id(*sim, mjOBJ_ACTUATOR, j)], mjGAIN_FIXED) << j;
   }
   for (auto j : kHeadJoints) EXPECT_TRUE(m->jnt_limited[require_id(*sim, mjOBJ_JOINT, j)]) << j;
-  // 24 robot joints + the slaved finger + 4 toys' and the trainer finger's free joints.
-  EXPECT_EQ(m->njnt, 24 + 1 + 5);
+  // 24 robot joints + the slaved finger + 4 toys' and the trainer finger's and thumb's free joints.
+  EXPECT_EQ(m->njnt, 24 + 1 + 6);
   EXPECT_EQ(m->nu, 24);
   std::size_t pads = 0;
   for (const auto& ch : sim->pad_sensor_adr) pads += ch.size();

@@ -61,44 +61,40 @@ void carry(CogSim& sim, PresentAction& a, bool picked_up) {
   }
 }
 
-void apply_touch(Trainer& tr, CogSim& sim, double t) {
+// Gravity compensation always: a finger floats where the trainer holds it.
+void float_finger(const CogSim& sim, const TrainerFinger& f) {
+  const mjModel* m = sim.model.get();
+  double* xfrc = sim.data->xfrc_applied + 6 * f.body;
+  for (int k = 0; k < 3; ++k) xfrc[k] = -m->body_mass[f.body] * m->opt.gravity[k];
+  for (int k = 3; k < 6; ++k) xfrc[k] = 0;
+}
+
+// An idle finger is parked at the model's initial place, at rest.
+void park_finger(CogSim& sim, const TrainerFinger& f) {
+  std::memcpy(sim.data->qpos + f.qpos, sim.model->qpos0 + f.qpos, 7 * sizeof(mjtNum));
+  std::fill(sim.data->qvel + f.dof, sim.data->qvel + f.dof + 6, 0.0);
+}
+
+// Pushes a finger onto its touch's pad: force_n along the pad's inward normal, damped
+// along it, and a lateral spring-damper toward the pad's centre. On the touch's first
+// step the finger is put approach_gap_m off the pad, at rest.
+void press_finger(const Trainer& tr, CogSim& sim, const TrainerFinger& f, TouchAction& a) {
   const mjModel* m = sim.model.get();
   mjData* d = sim.data.get();
-  const double mass = m->body_mass[tr.finger_body];
-  double* qpos = d->qpos + tr.finger_qpos;
-  double* qvel = d->qvel + tr.finger_dof;
-  double* xfrc = d->xfrc_applied + 6 * tr.finger_body;
-  // Gravity compensation always: the finger floats where the trainer holds it.
-  for (int k = 0; k < 3; ++k) xfrc[k] = -mass * m->opt.gravity[k];
-  for (int k = 3; k < 6; ++k) xfrc[k] = 0;
-
-  TouchAction* active = nullptr;
-  for (auto& a : tr.touches)
-    if (t >= a.t_start && t < a.t_end) active = &a;
-  const bool finished = std::any_of(tr.touches.begin(), tr.touches.end(), [&](const TouchAction& a) { return t >= a.t_end; });
-  if (finished) {
-    tr.touches.erase(std::remove_if(tr.touches.begin(), tr.touches.end(), [&](const TouchAction& a) { return t >= a.t_end; }),
-                     tr.touches.end());
-    active = nullptr;
-    for (auto& a : tr.touches)
-      if (t >= a.t_start && t < a.t_end) active = &a;
-  }
-  if (!active) {  // parked: at the model's initial place, at rest
-    std::memcpy(qpos, m->qpos0 + tr.finger_qpos, 7 * sizeof(mjtNum));
-    std::fill(qvel, qvel + 6, 0.0);
-    return;
-  }
-  const int site = tr.channel_pad_sites[active->channel][0];
-  const double sign = tr.channel_pad_sites[active->channel][1];
+  double* qpos = d->qpos + f.qpos;
+  double* qvel = d->qvel + f.dof;
+  double* xfrc = d->xfrc_applied + 6 * f.body;
+  const int site = tr.channel_pad_sites[a.channel][0];
+  const double sign = tr.channel_pad_sites[a.channel][1];
   const double* P = d->site_xpos + 3 * site;
   const double* R = d->site_xmat + 9 * site;
   const double n[3] = {sign * R[1], sign * R[4], sign * R[7]};  // outward normal of the pad
-  if (!active->started) {
-    const double gap = m->geom_size[3 * m->body_geomadr[tr.finger_body]] + tr.params.approach_gap_m;
+  if (!a.started) {
+    const double gap = m->geom_size[3 * m->body_geomadr[f.body]] + tr.params.approach_gap_m;
     for (int k = 0; k < 3; ++k) qpos[k] = P[k] + gap * n[k];
     qpos[3] = 1, qpos[4] = qpos[5] = qpos[6] = 0;
     std::fill(qvel, qvel + 6, 0.0);
-    active->started = true;
+    a.started = true;
   }
   double pad_vel[6];
   mj_objectVelocity(m, d, mjOBJ_SITE, site, pad_vel, 0);  // [angular, linear], world frame
@@ -112,10 +108,23 @@ void apply_touch(Trainer& tr, CogSim& sim, double t) {
   const TrainerParams& p = tr.params;
   for (int k = 0; k < 3; ++k) {
     const double e = rel[k] - rn * n[k], ve = vrel[k] - vn * n[k];
-    xfrc[k] += -active->force_n * n[k] - p.approach_damping_n_s_m * vn * n[k] - p.press_stiffness_n_m * e -
+    xfrc[k] += -a.force_n * n[k] - p.approach_damping_n_s_m * vn * n[k] - p.press_stiffness_n_m * e -
                p.press_damping_n_s_m * ve;
   }
   for (int k = 0; k < 3; ++k) xfrc[3 + k] = -1e-4 * qvel[3 + k];  // keep it from spinning
+}
+
+void apply_touch(Trainer& tr, CogSim& sim, double t) {
+  tr.touches.erase(std::remove_if(tr.touches.begin(), tr.touches.end(), [&](const TouchAction& a) { return t >= a.t_end; }),
+                   tr.touches.end());
+  for (std::size_t i = 0; i < tr.fingers.size(); ++i) {
+    const TrainerFinger& f = tr.fingers[i];
+    float_finger(sim, f);
+    auto active = std::find_if(tr.touches.begin(), tr.touches.end(),
+                               [&](const TouchAction& a) { return a.finger == i && t >= a.t_start; });
+    if (active == tr.touches.end()) park_finger(sim, f);
+    else press_finger(tr, sim, f, *active);
+  }
 }
 
 void apply_grab(Trainer& tr, CogSim& sim, double t) {
@@ -221,6 +230,36 @@ void apply_walk(Trainer& tr, CogSim& sim, double t) {
   set_mocap(sim, tr.person_mocap, pos, quat);
 }
 
+// Schedules pressing channels[i] with finger i (1 or 2 channels, all different): all
+// or nothing.
+void schedule_touches(Trainer& tr, const CogSim& sim, const std::vector<std::string_view>& channels, double t_start,
+                      double force_n, double duration_s) {
+  COG_REQUIRE(!channels.empty() && channels.size() <= tr.fingers.size(), "squeeze: 1 or 2 channels, got " << channels.size());
+  std::vector<std::size_t> index;
+  for (auto ch : channels) index.push_back(tactile_channel_index(ch));
+  if (index.size() == 2)
+    COG_REQUIRE(index[0] != index[1], "squeeze: the finger and the thumb cannot press the same channel '"
+                                          << std::string(channels[0]) << "'");
+  require_schedule(sim, t_start, "squeeze");
+  require_duration(duration_s, false, "squeeze", "duration");
+  COG_REQUIRE(std::isfinite(force_n) && force_n > 0 && force_n <= tr.params.max_force_n,
+              "squeeze force must be in (0, " << tr.params.max_force_n << "] N, got " << force_n);
+  const double t_end = t_start + duration_s;
+  for (const auto& a : tr.touches)
+    COG_REQUIRE(a.finger >= index.size() || !overlaps(t_start, t_end, a.t_start, a.t_end),
+                "squeeze at " << t_start << " s overlaps another touch of the trainer's "
+                              << (a.finger == 0 ? "finger" : "thumb"));
+  for (std::size_t i = 0; i < index.size(); ++i) {
+    TouchAction a;
+    a.channel = index[i];
+    a.finger = i;
+    a.t_start = t_start;
+    a.t_end = t_end;
+    a.force_n = force_n;
+    tr.touches.push_back(a);
+  }
+}
+
 }  // namespace
 
 Trainer make_trainer(const CogSim& sim, const TrainerParams& params) {
@@ -230,11 +269,12 @@ Trainer make_trainer(const CogSim& sim, const TrainerParams& params) {
   const mjModel* m = sim.model.get();
   Trainer tr;
   tr.params = params;
-  tr.finger_body = require_id(sim, mjOBJ_BODY, "trainer_finger");
-  const int fj = require_id(sim, mjOBJ_JOINT, "trainer_finger");
-  COG_REQUIRE(m->jnt_type[fj] == mjJNT_FREE, "trainer_finger must have a free joint");
-  tr.finger_qpos = m->jnt_qposadr[fj];
-  tr.finger_dof = m->jnt_dofadr[fj];
+  for (std::size_t i = 0; i < kTrainerFingers.size(); ++i) {
+    const std::string name(kTrainerFingers[i]);
+    const int fj = require_id(sim, mjOBJ_JOINT, name);
+    COG_REQUIRE(m->jnt_type[fj] == mjJNT_FREE, name << " must have a free joint");
+    tr.fingers[i] = {require_id(sim, mjOBJ_BODY, name), m->jnt_qposadr[fj], m->jnt_dofadr[fj]};
+  }
   for (auto [name, out] : {std::pair{"trainer_grip", &tr.grip_mocap}, std::pair{"trainer_present", &tr.present_mocap},
                            std::pair{"person", &tr.person_mocap}}) {
     *out = m->body_mocapid[require_id(sim, mjOBJ_BODY, name)];
@@ -253,21 +293,12 @@ Trainer make_trainer(const CogSim& sim, const TrainerParams& params) {
 
 void squeeze(Trainer& tr, const CogSim& sim, std::string_view channel, double t_start, double force_n,
              double duration_s) {
-  const std::size_t c = tactile_channel_index(channel);
-  require_schedule(sim, t_start, "squeeze");
-  require_duration(duration_s, false, "squeeze", "duration");
-  COG_REQUIRE(std::isfinite(force_n) && force_n > 0 && force_n <= tr.params.max_force_n,
-              "squeeze force must be in (0, " << tr.params.max_force_n << "] N, got " << force_n);
-  const double t_end = t_start + duration_s;
-  for (const auto& a : tr.touches)
-    COG_REQUIRE(!overlaps(t_start, t_end, a.t_start, a.t_end),
-                "squeeze at " << t_start << " s overlaps another touch (the trainer has one finger)");
-  TouchAction a;
-  a.channel = c;
-  a.t_start = t_start;
-  a.t_end = t_end;
-  a.force_n = force_n;
-  tr.touches.push_back(a);
+  schedule_touches(tr, sim, {channel}, t_start, force_n, duration_s);
+}
+
+void squeeze(Trainer& tr, const CogSim& sim, std::string_view finger_channel, std::string_view thumb_channel,
+             double t_start, double force_n, double duration_s) {
+  schedule_touches(tr, sim, {finger_channel, thumb_channel}, t_start, force_n, duration_s);
 }
 
 void tap(Trainer& tr, const CogSim& sim, std::string_view channel, double t_start, double force_n) {

@@ -1,7 +1,8 @@
 #pragma once
 // The trainer: a scripted person who acts on the simulated robot, scheduled in robot
-// time and stepped with the sim. It squeezes or taps the hand's tactile pads (a free
-// "finger" body pushed onto a pad, so the touch sensors read a real contact force),
+// time and stepped with the sim. It squeezes or taps the hand's tactile pads (free
+// "finger" and "thumb" bodies pushed onto pads, so the touch sensors read a real contact
+// force: a tap presses one pad with the finger, a squeeze two at once with both),
 // grabs an arm (a mocap body welded to the hand at run time), moves it along a joint
 // path to a posture and lets go, presents a toy at a place in the robot's view and
 // withdraws it, and walks about the room. Pure code, no CAF; one trainer per CogSim.
@@ -31,9 +32,19 @@ struct PersonWaypoint {
   double y = 0;  ///< m
 };
 
-/// A pending or running squeeze of one tactile channel.
+/// The trainer's two fingers, free bodies in cog.xml: a tap is the finger's, a squeeze
+/// presses with the finger and the thumb at once.
+inline constexpr std::array<std::string_view, 2> kTrainerFingers = {"trainer_finger", "trainer_thumb"};
+
+/// Model ids of one of the trainer's fingers (its body and free joint).
+struct TrainerFinger {
+  int body = -1, qpos = -1, dof = -1;
+};
+
+/// A pending or running press of one tactile channel by one of the trainer's fingers.
 struct TouchAction {
   std::size_t channel = 0;  ///< kTactileChannels index
+  std::size_t finger = 0;   ///< kTrainerFingers index (0 finger, 1 thumb)
   double t_start = 0, t_end = 0;  ///< s
   double force_n = 0;  ///< pressing force (N)
   bool started = false;
@@ -69,7 +80,7 @@ struct Trainer {
   std::vector<PresentAction> presents;
   std::vector<PersonWaypoint> walk;
   // Model ids, resolved by make_trainer.
-  int finger_body = -1, finger_qpos = -1, finger_dof = -1;
+  std::array<TrainerFinger, kTrainerFingers.size()> fingers;  ///< kTrainerFingers order
   int grip_mocap = -1, present_mocap = -1, person_mocap = -1;
   int grab_eq_right = -1, grab_eq_left = -1;
   std::array<std::array<int, 2>, 6> channel_pad_sites{};  ///< a middle pad per channel, and its side sign
@@ -85,11 +96,15 @@ Trainer make_trainer(const CogSim& sim, const TrainerParams& params = {});
 
 /// Schedule pressing a tactile channel (kTactileChannels name) with force_n newtons
 /// (0 < F <= max_force) from t_start for duration_s seconds. t_start must not be in the
-/// sim's past; overlapping touches are refused (one finger). Bad input throws
-/// cog::InputError and schedules nothing.
+/// sim's past; the finger presses it, and a touch overlapping another of that finger's
+/// is refused. Bad input throws cog::InputError and schedules nothing.
 void squeeze(Trainer& tr, const CogSim& sim, std::string_view channel, double t_start, double force_n,
              double duration_s);
-/// A squeeze lasting params.tap_duration_s.
+/// The same with both fingers at once: the finger presses finger_channel and the thumb
+/// thumb_channel (another channel), each with force_n; refused if either finger is busy.
+void squeeze(Trainer& tr, const CogSim& sim, std::string_view finger_channel, std::string_view thumb_channel,
+             double t_start, double force_n, double duration_s);
+/// A one-finger squeeze lasting params.tap_duration_s.
 void tap(Trainer& tr, const CogSim& sim, std::string_view channel, double t_start, double force_n);
 
 /// Schedule grabbing an arm ("right" or "left") at t_start, moving it over move_s

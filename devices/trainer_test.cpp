@@ -73,6 +73,57 @@ TEST(Trainer, SqueezeReadsOnTheRightChannelOnly) {
   }
 }
 
+// A squeeze presses two pads at once, the finger on one and the thumb on the other; a
+// tap is the finger's alone; each finger presses one pad at a time.
+TEST(Trainer, ASqueezePressesTwoPadsAndATapOne) {
+  auto sim = make_cog_sim(CogSimParams{});
+  Trainer tr = make_trainer(*sim);
+  squeeze(tr, *sim, "finger_inner", "thumb_inner", 0.2, 2.0, 0.6);
+  ASSERT_EQ(tr.touches.size(), 2u);
+  const auto before = run(tr, *sim, 0.2, 0.1);
+  for (double f : before) EXPECT_DOUBLE_EQ(f, 0.0);
+  const auto during = run(tr, *sim, 0.5, 0.3);
+  for (std::size_t k = 0; k < 6; ++k) {
+    if (k == 0 || k == 2)
+      EXPECT_NEAR(during[k], 2.0, 0.4) << kTactileChannels[k];
+    else
+      EXPECT_LT(during[k], 0.05) << "the squeeze read on " << kTactileChannels[k];
+  }
+  const auto after = run(tr, *sim, 0.3, 0.1);
+  for (double f : after) EXPECT_DOUBLE_EQ(f, 0.0);
+  EXPECT_FALSE(trainer_busy(tr, sim_time(*sim)));
+  // A tap: one pad, the finger's; the thumb stays parked.
+  const double t = sim_time(*sim) + 0.05;
+  tap(tr, *sim, "finger_outer", t, 2.0);
+  ASSERT_EQ(tr.touches.size(), 1u);
+  EXPECT_EQ(tr.touches[0].finger, 0u);
+  const double* thumb0 = sim->model->qpos0 + tr.fingers[1].qpos;
+  double peak[6] = {};
+  for (int i = 0; i < 200; ++i) {
+    hold_posture(*sim, 0.1, false);
+    trainer_step(tr, *sim, 1);
+    for (std::size_t c = 0; c < 6; ++c) peak[c] = std::max(peak[c], tactile_force(*sim, c));
+    ASSERT_EQ(0, std::memcmp(sim->data->qpos + tr.fingers[1].qpos, thumb0, 3 * sizeof(mjtNum)));
+  }
+  EXPECT_GT(peak[3], 1.0);
+  for (std::size_t c : {0u, 1u, 2u, 4u, 5u}) EXPECT_LT(peak[c], 0.05) << kTactileChannels[c];
+}
+
+TEST(Trainer, OverlappingTouchesOfAFingerAreRefusedAndNothingScheduled) {
+  auto sim = make_cog_sim(CogSimParams{});
+  Trainer tr = make_trainer(*sim);
+  squeeze(tr, *sim, "finger_inner", "thumb_inner", 1.0, 2.0, 0.5);
+  EXPECT_THROW(tap(tr, *sim, "finger_outer", 1.2, 1.0), InputError);  // the finger is busy
+  EXPECT_THROW(squeeze(tr, *sim, "paddle_inner", "thumb_outer", 1.4, 1.0, 0.5), InputError);
+  EXPECT_THROW(squeeze(tr, *sim, "finger_outer", "finger_outer", 2.0, 1.0, 0.5), InputError);  // one pad, two fingers
+  EXPECT_THROW(squeeze(tr, *sim, "finger_outer", "palm", 2.0, 1.0, 0.5), InputError);
+  EXPECT_THROW(squeeze(tr, *sim, "finger_outer", "thumb_outer", 2.0, 50.0, 0.5), InputError);
+  EXPECT_EQ(tr.touches.size(), 2u);
+  tap(tr, *sim, "finger_outer", 1.5, 1.0);  // just after the squeeze: fine
+  squeeze(tr, *sim, "paddle_inner", "thumb_outer", 2.0, 1.0, 0.5);
+  EXPECT_EQ(tr.touches.size(), 5u);
+}
+
 TEST(Trainer, TapIsBrief) {
   auto sim = make_cog_sim(CogSimParams{});
   Trainer tr = make_trainer(*sim);

@@ -102,12 +102,14 @@ ScenarioBody boot_cog(actors::Runtime& rt, bool visual, const std::map<std::stri
   // unit per radian) the full table would swing a joint over its range in a second, so
   // the movers run at 0.15 of it (the stand-in's gain is 0.1 for the same reason).
   b.mover_params = {{"velocity_scale", "0.15"}};
-  // The trainer has one finger: its squeeze presses one pad, which touch normalises to 1
-  // and habituates, so emo/happy (τ 2 s) rises at most ≈0.46/s, under pamet's 0.5/s (set
-  // for the stand-in's two-pad squeeze, ≈1/s). The modellers' threshold here is 0.35.
-  const double rise = number(params, "rise_threshold", 0.35);
-  COG_REQUIRE(rise > 0, "scenario body: rise_threshold must be > 0");
-  b.reward_params = {{"rise_threshold", std::to_string(rise)}};
+  // The modellers' reward conditioning is pamet's (rise 0.5/s) unless a scenario sets
+  // body.rise_threshold: the trainer's two-finger squeeze raises emo/happy as the
+  // stand-in's two-pad squeeze does.
+  if (params.count("rise_threshold")) {
+    const double rise = number(params, "rise_threshold", 0.5);
+    COG_REQUIRE(rise > 0, "scenario body: rise_threshold must be > 0");
+    b.reward_params = {{"rise_threshold", std::to_string(rise)}};
+  }
   // msprings runs at 500 Hz against the sim's pots: advanced in 5 ms ticks it sees stale
   // angles for several steps, and the light paddle chatters (its mover R² fell from 0.96
   // to 0.01); 1 ms ticks keep every loop at its rate.
@@ -150,15 +152,23 @@ double SimEffector::sim_start(double robot_t) const {
 
 bool SimEffector::touch(const std::vector<std::size_t>& channels, double level, double duration_s, double now) {
   if (channels.empty()) return false;
-  // One finger: a squeeze (several channels) presses the last, the finger's inner pads;
-  // a tap (one channel) is quick (tap_s).
-  const std::size_t c = channels.back();
-  if (channels.size() == 1) duration_s = std::min(duration_s, p_.tap_s);
+  // A tap (one channel) is the finger's, quick (tap_s); a squeeze (several channels)
+  // presses the last with the finger and the one before with the thumb ({0, 2}: the
+  // thumb's and the finger's inner pads, the palm side a hand closing on Cog's touches).
+  const bool tap = channels.size() == 1;
+  if (tap) duration_s = std::min(duration_s, p_.tap_s);
+  const std::size_t finger = channels.back(), thumb = tap ? 0 : channels[channels.size() - 2];
   auto lock = world_->lock();
   try {
-    COG_REQUIRE(c < devices::kTactileChannels.size(), "tactile channel " << c << " out of range");
-    devices::squeeze(world_->trainer(), world_->sim(), devices::kTactileChannels[c], sim_start(now),
-                     std::clamp(level, 0.05, 1.0) * p_.squeeze_force_n, duration_s);
+    COG_REQUIRE(finger < devices::kTactileChannels.size() && thumb < devices::kTactileChannels.size(),
+                "tactile channel " << std::max(finger, thumb) << " out of range");
+    auto& tr = world_->trainer();
+    const double t0 = sim_start(now), force = std::clamp(level, 0.05, 1.0) * p_.squeeze_force_n;
+    if (tap)
+      devices::squeeze(tr, world_->sim(), devices::kTactileChannels[finger], t0, force, duration_s);
+    else
+      devices::squeeze(tr, world_->sim(), devices::kTactileChannels[finger], devices::kTactileChannels[thumb], t0, force,
+                       duration_s);
     return true;
   } catch (const InputError&) {
     ++refused_;

@@ -47,15 +47,16 @@ struct ScenarioBody {
 ScenarioBody boot_scenario_body(actors::Runtime& rt, const std::string& kind, bool visual,
                                 const std::map<std::string, std::string>& params);
 
-/// The trainer's hands in the simulated room (devices::Trainer): a touch presses one pad
-/// channel with the trainer's finger (a squeeze presses the finger's inner pads), a
-/// presentation carries the toy in front of the eyes, a guide grabs the right arm.
+/// The trainer's hands in the simulated room (devices::Trainer): a tap presses one pad
+/// channel with the trainer's finger, a squeeze two at once with its finger and thumb
+/// (the last two channels named), a presentation carries the toy in front of the eyes,
+/// a guide grabs the right arm.
 /// Robot time t is sim time t − world.robot_t0(). Refusals (the finger or the gripping
 /// hand busy, a posture out of range) return false/NaN and are counted.
 class SimEffector final : public TrainerEffector {
  public:
   struct Params {
-    double squeeze_force_n = 10.0;  ///< force of a squeeze at level 1 (N)
+    double squeeze_force_n = 10.0;  ///< force of a touch at level 1, per finger (N)
     double tap_s = 0.1;             ///< a tap (one channel) lasts at most this (s): touch normalises each pad to
                                     ///< 1, so only its brevity keeps a cue tap from feeling like the squeeze
     double move_s = 0.4;            ///< a toy's carry time into view (s)

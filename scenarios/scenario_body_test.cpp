@@ -103,8 +103,8 @@ TEST(CogBody, ASqueezeIsARewardEventAndATapIsNot) {
   ASSERT_TRUE(r.body.effector->touch({0, 2}, 1.0, 0.5, t_squeeze));
   ASSERT_TRUE(r.body.effector->touch({3}, 0.6, 0.3, t_tap));
   r.rt.advance(8.0);
-  RewardParams rp;  // the modellers' conditioning on this body; R sampled at their rate
-  rp.rise_threshold = std::stod(r.body.reward_params.at("rise_threshold"));
+  EXPECT_TRUE(r.body.reward_params.empty()) << "pamet's own conditioning on Cog (rise 0.5/s)";
+  RewardParams rp;  // the modellers' conditioning; R sampled at their rate
   std::vector<double> R;
   std::vector<double> ts;
   std::size_t k = 0;
@@ -116,7 +116,10 @@ TEST(CogBody, ASqueezeIsARewardEventAndATapIsNot) {
   }
   std::vector<double> at;
   for (auto e : reward_events(rp, R)) at.push_back(ts[e]);
-  ASSERT_EQ(at.size(), 1u) << "squeeze peak on finger_inner " << r.peak(2, t_squeeze - 0.5);
+  EXPECT_GT(r.peak(0, t_squeeze - 0.5), 0.5) << "the squeeze presses thumb_inner";
+  EXPECT_GT(r.peak(2, t_squeeze - 0.5), 0.5) << "and finger_inner";
+  ASSERT_EQ(at.size(), 1u) << "squeeze peaks on thumb_inner " << r.peak(0, t_squeeze - 0.5) << ", finger_inner "
+                           << r.peak(2, t_squeeze - 0.5);
   EXPECT_NEAR(at[0], t_squeeze, 0.5);
 }
 

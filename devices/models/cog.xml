@@ -5,7 +5,7 @@
      a first-order lag between commanded and delivered torque, not as an extra joint.
      Head: position servos (ctrl = target angle, rad), stiff, as on the real MEI boards.
      Mechanical stops: every robot joint is limited="true".
-     Collision bits: robot contype 2; hand digits also accept the trainer's finger (4);
+     Collision bits: robot contype 2; hand digits also accept the trainer's finger and thumb (4);
      the room (floor, table, toys) contype 1 / conaffinity 3; the person is visual only.
      22 FSR pads (touch sensors on sites) are grouped into the six tactile channels in code. -->
 <mujoco model="cog">
@@ -214,6 +214,12 @@
            finger on the pad in code, and friction on a 5e-7 kg·m² sphere spun it up until
            the solver failed (QACC blow-up, which makes MuJoCo reset the whole sim). -->
       <geom name="trainer_finger" type="sphere" size="0.008" mass="0.02" contype="4" conaffinity="0" condim="1" priority="1" rgba="0.87 0.65 0.52 1"/>
+    </body>
+    <!-- The trainer's thumb, the finger's twin (the same collision bits, frictionless contact
+         and priority): a squeeze presses one pad with each, a tap uses the finger alone. -->
+    <body name="trainer_thumb" pos="-2 -2.1 0.05">
+      <freejoint name="trainer_thumb"/>
+      <geom name="trainer_thumb" type="sphere" size="0.008" mass="0.02" contype="4" conaffinity="0" condim="1" priority="1" rgba="0.87 0.65 0.52 1"/>
     </body>
     <body name="trainer_grip" mocap="true" pos="-3 0 0.5">
       <geom name="trainer_grip" class="visual" type="sphere" size="0.03" rgba="0.87 0.65 0.52 1"/>
