@@ -22,7 +22,10 @@ std::string text(const json& a, const char* key, std::size_t i) {
 void apply_one(Trainer& tr, const CogSim& sim, const json& a, std::size_t i) {
   COG_REQUIRE(a.is_object(), "trainer script action " << i << " is not an object");
   const std::string type = text(a, "type", i);
-  if (type == "squeeze") {
+  if (type == "squeeze" && a.contains("thumb_channel")) {
+    squeeze(tr, sim, text(a, "channel", i), text(a, "thumb_channel", i), number(a, "t", i), number(a, "force", i),
+            number(a, "duration", i));
+  } else if (type == "squeeze") {
     squeeze(tr, sim, text(a, "channel", i), number(a, "t", i), number(a, "force", i), number(a, "duration", i));
   } else if (type == "tap") {
     tap(tr, sim, text(a, "channel", i), number(a, "t", i), number(a, "force", i));

@@ -2,6 +2,8 @@
 // A trainer's schedule written as JSON, for scenarios. The format:
 //   {"actions": [
 //     {"type": "squeeze", "channel": "thumb_inner", "t": 1.0, "force": 2.0, "duration": 0.5},
+//     {"type": "squeeze", "channel": "finger_inner", "thumb_channel": "thumb_inner", "t": 6.0,
+//      "force": 2.0, "duration": 0.5},                 // both fingers: two pads at once
 //     {"type": "tap", "channel": "paddle_outer", "t": 2.0, "force": 1.0},
 //     {"type": "grab_arm", "arm": "right", "t": 3.0, "posture": [0.7, 0.3, 0.2, 1.0, 0.2, -0.3],
 //      "move": 1.5, "hold": 0.5},

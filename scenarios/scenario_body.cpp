@@ -91,6 +91,11 @@ ScenarioBody boot_cog(actors::Runtime& rt, bool visual, const std::map<std::stri
   auto world = devices::boot_body(rt, ro);
   must(rt.spawn("touch", "touch"), "touch");
   must(rt.connect("glue/uei:STATE.tactile", "touch:STATE.raw"), "glue/uei -> touch");
+  // $COG_SCENARIO_RECORD=DIR: touch's conditioned pads as CSV too (what emo/happy sums).
+  if (const char* dir = std::getenv("COG_SCENARIO_RECORD")) {
+    must(rt.spawn("recorder", "record/tactile", {{"file", std::string(dir) + "/tactile.csv"}}), "record/tactile");
+    must(rt.connect("touch:STATE.tactile", "record/tactile:STATE.in"), "record/tactile");
+  }
   must(rt.spawn("pamet/trainer", "trainer", {{"visual_dim", "4"}}), "trainer");
   ScenarioBody b;
   b.name = kCogBody;
