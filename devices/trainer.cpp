@@ -368,6 +368,21 @@ void walk_person(Trainer& tr, const std::vector<PersonWaypoint>& path) {
   tr.walk = path;
 }
 
+void move_table(Trainer& tr, CogSim& sim, double x_m) {
+  COG_REQUIRE(std::isfinite(x_m) && x_m >= 0.5 && x_m <= 3.0, "move_table: x must be in [0.5, 3] m, got " << x_m);
+  COG_REQUIRE(tr.presents.empty(), "move_table: a presentation is scheduled or running");
+  mjModel* m = sim.model.get();
+  const int table = require_id(sim, mjOBJ_BODY, "table");
+  const double dx = x_m - m->body_pos[3 * table];
+  m->body_pos[3 * table] = x_m;
+  for (auto toy : kToys) {  // qpos0 too: a reset puts the toys back on the moved table
+    const int adr = m->jnt_qposadr[require_id(sim, mjOBJ_JOINT, std::string(toy))];
+    sim.data->qpos[adr] += dx;
+    m->qpos0[adr] += dx;
+  }
+  mj_forward(m, sim.data.get());
+}
+
 void trainer_step(Trainer& tr, CogSim& sim, int n_steps) {
   COG_REQUIRE(n_steps >= 0, "step count must be >= 0, got " << n_steps);
   for (int i = 0; i < n_steps; ++i) {

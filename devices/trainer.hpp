@@ -126,6 +126,12 @@ void present_object(Trainer& tr, const CogSim& sim, std::string_view object, dou
 /// any earlier walk. Bad input throws and changes nothing.
 void walk_person(Trainer& tr, const std::vector<PersonWaypoint>& path);
 
+/// Move the table, and the toys lying on it, along x so that its centre stands x_m metres
+/// (0.5..3) in front of the robot (cog.xml: 0.7, where a forward-leaning Cog's babbling
+/// hand reaches its top). For setting up the room: refused (cog::InputError, nothing
+/// moved) while a presentation is scheduled or running.
+void move_table(Trainer& tr, CogSim& sim, double x_m);
+
 /// Step the sim n_steps physics steps, applying the trainer's actions before each.
 void trainer_step(Trainer& tr, CogSim& sim, int n_steps);
 

@@ -82,7 +82,7 @@ void validate(const Scenario& s) {
   COG_REQUIRE(s.age_rate() >= 0, "scenario: age_rate must be >= 0");
   COG_REQUIRE(s.body().empty() || s.body() == kCogBody || s.body() == kKinematicBody,
               "scenario: unknown body '" << s.body() << "' (cog, kinematic)");
-  for (const auto* m : {&s.params(), &s.fast_params()})
+  for (const auto* m : {&s.params(), &s.fast_params(), &s.cog_params()})
     for (const auto& [k, v] : *m) {
       const auto dot = k.find('.');
       bool known = false;
@@ -572,6 +572,8 @@ nlohmann::json run_scenario(const Scenario& file, const ScenarioOptions& o) {
   for (const auto& [k, v] : s.params()) run.params[k] = v;
   if (o.fast)
     for (const auto& [k, v] : s.fast_params()) run.params[k] = v;
+  if (body_kind(s, o) == kCogBody)
+    for (const auto& [k, v] : s.cog_params()) run.params[k] = v;
   actors::RuntimeOptions ro;
   ro.node_name = "cog";
   ro.seed = o.seed;

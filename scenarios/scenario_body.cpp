@@ -70,7 +70,8 @@ void boot_vision(actors::Runtime& rt) {
 
 ScenarioBody boot_cog(actors::Runtime& rt, bool visual, const std::map<std::string, std::string>& params) {
   static const std::vector<std::string> known = {"complex", "torso_k", "hold_return", "p_avail", "torso_p_avail",
-                                                 "squeeze_n", "distance_m", "tilt", "rise_threshold", "tap_s"};
+                                                 "squeeze_n", "distance_m", "tilt", "rise_threshold", "tap_s",
+                                                 "table_x"};
   for (const auto& [k, v] : params)
     if (std::find(known.begin(), known.end(), k) == known.end()) {
       std::string list;
@@ -91,11 +92,14 @@ ScenarioBody boot_cog(actors::Runtime& rt, bool visual, const std::map<std::stri
   auto world = devices::boot_body(rt, ro);
   must(rt.spawn("touch", "touch"), "touch");
   must(rt.connect("glue/uei:STATE.tactile", "touch:STATE.raw"), "glue/uei -> touch");
-  // $COG_SCENARIO_RECORD=DIR: touch's conditioned pads as CSV too (what emo/happy sums).
-  if (const char* dir = std::getenv("COG_SCENARIO_RECORD")) {
-    must(rt.spawn("recorder", "record/tactile", {{"file", std::string(dir) + "/tactile.csv"}}), "record/tactile");
-    must(rt.connect("touch:STATE.tactile", "record/tactile:STATE.in"), "record/tactile");
-  }
+  // $COG_SCENARIO_RECORD=DIR: touch's conditioned pads (what emo/happy sums) and the
+  // torso's encoders (hip_a, hip_b, yoke) as CSV too.
+  if (const char* dir = std::getenv("COG_SCENARIO_RECORD"))
+    for (const auto& [name, port] : std::vector<std::pair<std::string, std::string>>{
+             {"tactile", "touch:STATE.tactile"}, {"torso", "glue/mei:STATE.encoders"}}) {
+      must(rt.spawn("recorder", "record/" + name, {{"file", std::string(dir) + "/" + name + ".csv"}}), "record/" + name);
+      must(rt.connect(port, "record/" + name + ":STATE.in"), "record/" + name);
+    }
   must(rt.spawn("pamet/trainer", "trainer", {{"visual_dim", "4"}}), "trainer");
   ScenarioBody b;
   b.name = kCogBody;
@@ -119,6 +123,10 @@ ScenarioBody boot_cog(actors::Runtime& rt, bool visual, const std::map<std::stri
   // angles for several steps, and the light paddle chatters (its mover R² fell from 0.96
   // to 0.01); 1 ms ticks keep every loop at its rate.
   b.tick_s = 0.001;
+  if (params.count("table_x")) {  // the room's table, moved out of the babbling arm's reach
+    auto lock = world->lock();
+    devices::move_table(world->trainer(), world->sim(), number(params, "table_x", 0.7));
+  }
   if (visual) {
     boot_vision(rt);
     auto lock = world->lock();  // the person stands aside, out of view, as in perception's experiments

@@ -89,6 +89,19 @@ TEST(Scenario, BadInputIsRefusedWithAClearLine) {
     EXPECT_DOUBLE_EQ(kin.phases(0).rules(0).reward_at_posture().posture().joints(0), 0.25);
     EXPECT_DOUBLE_EQ(kin.measurements(0).follows().posture().joints(1), -0.25);
   }
+  // cog_params are <module>.<param> too, and reach only the cog body: the stand-in never
+  // sees body.table_x (it would refuse it); on Cog a table 9 m off is refused.
+  EXPECT_THROW(parse_scenario("name: \"x\" cog_params { key: \"table_x\" value: \"1\" } phases { name: \"p\" duration_s: 1 }"),
+               InputError);
+  {
+    const auto s = parse_scenario(
+        "name: \"x\" cog_params { key: \"body.table_x\" value: \"9\" } phases { name: \"p\" duration_s: 1 }");
+    ScenarioOptions o;
+    o.body = "kinematic";
+    EXPECT_NO_THROW(run_scenario(s, o));
+    o.body = "cog";
+    EXPECT_THROW(run_scenario(s, o), InputError);
+  }
   // Every shipped scenario parses.
   for (const auto& e : std::filesystem::directory_iterator(scenarios_dir()))
     if (e.path().extension() == ".textproto") EXPECT_NO_THROW(load_scenario(e.path().string())) << e.path();
