@@ -127,14 +127,21 @@ void apply_touch(Trainer& tr, CogSim& sim, double t) {
   }
 }
 
+// The trainer's hands take (on) or let go of (off) an arm at the hand and the forearm.
+void set_grab_welds(const Trainer& tr, CogSim& sim, bool right, bool on) {
+  sim.model->eq_active[right ? tr.grab_eq_right : tr.grab_eq_left] = on;
+  sim.model->eq_active[right ? tr.grab_forearm_eq_right : tr.grab_forearm_eq_left] = on;
+}
+
 void apply_grab(Trainer& tr, CogSim& sim, double t) {
   mjModel* m = sim.model.get();
   mjData* d = sim.data.get();
   auto end = [](const GrabAction& a) { return a.t_start + a.move_s + a.hold_s; };
   for (auto it = tr.grabs.begin(); it != tr.grabs.end();) {
     if (it->started && t >= end(*it)) {
-      m->eq_active[it->right ? tr.grab_eq_right : tr.grab_eq_left] = 0;
+      set_grab_welds(tr, sim, it->right, false);
       park_mocap(sim, require_id(sim, mjOBJ_BODY, "trainer_grip"));
+      park_mocap(sim, require_id(sim, mjOBJ_BODY, "trainer_forearm_grip"));
       it = tr.grabs.erase(it);
     } else {
       ++it;
@@ -145,11 +152,11 @@ void apply_grab(Trainer& tr, CogSim& sim, double t) {
     const auto& joints = arm_joints(a.right);
     if (!a.started) {
       for (std::size_t j = 0; j < 6; ++j) a.start[j] = joint_angle(sim, joints[j]);
-      m->eq_active[a.right ? tr.grab_eq_right : tr.grab_eq_left] = 1;
+      set_grab_welds(tr, sim, a.right, true);
       a.started = true;
     }
-    // The grip follows the hand pose of the interpolated posture, given the robot's
-    // other joints as they are now.
+    // The grips follow the hand's and the forearm's poses in the interpolated posture,
+    // given the robot's other joints as they are now.
     const double s = smoothstep((t - a.t_start) / a.move_s);
     mjData* k = tr.scratch.get();
     std::memcpy(k->qpos, d->qpos, m->nq * sizeof(mjtNum));
@@ -161,7 +168,9 @@ void apply_grab(Trainer& tr, CogSim& sim, double t) {
     }
     mj_kinematics(m, k);
     const int hand = require_id(sim, mjOBJ_BODY, a.right ? "r_hand" : "l_hand");
+    const int forearm = require_id(sim, mjOBJ_BODY, a.right ? "r_forearm" : "l_forearm");
     set_mocap(sim, tr.grip_mocap, k->xpos + 3 * hand, k->xquat + 4 * hand);
+    set_mocap(sim, tr.forearm_grip_mocap, k->xpos + 3 * forearm, k->xquat + 4 * forearm);
   }
 }
 
@@ -275,13 +284,15 @@ Trainer make_trainer(const CogSim& sim, const TrainerParams& params) {
     COG_REQUIRE(m->jnt_type[fj] == mjJNT_FREE, name << " must have a free joint");
     tr.fingers[i] = {require_id(sim, mjOBJ_BODY, name), m->jnt_qposadr[fj], m->jnt_dofadr[fj]};
   }
-  for (auto [name, out] : {std::pair{"trainer_grip", &tr.grip_mocap}, std::pair{"trainer_present", &tr.present_mocap},
-                           std::pair{"person", &tr.person_mocap}}) {
+  for (auto [name, out] : {std::pair{"trainer_grip", &tr.grip_mocap}, std::pair{"trainer_forearm_grip", &tr.forearm_grip_mocap},
+                           std::pair{"trainer_present", &tr.present_mocap}, std::pair{"person", &tr.person_mocap}}) {
     *out = m->body_mocapid[require_id(sim, mjOBJ_BODY, name)];
     COG_REQUIRE(*out >= 0, "body '" << name << "' must be a mocap body");
   }
   tr.grab_eq_right = require_id(sim, mjOBJ_EQUALITY, "grab_r_hand");
   tr.grab_eq_left = require_id(sim, mjOBJ_EQUALITY, "grab_l_hand");
+  tr.grab_forearm_eq_right = require_id(sim, mjOBJ_EQUALITY, "grab_r_forearm");
+  tr.grab_forearm_eq_left = require_id(sim, mjOBJ_EQUALITY, "grab_l_forearm");
   for (auto toy : kToys) present_eq(sim, std::string(toy));
   for (std::size_t c = 0; c < kTactileChannels.size(); ++c) {
     const int site = require_id(sim, mjOBJ_SITE, "pad_" + std::string(kTactileChannels[c]) + "_1");

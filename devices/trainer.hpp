@@ -3,7 +3,7 @@
 // time and stepped with the sim. It squeezes or taps the hand's tactile pads (free
 // "finger" and "thumb" bodies pushed onto pads, so the touch sensors read a real contact
 // force: a tap presses one pad with the finger, a squeeze two at once with both),
-// grabs an arm (a mocap body welded to the hand at run time), moves it along a joint
+// grabs an arm (mocap bodies welded to the hand and the forearm at run time), moves it along a joint
 // path to a posture and lets go, presents a toy at a place in the robot's view and
 // withdraws it, and walks about the room. Pure code, no CAF; one trainer per CogSim.
 #include <array>
@@ -81,8 +81,9 @@ struct Trainer {
   std::vector<PersonWaypoint> walk;
   // Model ids, resolved by make_trainer.
   std::array<TrainerFinger, kTrainerFingers.size()> fingers;  ///< kTrainerFingers order
-  int grip_mocap = -1, present_mocap = -1, person_mocap = -1;
-  int grab_eq_right = -1, grab_eq_left = -1;
+  int grip_mocap = -1, forearm_grip_mocap = -1, present_mocap = -1, person_mocap = -1;
+  int grab_eq_right = -1, grab_eq_left = -1;                  ///< the welds at the hand
+  int grab_forearm_eq_right = -1, grab_forearm_eq_left = -1;  ///< and at the forearm
   std::array<std::array<int, 2>, 6> channel_pad_sites{};  ///< a middle pad per channel, and its side sign
   std::unique_ptr<mjData, MjDataDeleter> scratch;  ///< for forward kinematics of postures
 };
@@ -110,7 +111,8 @@ void tap(Trainer& tr, const CogSim& sim, std::string_view channel, double t_star
 /// Schedule grabbing an arm ("right" or "left") at t_start, moving it over move_s
 /// seconds (smoothly, in joint space) from where it is to `posture` (its 6 joint
 /// angles, rad, shared order, within range), holding it there hold_s seconds, and
-/// letting go. Overlapping grabs are refused (one gripping hand).
+/// letting go; the trainer holds it at the hand and the forearm. Overlapping grabs are
+/// refused (one arm at a time).
 void grab_arm(Trainer& tr, const CogSim& sim, std::string_view arm, double t_start,
               const std::array<double, 6>& posture, double move_s, double hold_s);
 

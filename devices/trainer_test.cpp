@@ -157,6 +157,22 @@ TEST(Trainer, GrabMovesTheArmToThePostureAndLetsGo) {
   EXPECT_LT(joint_angle(*sim, "r_sh_a"), posture[0] - 0.2);
 }
 
+// Held at the hand alone, the light wrist took up the difference against the robot's own
+// posture control and the shoulder and elbow stopped short (r_sh_a −0.23 and r_elbow 0 for
+// this posture); held at the forearm too, the arm is where the trainer puts it.
+TEST(Trainer, GrabHoldsTheArmAtTheGuidedAnglesAgainstItsPostureControl) {
+  auto sim = make_cog_sim(CogSimParams{});
+  Trainer tr = make_trainer(*sim);
+  const std::array<double, 6> posture = {-0.4, 0.5, 0.0, 0.3, 0.0, 0.0};
+  grab_arm(tr, *sim, "right", 0.1, posture, 2.0, 1.0);
+  run(tr, *sim, 2.8);  // the robot holds its rest posture (a PD toward 0) throughout
+  const std::array<std::string_view, 6> joints = {"r_sh_a", "r_sh_b", "r_sh_c", "r_elbow", "r_wr_a", "r_wr_b"};
+  for (std::size_t j = 0; j < 6; ++j) EXPECT_NEAR(joint_angle(*sim, joints[j]), posture[j], 0.03) << joints[j];
+  EXPECT_EQ(sim->model->eq_active[tr.grab_forearm_eq_right], 1);
+  run(tr, *sim, 0.5);
+  EXPECT_EQ(sim->model->eq_active[tr.grab_forearm_eq_right], 0);
+}
+
 TEST(Trainer, PresentsAToyAtAPlaceInViewAndWithdrawsIt) {
   auto sim = make_cog_sim(CogSimParams{});
   Trainer tr = make_trainer(*sim);

@@ -224,6 +224,12 @@
     <body name="trainer_grip" mocap="true" pos="-3 0 0.5">
       <geom name="trainer_grip" class="visual" type="sphere" size="0.03" rgba="0.87 0.65 0.52 1"/>
     </body>
+    <!-- The trainer's other hand on the forearm while it guides an arm: welded at the hand
+         alone, the weak wrist took up the difference and the shoulder and elbow stopped short
+         of the guided angles (0.17 rad on r_sh_a, 0.3 on r_elbow for an arm raised back and out). -->
+    <body name="trainer_forearm_grip" mocap="true" pos="-3 -0.5 0.5">
+      <geom name="trainer_forearm_grip" class="visual" type="sphere" size="0.03" rgba="0.87 0.65 0.52 1"/>
+    </body>
     <body name="trainer_present" mocap="true" pos="-3 1 0.5">
       <geom name="trainer_present_hand" class="visual" type="sphere" size="0.035" pos="0 0 -0.08" rgba="0.87 0.65 0.52 1"/>
     </body>
@@ -233,6 +239,8 @@
     <joint name="pinch_link" joint1="r_finger" joint2="r_thumb" polycoef="0 1 0 0 0"/>
     <weld name="grab_r_hand" body1="trainer_grip" body2="r_hand" active="false" relpose="0 0 0 1 0 0 0"/>
     <weld name="grab_l_hand" body1="trainer_grip" body2="l_hand" active="false" relpose="0 0 0 1 0 0 0"/>
+    <weld name="grab_r_forearm" body1="trainer_forearm_grip" body2="r_forearm" active="false" relpose="0 0 0 1 0 0 0"/>
+    <weld name="grab_l_forearm" body1="trainer_forearm_grip" body2="l_forearm" active="false" relpose="0 0 0 1 0 0 0"/>
     <weld name="present_red_ball" body1="trainer_present" body2="red_ball" active="false" relpose="0 0 0 1 0 0 0"/>
     <weld name="present_green_tube" body1="trainer_present" body2="green_tube" active="false" relpose="0 0 0 1 0 0 0"/>
     <weld name="present_yellow_block" body1="trainer_present" body2="yellow_block" active="false" relpose="0 0 0 1 0 0 0"/>
