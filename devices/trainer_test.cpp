@@ -73,6 +73,57 @@ TEST(Trainer, SqueezeReadsOnTheRightChannelOnly) {
   }
 }
 
+// A squeeze presses two pads at once, the finger on one and the thumb on the other; a
+// tap is the finger's alone; each finger presses one pad at a time.
+TEST(Trainer, ASqueezePressesTwoPadsAndATapOne) {
+  auto sim = make_cog_sim(CogSimParams{});
+  Trainer tr = make_trainer(*sim);
+  squeeze(tr, *sim, "finger_inner", "thumb_inner", 0.2, 2.0, 0.6);
+  ASSERT_EQ(tr.touches.size(), 2u);
+  const auto before = run(tr, *sim, 0.2, 0.1);
+  for (double f : before) EXPECT_DOUBLE_EQ(f, 0.0);
+  const auto during = run(tr, *sim, 0.5, 0.3);
+  for (std::size_t k = 0; k < 6; ++k) {
+    if (k == 0 || k == 2)
+      EXPECT_NEAR(during[k], 2.0, 0.4) << kTactileChannels[k];
+    else
+      EXPECT_LT(during[k], 0.05) << "the squeeze read on " << kTactileChannels[k];
+  }
+  const auto after = run(tr, *sim, 0.3, 0.1);
+  for (double f : after) EXPECT_DOUBLE_EQ(f, 0.0);
+  EXPECT_FALSE(trainer_busy(tr, sim_time(*sim)));
+  // A tap: one pad, the finger's; the thumb stays parked.
+  const double t = sim_time(*sim) + 0.05;
+  tap(tr, *sim, "finger_outer", t, 2.0);
+  ASSERT_EQ(tr.touches.size(), 1u);
+  EXPECT_EQ(tr.touches[0].finger, 0u);
+  const double* thumb0 = sim->model->qpos0 + tr.fingers[1].qpos;
+  double peak[6] = {};
+  for (int i = 0; i < 200; ++i) {
+    hold_posture(*sim, 0.1, false);
+    trainer_step(tr, *sim, 1);
+    for (std::size_t c = 0; c < 6; ++c) peak[c] = std::max(peak[c], tactile_force(*sim, c));
+    ASSERT_EQ(0, std::memcmp(sim->data->qpos + tr.fingers[1].qpos, thumb0, 3 * sizeof(mjtNum)));
+  }
+  EXPECT_GT(peak[3], 1.0);
+  for (std::size_t c : {0u, 1u, 2u, 4u, 5u}) EXPECT_LT(peak[c], 0.05) << kTactileChannels[c];
+}
+
+TEST(Trainer, OverlappingTouchesOfAFingerAreRefusedAndNothingScheduled) {
+  auto sim = make_cog_sim(CogSimParams{});
+  Trainer tr = make_trainer(*sim);
+  squeeze(tr, *sim, "finger_inner", "thumb_inner", 1.0, 2.0, 0.5);
+  EXPECT_THROW(tap(tr, *sim, "finger_outer", 1.2, 1.0), InputError);  // the finger is busy
+  EXPECT_THROW(squeeze(tr, *sim, "paddle_inner", "thumb_outer", 1.4, 1.0, 0.5), InputError);
+  EXPECT_THROW(squeeze(tr, *sim, "finger_outer", "finger_outer", 2.0, 1.0, 0.5), InputError);  // one pad, two fingers
+  EXPECT_THROW(squeeze(tr, *sim, "finger_outer", "palm", 2.0, 1.0, 0.5), InputError);
+  EXPECT_THROW(squeeze(tr, *sim, "finger_outer", "thumb_outer", 2.0, 50.0, 0.5), InputError);
+  EXPECT_EQ(tr.touches.size(), 2u);
+  tap(tr, *sim, "finger_outer", 1.5, 1.0);  // just after the squeeze: fine
+  squeeze(tr, *sim, "paddle_inner", "thumb_outer", 2.0, 1.0, 0.5);
+  EXPECT_EQ(tr.touches.size(), 5u);
+}
+
 TEST(Trainer, TapIsBrief) {
   auto sim = make_cog_sim(CogSimParams{});
   Trainer tr = make_trainer(*sim);
@@ -106,6 +157,22 @@ TEST(Trainer, GrabMovesTheArmToThePostureAndLetsGo) {
   EXPECT_LT(joint_angle(*sim, "r_sh_a"), posture[0] - 0.2);
 }
 
+// Held at the hand alone, the light wrist took up the difference against the robot's own
+// posture control and the shoulder and elbow stopped short (r_sh_a −0.23 and r_elbow 0 for
+// this posture); held at the forearm too, the arm is where the trainer puts it.
+TEST(Trainer, GrabHoldsTheArmAtTheGuidedAnglesAgainstItsPostureControl) {
+  auto sim = make_cog_sim(CogSimParams{});
+  Trainer tr = make_trainer(*sim);
+  const std::array<double, 6> posture = {-0.4, 0.5, 0.0, 0.3, 0.0, 0.0};
+  grab_arm(tr, *sim, "right", 0.1, posture, 2.0, 1.0);
+  run(tr, *sim, 2.8);  // the robot holds its rest posture (a PD toward 0) throughout
+  const std::array<std::string_view, 6> joints = {"r_sh_a", "r_sh_b", "r_sh_c", "r_elbow", "r_wr_a", "r_wr_b"};
+  for (std::size_t j = 0; j < 6; ++j) EXPECT_NEAR(joint_angle(*sim, joints[j]), posture[j], 0.03) << joints[j];
+  EXPECT_EQ(sim->model->eq_active[tr.grab_forearm_eq_right], 1);
+  run(tr, *sim, 0.5);
+  EXPECT_EQ(sim->model->eq_active[tr.grab_forearm_eq_right], 0);
+}
+
 TEST(Trainer, PresentsAToyAtAPlaceInViewAndWithdrawsIt) {
   auto sim = make_cog_sim(CogSimParams{});
   Trainer tr = make_trainer(*sim);
@@ -136,6 +203,23 @@ TEST(Trainer, PresentsAToyAtAPlaceInViewAndWithdrawsIt) {
   // Back on the table where it was (it may roll a little once put down).
   for (int k = 0; k < 2; ++k) EXPECT_NEAR(body_pos(*sim, "red_ball")[k], rest[k], 0.03) << k;
   EXPECT_NEAR(body_pos(*sim, "red_ball")[2], rest[2], 0.005);
+}
+
+TEST(Trainer, MovingTheTableTakesItsToysAlong) {
+  auto sim = make_cog_sim(CogSimParams{});
+  Trainer tr = make_trainer(*sim);
+  run(tr, *sim, 0.3);  // the toys settle on the table
+  const double ball_x = body_pos(*sim, "red_ball")[0], ball_z = body_pos(*sim, "red_ball")[2];
+  EXPECT_THROW(move_table(tr, *sim, 0.2), InputError);  // inside the robot
+  present_object(tr, *sim, "red_ball", sim_time(*sim) + 0.5, 0, 0, 0.5, 0.5, 0.5);
+  EXPECT_THROW(move_table(tr, *sim, 1.0), InputError);  // a presentation is scheduled
+  EXPECT_NEAR(body_pos(*sim, "table")[0], 0.7, 1e-12);
+  tr.presents.clear();
+  move_table(tr, *sim, 0.95);
+  run(tr, *sim, 1.0);
+  EXPECT_NEAR(body_pos(*sim, "table")[0], 0.95, 1e-12);
+  EXPECT_NEAR(body_pos(*sim, "red_ball")[0], ball_x + 0.25, 0.01);
+  EXPECT_NEAR(body_pos(*sim, "red_ball")[2], ball_z, 0.005);  // still lying on it
 }
 
 TEST(Trainer, PersonWalksAlongThePathFacingTheRobot) {
