@@ -210,14 +210,15 @@ TEST(Trainer, MovingTheTableTakesItsToysAlong) {
   Trainer tr = make_trainer(*sim);
   run(tr, *sim, 0.3);  // the toys settle on the table
   const double ball_x = body_pos(*sim, "red_ball")[0], ball_z = body_pos(*sim, "red_ball")[2];
+  const double table_x = body_pos(*sim, "table")[0];
   EXPECT_THROW(move_table(tr, *sim, 0.2), InputError);  // inside the robot
   present_object(tr, *sim, "red_ball", sim_time(*sim) + 0.5, 0, 0, 0.5, 0.5, 0.5);
   EXPECT_THROW(move_table(tr, *sim, 1.0), InputError);  // a presentation is scheduled
-  EXPECT_NEAR(body_pos(*sim, "table")[0], 0.7, 1e-12);
+  EXPECT_NEAR(body_pos(*sim, "table")[0], table_x, 1e-12);  // refused: unchanged
   tr.presents.clear();
-  move_table(tr, *sim, 0.95);
+  move_table(tr, *sim, table_x + 0.25);
   run(tr, *sim, 1.0);
-  EXPECT_NEAR(body_pos(*sim, "table")[0], 0.95, 1e-12);
+  EXPECT_NEAR(body_pos(*sim, "table")[0], table_x + 0.25, 1e-12);
   EXPECT_NEAR(body_pos(*sim, "red_ball")[0], ball_x + 0.25, 0.01);
   EXPECT_NEAR(body_pos(*sim, "red_ball")[2], ball_z, 0.005);  // still lying on it
 }

@@ -116,9 +116,12 @@ ScenarioBody boot_cog(actors::Runtime& rt, bool visual, const std::map<std::stri
   // angles for several steps, and the light paddle chatters (its mover R² fell from 0.96
   // to 0.01); 1 ms ticks keep every loop at its rate.
   b.tick_s = 0.001;
-  if (params.count("table_x")) {  // the room's table, moved out of the babbling arm's reach
+  {
+    // The curriculum babbles for hours: the arm's sway leans the compliant torso forward
+    // (hip_a up to 0.35 rad) and from cog.xml's 0.85 m the hand still bumps the table's
+    // edge, each bump a reward in emo/happy. The scenarios' table stands out of reach.
     auto lock = world->lock();
-    devices::move_table(world->trainer(), world->sim(), number(params, "table_x", 0.7));
+    devices::move_table(world->trainer(), world->sim(), number(params, "table_x", 0.95));
   }
   if (visual) {
     boot_vision(rt);
