@@ -94,8 +94,9 @@ int cmd_demo(int argc, char** argv) {
   if (std::find(names.begin(), names.end(), "curriculum") != names.end()) {
     // The curriculum's stages, one by one with a progress line each. Without --body the
     // demo first runs the simulated Cog (MuJoCo, meso's muscles, touch on its FSR pads):
-    // it discovers its movers (fast variant) and learns to point on a touch (full
-    // length); then every stage runs at full length on each scenario file's body.
+    // it discovers its movers (fast variant), learns to point on a touch and learns the
+    // postures it is guided to (full length); then every stage runs at full length on
+    // each scenario file's body.
     struct Stage {
       std::string key, experiment;
       ExperimentContext ctx;
@@ -110,6 +111,7 @@ int cmd_demo(int argc, char** argv) {
       stages.push_back({"movers (Cog, fast)", "movers", on_cog});
       on_cog.fast = false;
       stages.push_back({"pointing (Cog)", "pointing", on_cog});
+      stages.push_back({"postures (Cog)", "postures", on_cog});
     }
     for (const char* stage : {"movers", "pointing", "visual-triggers", "postures", "shaping"})
       stages.push_back({stage, stage, ctx});
