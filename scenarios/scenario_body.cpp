@@ -40,13 +40,15 @@ ScenarioBody boot_kinematic(actors::Runtime& rt, const std::map<std::string, std
   return b;
 }
 
-// eye/vision on the wide cameras, head/control turning the head and eyes to its target.
-void boot_vision(actors::Runtime& rt) {
+// eye/vision on the wide cameras, head/control turning the head and eyes to its target;
+// w_skin is eye/vision's skin weight (attention to skin-toned things).
+void boot_vision(actors::Runtime& rt, double w_skin) {
+  COG_REQUIRE(w_skin >= 0, "scenario body: w_skin must be >= 0");
   // perception's closed-loop settings for the rendered room (rendered_experiments.cpp):
   // the floor and table are large uniform areas the tracker would otherwise sit on.
   must(rt.spawn("eye/vision", "eye/vision",
                 {{"switch_ratio", "0.8"}, {"min_patch_std", "6"}, {"max_relative_error", "0.8"},
-                 {"acquire_still_frames", "2"}, {"w_vividness", "2"}}),
+                 {"acquire_still_frames", "2"}, {"w_vividness", "2"}, {"w_skin", std::to_string(w_skin)}}),
        "eye/vision");
   must(rt.spawn("head/control", "head/control"), "head/control");
   for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{
@@ -64,7 +66,7 @@ void boot_vision(actors::Runtime& rt) {
 ScenarioBody boot_cog(actors::Runtime& rt, bool visual, const std::map<std::string, std::string>& params) {
   static const std::vector<std::string> known = {"complex", "torso_k", "hold_return", "p_avail", "torso_p_avail",
                                                  "squeeze_n", "distance_m", "tilt", "rise_threshold", "tap_s",
-                                                 "table_x"};
+                                                 "table_x", "w_skin"};
   for (const auto& [k, v] : params)
     if (std::find(known.begin(), known.end(), k) == known.end()) {
       std::string list;
@@ -124,7 +126,7 @@ ScenarioBody boot_cog(actors::Runtime& rt, bool visual, const std::map<std::stri
     devices::move_table(world->trainer(), world->sim(), number(params, "table_x", 0.95));
   }
   if (visual) {
-    boot_vision(rt);
+    boot_vision(rt, number(params, "w_skin", 1.0));
     auto lock = world->lock();  // the person stands aside, out of view, as in perception's experiments
     devices::walk_person(world->trainer(), {{0.0, -2.5, 0.0}});
     b.visual = "eye/vision:STATE.features";
