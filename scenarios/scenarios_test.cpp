@@ -200,6 +200,18 @@ TEST(Experiments, PosturesFast) {
   EXPECT_GE(j["actors_near_forward"].get<double>(), 1);
   EXPECT_GE(j["actors_near_up"].get<double>(), 1);
 }
+// The same on the simulated Cog (about 770 robot-s, 1-3 min wall): the trainer's hand
+// and forearm grips guide the arm, its two-finger squeezes are the only touches (the
+// table stands out of the leaning arm's reach), and both postures become actors.
+TEST(Experiments, PosturesFastOnTheSimulatedCog) {
+  const auto j = run_fast("postures", "cog");
+  SCOPED_TRACE(j.dump(2));
+  EXPECT_EQ(j["body"].get<std::string>(), "cog");
+  EXPECT_GE(j["actors_near_forward"].get<double>(), 1);
+  EXPECT_GE(j["actors_near_up"].get<double>(), 1);
+  ASSERT_TRUE(j.contains("sim_status"));
+  EXPECT_EQ(j["sim_status"].get<std::string>().find("UNSTABLE"), std::string::npos);
+}
 // Fig. 7-20: the forward posture ends higher (the one model refined, not replaced), and
 // the green tube still brings the arm to it; without the tube the arm rarely goes there.
 TEST(Experiments, ShapingFast) {
