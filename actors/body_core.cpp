@@ -144,61 +144,37 @@ void BodyCore::start_loop() {
 }
 
 void BodyCore::start() {
-  try {
-    body_->start(*rt_);
-  } catch (...) {
-    rt_->discard();
-    throw;
-  }
-  rt_->flush();
+  run_callback([&] { body_->start(*rt_); });
   if (running_) start_loop();
 }
 
 void BodyCore::input(std::uint32_t port, Payload p) {
   rt_->deliver(port, std::move(p));
-  try {
+  run_callback([&] {
     if (running_) body_->on_input(*rt_, port);
-  } catch (...) {
-    rt_->discard();
-    throw;
-  }
-  rt_->flush();
+  });
 }
 
 void BodyCore::batch(Batch& b) {
-  try {
+  run_callback([&] {
     for (auto& d : b.items) {
       rt_->deliver(d.port, std::move(d.payload));
       if (running_) body_->on_input(*rt_, d.port);
     }
-  } catch (...) {
-    rt_->discard();
-    throw;
-  }
-  rt_->flush();
+  });
 }
 
 void BodyCore::tick(std::uint64_t g) {
   if (g != gen_ || !running_) return;
   host_->delayed_send(host_, period_, tick_atom::value, g);
-  try {
-    body_->on_tick(*rt_);
-  } catch (...) {
-    rt_->discard();
-    throw;
-  }
-  rt_->flush();
+  run_callback([&] { body_->on_tick(*rt_); });
 }
 
 void BodyCore::timer(std::uint64_t incarnation, int tag) {
   if (incarnation != incarnation_) return;  // an earlier body's timer
-  try {
+  run_callback([&] {
     if (running_) body_->on_timer(*rt_, tag);
-  } catch (...) {
-    rt_->discard();
-    throw;
-  }
-  rt_->flush();
+  });
 }
 
 void BodyCore::set_routes(RouteTablePtr r) { rt_->set_routes(std::move(r)); }

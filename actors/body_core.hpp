@@ -60,6 +60,18 @@ class BodyCore {
 
  private:
   void start_loop();
+  /// Runs one body callback: its sends are flushed after it; if it throws, they are
+  /// discarded and the exception goes on to the shell (a body crash).
+  template <class F>
+  void run_callback(F&& f) {
+    try {
+      f();
+    } catch (...) {
+      rt_->discard();
+      throw;
+    }
+    rt_->flush();
+  }
   caf::event_based_actor* host_;
   std::shared_ptr<const ModuleDecl> decl_;  // the runtime refers to it
   std::uint64_t incarnation_;

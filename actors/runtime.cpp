@@ -195,4 +195,8 @@ void Runtime::build(const std::vector<msg::ModuleSpec>& modules, const std::vect
   }
 }
 
+void require_ok(const msg::ControlReply& r, const std::string& what) {
+  COG_REQUIRE(r.ok(), what << ": " << r.error());
+}
+
 }  // namespace cog::actors

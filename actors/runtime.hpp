@@ -81,4 +81,7 @@ class Runtime {
 /// Parses "module:PORT" into its two halves; throws cog::InputError when malformed.
 std::pair<std::string, std::string> split_port_ref(const std::string& ref);
 
+/// Throws cog::InputError "<what>: <the reply's error>" unless the control reply is ok.
+void require_ok(const msg::ControlReply& r, const std::string& what);
+
 }  // namespace cog::actors

@@ -544,15 +544,15 @@ void write_report(const Run& run, const nlohmann::json& result, const std::strin
   f << "</table></body></html>\n";
 }
 
-// $COG_SCENARIO_RECORD=DIR: the body's arm and hand, emo/happy's reward, the visual
-// features and the body's other streams as CSV (time, values), one file each, for plots.
+// $COG_SCENARIO_RECORD=DIR: the body's arm, hand and tactile channels (what emo/happy
+// sums), emo/happy's reward, the visual features and the body's other streams (Cog: the
+// torso's encoders, eye/vision's tracker) as CSV (time, values), one file each, for plots.
 void record_streams(actors::Runtime& rt, const ScenarioBody& body, const std::string& dir) {
-  auto must = [](const msg::ControlReply& r, const std::string& what) {
-    COG_REQUIRE(r.ok(), "scenario: recording " << what << ": " << r.error());
-  };
+  auto must = [](const msg::ControlReply& r, const std::string& what) { actors::require_ok(r, "scenario: recording " + what); };
   std::map<std::string, std::string> streams = body.streams;
   streams["arm"] = body.arm;
   streams["hand"] = body.hand;
+  streams["tactile"] = body.tactile;
   streams["happy"] = "emo/happy:STATE.reward";
   if (!body.visual.empty()) streams["features"] = body.visual;
   for (const auto& [name, port] : streams) {
@@ -604,7 +604,7 @@ nlohmann::json run_scenario(const Scenario& file, const ScenarioOptions& o) {
   rt.services().put<TrainerHook>(kTrainerService, run.trainer);
 
   auto must = [&](const msg::ControlReply& r, const std::string& what) {
-    COG_REQUIRE(r.ok(), "scenario " << s.name() << ": " << what << ": " << r.error());
+    actors::require_ok(r, "scenario " + s.name() + ": " + what);
   };
   const auto groups = groups_of(s);
   must(rt.spawn("age", "age", run.module_params("age", {{"rate", std::to_string(s.age_rate() > 0 ? s.age_rate() : 1.0)}})), "age");

@@ -12,9 +12,7 @@
 namespace cog::pamet {
 namespace {
 
-void must(const msg::ControlReply& r, const std::string& what) {
-  COG_REQUIRE(r.ok(), "scenario body: " << what << ": " << r.error());
-}
+void must(const msg::ControlReply& r, const std::string& what) { actors::require_ok(r, "scenario body: " + what); }
 
 double number(const std::map<std::string, std::string>& p, const std::string& key, double fallback) {
   const auto it = p.find(key);
@@ -87,14 +85,6 @@ ScenarioBody boot_cog(actors::Runtime& rt, bool visual, const std::map<std::stri
   auto world = devices::boot_body(rt, ro);
   must(rt.spawn("touch", "touch"), "touch");
   must(rt.connect("glue/uei:STATE.tactile", "touch:STATE.raw"), "glue/uei -> touch");
-  // $COG_SCENARIO_RECORD=DIR: touch's conditioned pads (what emo/happy sums) and the
-  // torso's encoders (hip_a, hip_b, yoke) as CSV too.
-  if (const char* dir = std::getenv("COG_SCENARIO_RECORD"))
-    for (const auto& [name, port] : std::vector<std::pair<std::string, std::string>>{
-             {"tactile", "touch:STATE.tactile"}, {"torso", "glue/mei:STATE.encoders"}}) {
-      must(rt.spawn("recorder", "record/" + name, {{"file", std::string(dir) + "/" + name + ".csv"}}), "record/" + name);
-      must(rt.connect(port, "record/" + name + ":STATE.in"), "record/" + name);
-    }
   must(rt.spawn("pamet/trainer", "trainer", {{"visual_dim", "4"}}), "trainer");
   ScenarioBody b;
   b.name = kCogBody;
@@ -102,6 +92,7 @@ ScenarioBody boot_cog(actors::Runtime& rt, bool visual, const std::map<std::stri
   b.arm = "motor/msprings:STATE.arm";
   b.hand = "motor/msprings:STATE.hand";
   b.tactile = "touch:STATE.tactile";
+  b.streams["torso"] = "glue/mei:STATE.encoders";  // hip_a, hip_b, yoke: the torso's sway
   // Table 7.1's velocities are meso units/s per unit activation; on Cog's muscles (one
   // unit per radian) the full table would swing a joint over its range in a second, so
   // the movers run at 0.15 of it (the stand-in's gain is 0.1 for the same reason).

@@ -7,10 +7,6 @@
 namespace cog::devices {
 namespace {
 
-void require_ok(const msg::ControlReply& r, const std::string& what) {
-  COG_REQUIRE(r.ok(), "boot_body: " << what << ": " << r.error());
-}
-
 std::string num(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", x);
@@ -34,10 +30,10 @@ std::shared_ptr<SimWorld> boot_body(actors::Runtime& rt, const RobotOptions& opt
   const bool real = !rt.options().deterministic;
   std::vector<std::string> spawned;
   auto spawn = [&](const std::string& kind, const std::string& name, std::map<std::string, std::string> p = {}) {
-    require_ok(rt.spawn(kind, name, p), "spawn " + name);
+    actors::require_ok(rt.spawn(kind, name, p), "boot_body: spawn " + name);
     spawned.push_back(name);
   };
-  auto connect = [&](const std::string& a, const std::string& b) { require_ok(rt.connect(a, b), a + " -> " + b); };
+  auto connect = [&](const std::string& a, const std::string& b) { actors::require_ok(rt.connect(a, b), "boot_body: " + a + " -> " + b); };
   try {
     // Real mode: its own thread, and sim time slips when it falls behind; deterministic
     // mode: it always catches up (a caller may advance in ticks coarser than 1 ms).
