@@ -19,10 +19,12 @@ std::size_t claimed_index(const TriggerModel& m, std::size_t axis) {
 }
 
 // Log ratio and P(T|s) at value v of claimed axis j (others at the stimulus mean).
-double log_ratio_at(const TriggerModel& m, std::size_t j, double v) {
+// A trigger's criterion along claimed axis j, the others at the prototype, against the
+// model's background (bounded as TriggerParams::bounded says, when asked).
+double log_ratio_at(const TriggerModel& m, std::size_t j, double v, bool bounded) {
   std::vector<double> x = m.stimulus_g.mean;
   x[j] = v;
-  return log_pdf(m.stimulus_g, x) + std::log(m.p_t) - log_pdf(m.background_g, x) - std::log(1 - m.p_t);
+  return trigger_log_ratio(m, effective_background(m, m.background_g, bounded), x);
 }
 }  // namespace
 
@@ -99,19 +101,19 @@ SvgChart action_models_figure(const std::vector<ActionModel>& models, std::size_
   return c;
 }
 
-std::vector<double> trigger_boundaries(const TriggerModel& m, std::size_t axis, double lo, double hi) {
+std::vector<double> trigger_boundaries(const TriggerModel& m, std::size_t axis, double lo, double hi, bool bounded) {
   validate(m);
   COG_REQUIRE(std::isfinite(lo) && std::isfinite(hi) && lo < hi, "trigger boundaries: need lo < hi");
   const std::size_t j = claimed_index(m, axis);
   std::vector<double> out;
   const int n = 2000;
-  double x0 = lo, f0 = log_ratio_at(m, j, lo);
+  double x0 = lo, f0 = log_ratio_at(m, j, lo, bounded);
   for (int i = 1; i <= n; ++i) {
-    const double x1 = lo + (hi - lo) * i / n, f1 = log_ratio_at(m, j, x1);
+    const double x1 = lo + (hi - lo) * i / n, f1 = log_ratio_at(m, j, x1, bounded);
     if ((f0 < 0) != (f1 < 0)) {
       double a = x0, b = x1, fa = f0;
       for (int it = 0; it < 60; ++it) {
-        const double mid = 0.5 * (a + b), fm = log_ratio_at(m, j, mid);
+        const double mid = 0.5 * (a + b), fm = log_ratio_at(m, j, mid, bounded);
         if ((fa < 0) == (fm < 0)) { a = mid; fa = fm; } else b = mid;
       }
       out.push_back(0.5 * (a + b));
@@ -122,8 +124,9 @@ std::vector<double> trigger_boundaries(const TriggerModel& m, std::size_t axis, 
   return out;
 }
 
-SvgChart trigger_figure(const TriggerModel& m, std::size_t axis, double lo, double hi, const std::string& x_label) {
-  const auto bounds = trigger_boundaries(m, axis, lo, hi);  // validates
+SvgChart trigger_figure(const TriggerModel& m, std::size_t axis, double lo, double hi, const std::string& x_label,
+                        bool bounded) {
+  const auto bounds = trigger_boundaries(m, axis, lo, hi, bounded);  // validates
   const std::size_t j = claimed_index(m, axis);
   SvgChart c("Trigger model for " + m.actor, x_label, "density / probability");
   SvgSeries st{"p(s|T)", "#2ca02c", {}, false}, bg{"p(s|F)", "#d62728", {}, false}, pt{"P(T|s)", "#1f77b4", {}, false};
@@ -134,7 +137,7 @@ SvgChart trigger_figure(const TriggerModel& m, std::size_t axis, double lo, doub
     const double v = lo + (hi - lo) * i / 400;
     st.points.emplace_back(v, dens(v, m.stimulus_g.mean[j], m.stimulus_g.var[j]));
     bg.points.emplace_back(v, dens(v, m.background_g.mean[j], m.background_g.var[j]));
-    pt.points.emplace_back(v, 1.0 / (1.0 + std::exp(-log_ratio_at(m, j, v))));
+    pt.points.emplace_back(v, 1.0 / (1.0 + std::exp(-log_ratio_at(m, j, v, bounded))));
   }
   c.add(std::move(st)).add(std::move(bg)).add(std::move(pt));
   c.marker(m.stimulus_g.mean[j], "prototype");

@@ -29,11 +29,14 @@ SvgChart action_models_figure(const std::vector<ActionModel>& models, std::size_
 
 /// Fig. 7-11: along one claimed axis (full index `axis`, other claimed axes held at the
 /// stimulus mean), the stimulus and background densities and P(T|s) over [lo, hi],
-/// with markers at the decision boundaries.
-SvgChart trigger_figure(const TriggerModel& m, std::size_t axis, double lo, double hi, const std::string& x_label);
+/// with markers at the decision boundaries (bounded: as a trigger with TriggerParams::bounded).
+SvgChart trigger_figure(const TriggerModel& m, std::size_t axis, double lo, double hi, const std::string& x_label,
+                        bool bounded = false);
 
 /// The points s in [lo, hi] along `axis` (others at the stimulus mean) where P(T|s) = ½
-/// (log ratio = λ = 0), found by scanning 2000 steps and bisecting sign changes.
-std::vector<double> trigger_boundaries(const TriggerModel& m, std::size_t axis, double lo, double hi);
+/// (log ratio = λ = 0; bounded: against the background TriggerParams::bounded uses),
+/// found by scanning 2000 steps and bisecting sign changes.
+std::vector<double> trigger_boundaries(const TriggerModel& m, std::size_t axis, double lo, double hi,
+                                       bool bounded = false);
 
 }  // namespace cog::pamet

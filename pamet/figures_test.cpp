@@ -30,6 +30,16 @@ TEST(Figures, TriggerBoundariesByHand) {
   EXPECT_NEAR(b[1], (4 + disc) / 3, 1e-9);
   EXPECT_THROW(trigger_boundaries(one_d(), 0, -3, 5), InputError);  // axis not claimed
   EXPECT_THROW(trigger_boundaries(one_d(), 1, 5, -3), InputError);
+  // A stimulus broader than its background (σ_T 0.2, σ_F 0.1, means 0.7 and 0.4): raw, two
+  // boundaries (the tail below the background fires too); bounded, one at s = 0.55
+  // (trigger_model_test's BoundedCriterionClosesTheFiringRegion).
+  auto broad = one_d();
+  broad.stimulus_g = {{0.7}, {0.04}};
+  broad.background_g = {{0.4}, {0.01}};
+  EXPECT_EQ(trigger_boundaries(broad, 1, -3, 5).size(), 2u);
+  const auto one = trigger_boundaries(broad, 1, -3, 5, true);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_NEAR(one[0], 0.55, 1e-9);
 }
 
 TEST(Figures, ChartsRender) {

@@ -258,13 +258,26 @@ std::vector<double> claimed(const TriggerModel& m, const std::vector<double>& s)
 }
 }  // namespace
 
+DiagGaussian effective_background(const TriggerModel& m, const DiagGaussian& bg, bool bounded) {
+  COG_REQUIRE(bg.mean.size() == m.stimulus_g.mean.size() && bg.var.size() == bg.mean.size(),
+              "trigger: background does not match the model");
+  DiagGaussian out = bg;
+  if (bounded)
+    for (std::size_t k = 0; k < out.var.size(); ++k) out.var[k] = std::max(out.var[k], m.stimulus_g.var[k]);
+  return out;
+}
+
+double trigger_log_ratio(const TriggerModel& m, const DiagGaussian& bg, const std::vector<double>& x) {
+  return log_pdf(m.stimulus_g, x) + std::log(m.p_t) - log_pdf(bg, x) - std::log(1.0 - m.p_t);
+}
+
 TriggerEval evaluate_trigger(const TriggerParams& p, const TriggerModel& m, const DiagGaussian& bg,
                              const std::vector<double>& s) {
   validate(p);
   const auto x = claimed(m, s);
   COG_REQUIRE(bg.mean.size() == x.size(), "trigger: background does not match the model");
   TriggerEval e;
-  e.log_ratio = log_pdf(m.stimulus_g, x) + std::log(m.p_t) - log_pdf(bg, x) - std::log(1.0 - m.p_t);
+  e.log_ratio = trigger_log_ratio(m, effective_background(m, bg, p.bounded), x);
   e.p_t = 1.0 / (1.0 + std::exp(-e.log_ratio));
   e.fire = e.log_ratio > p.lambda;
   return e;

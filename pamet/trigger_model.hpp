@@ -121,6 +121,14 @@ struct TriggerParams {
   double lambda = 0.0;          // decision threshold on the log ratio
   double half_life_s = 300.0;   // background update half-life (s)
   double var_floor = 1e-6;      // background variance floor
+  // Compare against a background at least as broad as the stimulus on every axis, so the
+  // region where the trigger fires is bounded (Fig. 7-17's ellipsoid). Where p(s|T) is the
+  // broader of the two, the thesis' raw ratio grows without bound in both tails of that
+  // axis, and anything unusual enough fires: on Cog's vision, whatever the tracker roves
+  // to (the floor, a purple cube, the trainer's hand). Off by default: a touch's background
+  // is a spike at zero and its stimulus broad (the windows straddle the tap), and there
+  // the unbounded tail is the stimulus (pointing's hit rate 1.0 → 0.05 bounded).
+  bool bounded = false;
 };
 /// Throws cog::InputError unless usable.
 void validate(const TriggerParams& p);
@@ -138,6 +146,12 @@ struct TriggerEval {
   double p_t = 0;        // P(T|s) in [0, 1]
   bool fire = false;     // log_ratio > λ
 };
+/// The background a trigger compares against: bg, with each variance raised to at least
+/// the stimulus Gaussian's when bounded (see TriggerParams::bounded). Sizes must match.
+DiagGaussian effective_background(const TriggerModel& m, const DiagGaussian& bg, bool bounded);
+/// log[p(x|T)P(T) / p(x|F)P(F)] for claimed-axis values x (in axis order) against bg.
+double trigger_log_ratio(const TriggerModel& m, const DiagGaussian& bg, const std::vector<double>& x);
+
 /// Evaluates the criterion for a full-dimension stimulus s using background bg.
 TriggerEval evaluate_trigger(const TriggerParams& p, const TriggerModel& m, const DiagGaussian& bg,
                              const std::vector<double>& s);

@@ -153,6 +153,40 @@ TEST(TriggerModel, CriterionByHand) {
   EXPECT_FALSE(evaluate_trigger(strict, m, m.background_g, {1.0}).fire);
 }
 
+TEST(TriggerModel, BoundedCriterionClosesTheFiringRegion) {
+  // A stimulus broader than its background (σ_T 0.2, σ_F 0.1): raw, the log ratio
+  // −½ln(0.04) − (s − 0.7)²/0.08 + ½ln(0.01) + (s − 0.4)²/0.02 grows without bound as s
+  // leaves the background, so s = 0 (far from the stimulus at 0.7) fires. Bounded, the
+  // background's variance is raised to 0.04 and the ratio is linear with one boundary:
+  // −(s − 0.7)²/0.08 + (s − 0.4)²/0.08 = (0.6 s − 0.33)/0.08 > 0 ⇔ s > 0.55.
+  TriggerModel m;
+  m.stimulus = "s";
+  m.actor = "a";
+  m.axes = {true};
+  m.area = {0.5};
+  m.stimulus_g = {{0.7}, {0.04}};
+  m.background_g = {{0.4}, {0.01}};
+  m.p_t = 0.5;
+  const TriggerParams raw;  // the default: the thesis' criterion
+  ASSERT_FALSE(raw.bounded);
+  TriggerParams bounded;
+  bounded.bounded = true;
+  const double raw_at_0 = -0.5 * std::log(0.04) - 0.49 / 0.08 + 0.5 * std::log(0.01) + 0.16 / 0.02;
+  EXPECT_NEAR(evaluate_trigger(raw, m, m.background_g, {0.0}).log_ratio, raw_at_0, 1e-12);
+  EXPECT_TRUE(evaluate_trigger(raw, m, m.background_g, {0.0}).fire);
+  EXPECT_NEAR(evaluate_trigger(bounded, m, m.background_g, {0.0}).log_ratio, -0.33 / 0.08, 1e-12);
+  EXPECT_FALSE(evaluate_trigger(bounded, m, m.background_g, {0.0}).fire);
+  EXPECT_FALSE(evaluate_trigger(bounded, m, m.background_g, {0.54}).fire);
+  EXPECT_TRUE(evaluate_trigger(bounded, m, m.background_g, {0.56}).fire);
+  EXPECT_TRUE(evaluate_trigger(bounded, m, m.background_g, {0.7}).fire);
+  // A background already broader than the stimulus is left as it is.
+  const auto wide = effective_background(m, DiagGaussian{{0.4}, {0.09}}, true);
+  EXPECT_DOUBLE_EQ(wide.var[0], 0.09);
+  EXPECT_DOUBLE_EQ(effective_background(m, m.background_g, true).var[0], 0.04);
+  EXPECT_DOUBLE_EQ(effective_background(m, m.background_g, false).var[0], 0.01);
+  EXPECT_THROW(effective_background(m, DiagGaussian{{0.4, 0.1}, {0.01, 0.01}}, true), InputError);
+}
+
 TEST(TriggerModel, BackgroundHalfLife) {
   TriggerModel m;
   m.stimulus = "s";

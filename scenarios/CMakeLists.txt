@@ -16,4 +16,4 @@ cog_library(cog_scenarios SOURCES runner.cpp trainer.cpp scenario_body.cpp exper
   DEPS cog_pamet_modules cog_devices_modules cog_meso_modules cog_perception_modules cog_scenario_proto cog_persistence
        nlohmann_json::nlohmann_json)
 target_compile_definitions(cog_scenarios PRIVATE COG_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-cog_test(scenarios_test SOURCES scenarios_test.cpp scenario_body_test.cpp DEPS cog_scenarios TIMEOUT 900)
+cog_test(scenarios_test SOURCES scenarios_test.cpp scenario_body_test.cpp trainer_test.cpp DEPS cog_scenarios TIMEOUT 900)

@@ -111,6 +111,8 @@ void validate(const Scenario& s) {
       } else if (r.has_guide()) {
         validate_posture(r.guide().posture(), where);
         if (r.guide().has_posture_end()) validate_posture(r.guide().posture_end(), where);
+        if (!r.guide().only_after().empty()) object_features(r.guide().only_after());
+        COG_REQUIRE(r.guide().only_after().empty() || r.guide().after_action(), where << ": only_after needs after_action");
         COG_REQUIRE(std::isfinite(r.guide().stretch_rad()) && r.guide().stretch_rad() >= 0, where << ": stretch_rad must be >= 0");
         COG_REQUIRE(r.guide().stretch_rad() == 0 || (r.guide().after_action() && r.guide().has_posture_end()),
                     where << ": stretch_rad needs after_action and posture_end");
@@ -525,7 +527,9 @@ void write_report(const Run& run, const nlohmann::json& result, const std::strin
   for (const auto& [n, t] : reg.triggers) {
     const auto ax = claimed_axes(t.model.axes);
     if (ax.empty()) continue;
-    add(trigger_figure(t.model, ax[0], -0.2, 1.2, "stimulus axis " + std::to_string(ax[0])),
+    const auto b = run.params.find("proto-trigger-modeller.child.child.bounded");
+    const bool bounded = b != run.params.end() && b->second == "1";
+    add(trigger_figure(t.model, ax[0], -0.2, 1.2, "stimulus axis " + std::to_string(ax[0]), bounded),
         "trigger_" + std::to_string(k++) + ".svg", "Fig. 7-11: trigger " + n + " (" + t.model.stimulus + ")");
   }
   std::ofstream f(path);
@@ -725,7 +729,10 @@ nlohmann::json run_scenario(const Scenario& file, const ScenarioOptions& o) {
   nlohmann::json triggers = nlohmann::json::array();
   for (const auto& [n, t] : run.reg->triggers)
     triggers.push_back({{"name", n}, {"actor", t.actor}, {"stimulus", t.stimulus_ref}, {"axes", claimed_axes(t.model.axes)},
-                        {"lag_s", t.model.lag_s}, {"firings", t.firings}});
+                        {"lag_s", t.model.lag_s}, {"firings", t.firings}, {"p_t", t.model.p_t},
+                        {"stimulus_mean", t.model.stimulus_g.mean}, {"stimulus_var", t.model.stimulus_g.var},
+                        {"background_mean", t.model.background_g.mean}, {"background_var", t.model.background_g.var},
+                        {"merges", t.model.merges}});
   result["triggers"] = triggers;
   nlohmann::json modellers = nlohmann::json::array();
   for (const auto& [n, d] : run.reg->mover_diag)

@@ -107,6 +107,13 @@ void ScenarioTrainer::present(const std::string& object, double from, double dur
   showing_.push_back({object, from, from + duration, false});
 }
 
+bool ScenarioTrainer::shown_within(const std::string& object, double t, double window_s) const {
+  const double win = window_s > 0 ? window_s : 5.0;
+  for (const auto& s : showing_)
+    if (s.object == object && s.from <= t && s.from > t - win) return true;
+  return false;
+}
+
 TrainerOutput ScenarioTrainer::step(const TrainerInput& in) {
   const double t = in.t;
   TrainerOutput out;
@@ -148,12 +155,7 @@ TrainerOutput ScenarioTrainer::step(const TrainerInput& in) {
         bool ok = t >= cooldown_until_ && near && t - since >= rp.dwell_s();
         if (ok && rp.only_when_acting()) ok = t - last_acting_t_ < 2.0;
         if (ok && rp.after_action()) ok = !acting && t - last_acting_t_ < 2.0;
-        if (ok && !rp.only_after().empty()) {
-          const double win = rp.cue_window_s() > 0 ? rp.cue_window_s() : 5.0;
-          bool shown = false;
-          for (const auto& s : showing_) shown = shown || (s.object == rp.only_after() && s.from <= t && s.from > t - win);
-          ok = shown;
-        }
+        if (ok && !rp.only_after().empty()) ok = shown_within(rp.only_after(), t, rp.cue_window_s());
         if (ok && touch(rp.touch(), true, t)) cooldown_until_ = t + (rp.cooldown_s() > 0 ? rp.cooldown_s() : 5.0);
       } else if (r.has_periodic_touch()) {
         const auto& pt = r.periodic_touch();
@@ -170,7 +172,8 @@ TrainerOutput ScenarioTrainer::step(const TrainerInput& in) {
         // catch the way back.
         const double let_go = move + hold + touch_duration(g.touch());
         auto& posture = guide_target_[static_cast<std::size_t>(i)];
-        if (g.after_action() && end && !(t >= guide_next_[i] && t < guide_next_[i] + let_go)) {
+        const bool cued = g.only_after().empty() || shown_within(g.only_after(), t, g.cue_window_s());
+        if (g.after_action() && end && cued && !(t >= guide_next_[i] && t < guide_next_[i] + let_go)) {
           guide_next_[i] = t;  // the action just ended: take the arm from here
           posture = g.posture();
           const auto& q = g.posture().group() == "hand" ? in.hand : in.arm;

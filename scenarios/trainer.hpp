@@ -78,6 +78,8 @@ class ScenarioTrainer : public TrainerHook {
   struct Touching { std::vector<std::size_t> channels; double level, until; };
   bool touch(const scenario::Touch& t, bool reward, double now);
   void present(const std::string& object, double from, double duration, double now);
+  /// Whether object came into view in (t − window_s, t] (window_s <= 0: 5 s).
+  bool shown_within(const std::string& object, double t, double window_s) const;
   Rng rng_;
   std::shared_ptr<ModelRegistry> reg_;
   scenario::Phase phase_;

@@ -131,6 +131,9 @@ TriggerParams trigger_params(const msg::ModuleSpec& s) {
   p.lambda = param_double(s, "lambda", p.lambda);
   p.half_life_s = param_double(s, "half_life_s", p.half_life_s);
   p.var_floor = param_double(s, "var_floor", p.var_floor);
+  const long bounded = param_int(s, "bounded", p.bounded ? 1 : 0);
+  COG_REQUIRE(bounded == 0 || bounded == 1, s.name() << ": bounded must be 0 or 1, got " << bounded);
+  p.bounded = bounded == 1;
   validate(p);
   return p;
 }

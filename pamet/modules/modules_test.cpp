@@ -241,7 +241,8 @@ TEST(PametModules, BadParametersAreRefusedAndChangeNothing) {
   EXPECT_FALSE(floor.ok());
   EXPECT_NE(floor.error().find("var_floor"), std::string::npos) << floor.error();
   for (const auto& [kind, key, value] : std::vector<std::tuple<std::string, std::string, std::string>>{
-           {"pamet/trigger", "var_floor", "-1"}, {"pamet/mover-modeller", "saturation_margin", "0.7"}}) {
+           {"pamet/trigger", "var_floor", "-1"}, {"pamet/trigger", "bounded", "2"},
+           {"pamet/mover-modeller", "saturation_margin", "0.7"}}) {
     const auto r = f.rt.spawn(kind, "x", {{key, value}});
     EXPECT_FALSE(r.ok());
     EXPECT_NE(r.error().find(key), std::string::npos) << kind << ": " << r.error();
