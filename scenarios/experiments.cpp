@@ -59,6 +59,8 @@ const std::vector<std::tuple<std::string, std::string, Criteria>>& table() {
        {{"hit_rate", ">=", 0.95}, {"false_rate", "<=", 0.05}, {"rewards", ">", 0}}},
       {"visual-triggers", "§7.2-7.3: a red ball triggers the action, a green tube does not",
        {{"correct_rate", ">=", 0.9}, {"wrong_rate", "<=", 0.05}}},
+      {"toys", "§7.3, Figs. 7-13 to 7-18: a red ball triggers outward, a green tube forward (two postures, two triggers)",
+       {{"correct_rate", ">=", 0.9}, {"wrong_rate", "<=", 0.05}}},
       {"postures", "§7.3: two guided-and-rewarded postures become two action models and actors",
        {{"actors_near_forward", ">=", 1}, {"actors_near_up", ">=", 1}}},
       {"shaping", "§7.3, Fig. 7-20: forward reshaped into forward-and-up in stages, the green tube still triggering it",
@@ -72,7 +74,7 @@ const std::vector<std::tuple<std::string, std::string, Criteria>>& table() {
 void register_pamet_experiments(ExperimentRegistry& reg) {
   for (const auto& [name, desc, crit] : table())
     reg.add({name, desc, [name = name, crit = crit](const ExperimentContext& c) { return run_named(name, c, crit); }});
-  reg.add({"curriculum", "chapter 7 in order: movers, pointing, visual-triggers, postures, shaping (each a fresh robot)",
+  reg.add({"curriculum", "chapter 7 in order: movers, pointing, visual-triggers, toys, postures, shaping (each a fresh robot)",
            [](const ExperimentContext& c) {
              nlohmann::json out = nlohmann::json::object();
              for (const auto& [name, desc, crit] : table()) out[name] = run_named(name, c, crit);

@@ -112,7 +112,8 @@ void validate(const Scenario& s) {
         validate_posture(r.guide().posture(), where);
         if (r.guide().has_posture_end()) validate_posture(r.guide().posture_end(), where);
         if (!r.guide().only_after().empty()) object_features(r.guide().only_after());
-        COG_REQUIRE(r.guide().only_after().empty() || r.guide().after_action(), where << ": only_after needs after_action");
+        COG_REQUIRE((r.guide().only_after().empty() && !r.guide().ended_near()) || r.guide().after_action(),
+                    where << ": only_after and ended_near need after_action");
         COG_REQUIRE(std::isfinite(r.guide().stretch_rad()) && r.guide().stretch_rad() >= 0, where << ": stretch_rad must be >= 0");
         COG_REQUIRE(r.guide().stretch_rad() == 0 || (r.guide().after_action() && r.guide().has_posture_end()),
                     where << ": stretch_rad needs after_action and posture_end");
@@ -128,12 +129,14 @@ void validate(const Scenario& s) {
       }
     }
   }
-  std::set<std::string> names;
+  std::set<std::string> names, follows;
   for (const auto& m : s.measurements()) {
     COG_REQUIRE(!m.name().empty() && names.insert(m.name()).second, "scenario: measurements need distinct names ('" << m.name() << "')");
     COG_REQUIRE(m.phase().empty() || phases.count(m.phase()), "measurement " << m.name() << ": unknown phase '" << m.phase() << "'");
-    if (m.has_follows()) validate_posture(m.follows().posture(), "measurement " + m.name());
-    else if (m.has_spontaneous()) validate_posture(m.spontaneous().posture(), "measurement " + m.name());
+    if (m.has_follows()) {
+      validate_posture(m.follows().posture(), "measurement " + m.name());
+      follows.insert(m.name());
+    } else if (m.has_spontaneous()) validate_posture(m.spontaneous().posture(), "measurement " + m.name());
     else if (m.has_actors_near()) validate_posture(m.actors_near().posture(), "measurement " + m.name());
     else if (m.has_count()) {
       static const std::set<std::string> ok{"rewards", "presentations", "controllers", "actors", "triggers",
@@ -141,6 +144,11 @@ void validate(const Scenario& s) {
       COG_REQUIRE(ok.count(m.count().what()), "measurement " << m.name() << ": unknown count '" << m.count().what() << "'");
     } else if (m.has_mover_r2()) {
       COG_REQUIRE(m.mover_r2().state() == "arm" || m.mover_r2().state() == "hand", "measurement " << m.name() << ": state arm or hand");
+    } else if (m.has_pooled()) {
+      COG_REQUIRE(m.pooled().of_size() > 0, "measurement " << m.name() << ": pooled needs of");
+      for (const auto& o : m.pooled().of())
+        COG_REQUIRE(follows.count(o), "measurement " << m.name() << ": pooled's '" << o
+                                                       << "' is not a follows measurement named before it");
     } else if (!m.has_goal_shift() && !m.has_onsets()) {
       COG_REQUIRE(false, "measurement " << m.name() << ": no kind");
     }
@@ -305,8 +313,18 @@ double measure(const Run& run, const scenario::Measurement& m, nlohmann::json& e
       hits += std::any_of(ent.begin(), ent.end(), [&](double x) { return x >= e.t && x <= e.t + within; });
     }
     extra[m.name() + "_n"] = n;
+    extra[m.name() + "_hits"] = hits;
     extra[m.name() + "_already"] = already;
     return n ? static_cast<double>(hits) / n : 0.0;
+  }
+  if (m.has_pooled()) {  // validate() checked that each is a follows measurement before it
+    double n = 0, hits = 0;
+    for (const auto& o : m.pooled().of()) {
+      n += extra.at(o + "_n").get<double>();
+      hits += extra.at(o + "_hits").get<double>();
+    }
+    extra[m.name() + "_n"] = n;
+    return n > 0 ? hits / n : 0.0;
   }
   if (m.has_onsets()) {
     const double within = m.onsets().within_s() > 0 ? m.onsets().within_s() : 5.0;

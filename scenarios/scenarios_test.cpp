@@ -64,6 +64,22 @@ TEST(Scenario, BadInputIsRefusedWithAClearLine) {
   EXPECT_THROW(parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 rules { reward_at_posture { posture { "
                               "group: \"hand\" joints: [0, 0] } dwell_s: -1 } } }"),
                InputError);
+  // only_after and ended_near qualify after_action; only_after names a toy; pooled pools follows measurements named before it.
+  EXPECT_THROW(parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 rules { guide { posture { group: \"arm\" "
+                              "joints: [0, 0, 0, 0, 0, 0] } ended_near: true } } }"),
+               InputError);
+  EXPECT_THROW(parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 rules { guide { posture { group: \"arm\" "
+                              "joints: [0, 0, 0, 0, 0, 0] } after_action: true only_after: \"cat\" } } }"),
+               InputError);
+  const std::string follows = "measurements { name: \"f\" follows { posture { group: \"hand\" joints: [0, 0] } stimulus: \"tap\" } } ";
+  EXPECT_THROW(parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 } measurements { name: \"m\" pooled { of: \"f\" } } " +
+                              follows),
+               InputError);
+  EXPECT_THROW(parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 } " + follows +
+                              "measurements { name: \"m\" pooled { } }"),
+               InputError);
+  EXPECT_NO_THROW(parse_scenario("name: \"x\" phases { name: \"p\" duration_s: 1 } " + follows +
+                                 "measurements { name: \"m\" pooled { of: \"f\" } }"));
   {
     ScenarioOptions o;
     o.body = "cog";
@@ -193,6 +209,21 @@ TEST(Experiments, VisualTriggersFast) {
   EXPECT_GE(j["correct_rate"].get<double>(), 0.9);
   EXPECT_LE(j["wrong_rate"].get<double>(), 0.05);
   EXPECT_GT(j["counts"]["correct_rate_n"].get<int>(), 5);
+}
+TEST(Experiments, ToysFast) {
+  // Two postures, two triggers: the ball brings outward, the tube forward, and not the other.
+  const auto j = run_fast("toys");
+  SCOPED_TRACE(j.dump(2));
+  EXPECT_GE(j["correct_rate"].get<double>(), 0.9);
+  EXPECT_LE(j["wrong_rate"].get<double>(), 0.05);
+  EXPECT_EQ(j["learned"]["triggers"].get<int>(), 2);
+  const auto& c = j["counts"];
+  EXPECT_GT(c["ball_outward_n"].get<int>(), 5);
+  EXPECT_GT(c["tube_forward_n"].get<int>(), 5);
+  EXPECT_EQ(c["correct_rate_n"].get<double>(), c["ball_outward_n"].get<double>() + c["tube_forward_n"].get<double>());
+  EXPECT_DOUBLE_EQ(j["correct_rate"].get<double>(),
+                   (c["ball_outward_hits"].get<double>() + c["tube_forward_hits"].get<double>()) /
+                       c["correct_rate_n"].get<double>());
 }
 TEST(Experiments, PosturesFast) {
   const auto j = run_fast("postures");

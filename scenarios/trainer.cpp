@@ -173,7 +173,8 @@ TrainerOutput ScenarioTrainer::step(const TrainerInput& in) {
         const double let_go = move + hold + touch_duration(g.touch());
         auto& posture = guide_target_[static_cast<std::size_t>(i)];
         const bool cued = g.only_after().empty() || shown_within(g.only_after(), t, g.cue_window_s());
-        if (g.after_action() && end && cued && !(t >= guide_next_[i] && t < guide_next_[i] + let_go)) {
+        const bool wanted = !g.ended_near() || near_posture(g.posture(), g.posture().group() == "hand" ? in.hand : in.arm);
+        if (g.after_action() && end && cued && wanted && !(t >= guide_next_[i] && t < guide_next_[i] + let_go)) {
           guide_next_[i] = t;  // the action just ended: take the arm from here
           posture = g.posture();
           const auto& q = g.posture().group() == "hand" ? in.hand : in.arm;

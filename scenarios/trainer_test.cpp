@@ -1,5 +1,6 @@
 // The scenario trainer against a scripted effector, without a body: a guide rule with
-// after_action and only_after rewards an action only when its cue was shown with it.
+// after_action and only_after rewards an action only when its cue was shown with it; with
+// ended_near only an action that ended at the posture (and a WITH_REWARD toy comes along).
 #include "scenarios/trainer.hpp"
 
 #include <gtest/gtest.h>
@@ -40,11 +41,12 @@ int count(const ScenarioTrainer& tr, const std::string& kind) {
   return n;
 }
 
-// One action from t0 to t0 + 3 s, then 5 s of quiet, stepping the trainer at 50 Hz.
-void act_once(ScenarioTrainer& tr, ModelRegistry& reg, double t0) {
+// One action from t0 to t0 + 3 s that leaves the arm at `arm`, then 5 s of quiet,
+// stepping the trainer at 50 Hz.
+void act_once(ScenarioTrainer& tr, ModelRegistry& reg, double t0, std::vector<double> arm = std::vector<double>(6, 0.0)) {
   for (double t = t0; t < t0 + 8; t += 0.02) {
     reg.actors["_PCA/0x1"].active = t < t0 + 3;
-    tr.step({t, std::vector<double>(6, 0.0), std::vector<double>(2, 0.0)});
+    tr.step({t, arm, std::vector<double>(2, 0.0)});
   }
 }
 
@@ -67,6 +69,30 @@ TEST(ScenarioTrainer, RewardsOnlyTheActionsItCued) {
   EXPECT_EQ(fx->guides, 1);
   EXPECT_EQ(count(tr, "guide"), 1);
   EXPECT_EQ(count(tr, "reward"), 1);
+}
+
+TEST(ScenarioTrainer, EndedNearRewardsOnlyTheActionItTeaches) {
+  scenario::Phase p;
+  ASSERT_TRUE(google::protobuf::TextFormat::ParseFromString(R"pb(
+    name: "ball" duration_s: 100
+    rules { guide { posture { group: "arm" joints: [-0.4, 0.5, 0, 0.3, 0, 0] axes: [0, 1, 3] } after_action: true
+                    ended_near: true move_s: 0.5 hold_s: 1 } }
+    rules { present { object: "red_ball" when: WITH_REWARD duration_s: 2 } })pb", &p));
+  auto reg = std::make_shared<ModelRegistry>();
+  reg->actors["_PCA/0x1"] = {};
+  ScenarioTrainer tr(1, reg);
+  auto fx = std::make_shared<ScriptedEffector>();
+  tr.set_effector(fx);
+  tr.begin_phase(0, p, 0.0, 100.0);
+  act_once(tr, *reg, 1.0, {0.5, 0, 0, 0.7, 0, 0});  // ended forward: not the posture taught
+  EXPECT_EQ(fx->guides, 0);
+  EXPECT_EQ(count(tr, "reward"), 0);
+  EXPECT_EQ(fx->shows, 0);
+  act_once(tr, *reg, 10.0, {-0.4, 0.5, 0.2, 0.3, 0, 0});  // ended outward (axis 2 is not the posture's)
+  EXPECT_EQ(fx->guides, 1);
+  EXPECT_EQ(count(tr, "reward"), 1);
+  EXPECT_EQ(fx->shows, 1);  // the ball comes with the squeeze
+  EXPECT_EQ(count(tr, "present:red_ball"), 1);
 }
 
 }  // namespace
