@@ -1,10 +1,16 @@
-// `cog demo`: the main job. Runs the chapter-7 curriculum when pamet registers it (the
-// experiment "curriculum"); before that, it boots a node with the example network in
-// virtual time, prints sok space, and runs the meso reproductions.
+// `cog demo [--body B] [--db DIR] [--out DIR] [--seed S] [--jobs N] [--json]`: the main
+// job. Runs the chapter-7 curriculum when pamet registers it (the experiment
+// "curriculum"), each stage a `cog experiment` child process, in parallel lanes
+// (apps/demo_runner.hpp); before that, it booted a node with the example network in
+// virtual time, printed sok space, and ran the meso reproductions.
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +18,8 @@
 #include "actors/runtime.hpp"
 #include "apps/cli_args.hpp"
 #include "apps/commands.hpp"
+#include "apps/demo_runner.hpp"
+#include "apps/demo_schedule.hpp"
 #include "common/check.hpp"
 
 namespace cog::apps {
@@ -43,100 +51,108 @@ int example_demo(std::uint64_t seed) {
   return 0;
 }
 
-// One row per curriculum stage: its criteria, rewards given, robot time, report.
-void print_summary(const nlohmann::json& j) {
-  std::cout << "\nchapter-7 curriculum summary\n";
-  std::printf("  %-20s %-10s %-10s %8s %10s  %s\n", "stage", "body", "criteria", "rewards", "robot_s", "metrics");
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    if (!it->is_object()) continue;
-    const auto& st = *it;
-    int pass = 0, total = 0;
-    if (st.contains("criteria"))
-      for (auto c = st["criteria"].begin(); c != st["criteria"].end(); ++c) {
-        ++total;
-        pass += c->get<bool>() ? 1 : 0;
-      }
-    std::string metrics;
-    for (const char* k : {"precision", "recall", "elbow_r2", "thumb_r2", "hit_rate", "false_rate", "correct_rate",
-                          "wrong_rate", "raise_rad", "triggered"})
-      if (st.contains(k) && st[k].is_number()) {
-        char buf[48];
-        std::snprintf(buf, sizeof buf, "%s%s=%.3g", metrics.empty() ? "" : " ", k, st[k].get<double>());
-        metrics += buf;
-      }
-    const double rewards = st.contains("rewards") && st["rewards"].is_number() ? st["rewards"].get<double>() : 0;
-    const double robot_s = st.contains("robot_time_s") ? st["robot_time_s"].get<double>() : 0;
-    const std::string body = st.contains("body") && st["body"].is_string() ? st["body"].get<std::string>() : "?";
-    std::printf("  %-20s %-10s %3d/%-6d %8.0f %10.0f  %s\n", it.key().c_str(), body.c_str(), pass, total, rewards,
-                robot_s, metrics.c_str());
-    if (st.contains("report")) std::cout << "  " << std::string(20, ' ') << " report: " << st["report"].get<std::string>() << "\n";
-    if (st.contains("db"))
-      std::cout << "  " << std::string(20, ' ') << " checkpoint: " << st["db"]["dir"].get<std::string>() << " id "
-                << st["db"]["checkpoint_id"].dump() << "\n";
-  }
+// A row of the stage table: its key, which experiment, on the simulated Cog or not, fast
+// or full, and its wall time measured on a 2-core machine as one of two lanes (s; the
+// scheduler's cost).
+struct StageSpec {
+  std::string key, experiment;
+  bool on_cog = false, fast = false;
+  double expected_s = 0;
+};
+
+// The stand-in curriculum at full length, in the thesis' order.
+std::vector<StageSpec> curriculum_stages() {
+  return {{"movers", "movers", false, false, 20},
+          {"pointing", "pointing", false, false, 6},
+          {"visual-triggers", "visual-triggers", false, false, 6},
+          {"postures", "postures", false, false, 4},
+          {"shaping", "shaping", false, false, 7}};
 }
+
+// Without --body: the simulated Cog (MuJoCo, meso's muscles, touch on its FSR pads, vision)
+// runs the curriculum, pointing at full length and the rest in their fast variants; then
+// the stand-in curriculum. With --body: the stand-in curriculum's stages on that body.
+std::vector<StageSpec> stage_table(bool with_cog) {
+  std::vector<StageSpec> t;
+  if (with_cog)
+    t = {{"movers (Cog, fast)", "movers", true, true, 55},
+         {"pointing (Cog)", "pointing", true, false, 123},
+         {"postures (Cog, fast)", "postures", true, true, 42},
+         {"visual-triggers (Cog, fast)", "visual-triggers", true, true, 300},
+         {"shaping (Cog, fast)", "shaping", true, true, 300}};
+  for (auto& st : curriculum_stages()) t.push_back(st);
+  return t;
+}
+
+// Where a demo's children write: figures, reports, checkpoints.
+struct DemoDirs {
+  std::string out, db, body;
+  std::uint64_t seed = 1;
+};
+
+// The child's command line: `experiment NAME --json --seed S [--fast] [--body B] --out DIR [--db DIR]`.
+std::vector<std::string> child_args(const StageSpec& st, const DemoDirs& d) {
+  std::vector<std::string> a{"experiment", st.experiment, "--json", "--seed", std::to_string(d.seed)};
+  if (st.fast) a.push_back("--fast");
+  const std::string body = st.on_cog ? "cog" : d.body;
+  if (!body.empty()) a.insert(a.end(), {"--body", body});
+  a.insert(a.end(), {"--out", st.on_cog ? d.out + "/cog" : d.out});
+  if (!d.db.empty()) a.insert(a.end(), {"--db", st.on_cog ? d.db + "/cog" : d.db});
+  return a;
+}
+
+// Without pamet's curriculum: the example network, then every reproduction in this process.
+int reproductions_demo(const ExperimentRegistry& reg, const DemoDirs& d) {
+  example_demo(d.seed);
+  std::cout << "\nthesis reproductions:\n";
+  ExperimentContext ctx;
+  ctx.seed = d.seed;
+  ctx.out_dir = d.out;
+  ctx.db = d.db;
+  ctx.body = d.body;
+  for (const auto& n : reg.names()) std::cout << "  " << n << ": " << reg.get(n).run(ctx).dump() << "\n";
+  return 0;
+}
+
+// This executable, for the children: /proc/self/exe, else argv[0].
+std::string self_binary(const char* argv0) {
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+  return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : std::string(argv0);
+}
+
+// The number of online CPUs (-1 when unknown).
+long online_cpus() { return sysconf(_SC_NPROCESSORS_ONLN); }
 
 }  // namespace
 
 int cmd_demo(int argc, char** argv) {
-  Args args(argc, argv, 2, {"json"}, {"seed", "out", "db", "body"});
-  const auto seed = static_cast<std::uint64_t>(args.get_int("seed", 1));
+  Args args(argc, argv, 2, {"json"}, {"seed", "out", "db", "body", "jobs"});
   const auto t0 = std::chrono::steady_clock::now();  // the demo's wall time, for the summary only
+  const char* bin = std::getenv("COG_BINARY_DIR");
+  DemoDirs dirs;
+  dirs.seed = static_cast<std::uint64_t>(args.get_int("seed", 1));
+  dirs.out = args.get("out", std::string(bin ? bin : "build") + "/experiments");
+  dirs.db = args.get("db", std::string(bin ? bin : "build") + "/demo-checkpoints");  // one RocksDB per stage
+  dirs.body = args.get("body", "");
   ExperimentRegistry reg;
   register_all_experiments(reg);
-  const char* bin = std::getenv("COG_BINARY_DIR");
-  ExperimentContext ctx;
-  ctx.seed = seed;
-  ctx.out_dir = args.get("out", std::string(bin ? bin : "build") + "/experiments");
-  ctx.db = args.get("db", std::string(bin ? bin : "build") + "/demo-checkpoints");  // one RocksDB per stage
-  ctx.body = args.get("body", "");
   const auto names = reg.names();
-  if (std::find(names.begin(), names.end(), "curriculum") != names.end()) {
-    // The curriculum's stages, one by one with a progress line each. Without --body the
-    // demo first runs the simulated Cog (MuJoCo, meso's muscles, touch on its FSR pads):
-    // it discovers its movers (fast variant), learns to point on a touch and learns the
-    // postures it is guided to (full length); then every stage runs at full length on
-    // each scenario file's body.
-    struct Stage {
-      std::string key, experiment;
-      ExperimentContext ctx;
-    };
-    std::vector<Stage> stages;
-    if (ctx.body.empty()) {
-      ExperimentContext on_cog = ctx;
-      on_cog.body = "cog";
-      on_cog.fast = true;
-      on_cog.out_dir = ctx.out_dir + "/cog";
-      on_cog.db = ctx.db.empty() ? "" : ctx.db + "/cog";
-      stages.push_back({"movers (Cog, fast)", "movers", on_cog});
-      on_cog.fast = false;
-      stages.push_back({"pointing (Cog)", "pointing", on_cog});
-      stages.push_back({"postures (Cog)", "postures", on_cog});
-    }
-    for (const char* stage : {"movers", "pointing", "visual-triggers", "postures", "shaping"})
-      stages.push_back({stage, stage, ctx});
-    nlohmann::json j = nlohmann::json::object();
-    for (const auto& st : stages) {
-      const auto s0 = std::chrono::steady_clock::now();
-      std::cout << "[demo] " << st.key << ": " << reg.get(st.experiment).description << " ..." << std::flush;
-      j[st.key] = reg.get(st.experiment).run(st.ctx);
-      std::cout << " done in " << std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count()
-                << " s (body " << j[st.key].value("body", std::string("?")) << ", robot time "
-                << j[st.key].value("robot_time_s", 0.0) << " s)" << std::endl;
-    }
-    if (args.flag("json")) std::cout << j.dump(2) << "\n";
-    print_summary(j);
-  } else {
-    example_demo(seed);
-    std::cout << "\nthesis reproductions:\n";
-    for (const auto& n : names) {
-      const auto j = reg.get(n).run(ctx);
-      std::cout << "  " << n << ": " << j.dump() << "\n";
-    }
-  }
+  if (std::find(names.begin(), names.end(), "curriculum") == names.end()) return reproductions_demo(reg, dirs);
+  std::vector<ChildStage> stages;
+  for (const auto& st : stage_table(dirs.body.empty()))
+    stages.push_back({st.key, reg.get(st.experiment).description, child_args(st, dirs), st.expected_s});
+  const std::optional<long> jobs = args.has("jobs") ? std::optional<long>(args.get_int("jobs", 0)) : std::nullopt;
+  const int lanes = lane_count(jobs, online_cpus(), stages.size());
+  std::vector<double> cost;
+  for (const auto& st : stages) cost.push_back(st.expected_s);
+  std::cout << "[demo] " << stages.size() << " stages in " << lanes << " lane" << (lanes == 1 ? "" : "s")
+            << ", longest first (expected about " << static_cast<long>(plan_wall_s(plan_lanes(cost, lanes)))
+            << " s); each a `cog experiment` child, its JSON and log under " << dirs.out << "/demo" << std::endl;
+  const int status = run_demo(self_binary(argv[0]), stages, lanes, dirs.out + "/demo", args.flag("json"), std::cout);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "demo finished in " << wall << " s wall time; figures under " << ctx.out_dir << "\n";
-  return 0;
+  std::cout << "demo finished in " << wall << " s wall time; figures under " << dirs.out << "\n";
+  return status;
 }
 
 }  // namespace cog::apps
