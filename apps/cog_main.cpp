@@ -18,7 +18,8 @@ void usage() {
                "  sim --seed S --duration D [--digest]                the example network in virtual time\n"
                "  kinds                                               list module kinds\n"
                "  experiment NAME [--seed S] [--json]                 run a reproduction of the thesis\n"
-               "  demo                                                the main job\n"
+               "  demo [--body B] [--jobs N] [--seed S] [--out DIR] [--db DIR] [--json]\n"
+               "                                                      the main job, its stages in parallel lanes\n"
                "  scenario run FILE [--seed S] [--json] [--fast] [--db DIR]  a trainer's scenario in virtual time\n";
 }
 }  // namespace

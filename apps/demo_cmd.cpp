@@ -90,9 +90,10 @@ struct DemoDirs {
   std::uint64_t seed = 1;
 };
 
-// The child's command line: `experiment NAME --json --seed S [--fast] [--body B] --out DIR [--db DIR]`.
+// The child's command line: `experiment NAME --json --progress --seed S [--fast] [--body B]
+// --out DIR [--db DIR]` (its progress lines go to its log).
 std::vector<std::string> child_args(const StageSpec& st, const DemoDirs& d) {
-  std::vector<std::string> a{"experiment", st.experiment, "--json", "--seed", std::to_string(d.seed)};
+  std::vector<std::string> a{"experiment", st.experiment, "--json", "--progress", "--seed", std::to_string(d.seed)};
   if (st.fast) a.push_back("--fast");
   const std::string body = st.on_cog ? "cog" : d.body;
   if (!body.empty()) a.insert(a.end(), {"--body", body});
@@ -124,6 +125,15 @@ std::string self_binary(const char* argv0) {
 // The number of online CPUs (-1 when unknown).
 long online_cpus() { return sysconf(_SC_NPROCESSORS_ONLN); }
 
+// The demo's first line: how many stages in how many lanes, the expected wall time.
+void say_plan(const std::vector<ChildStage>& stages, int lanes, const std::string& dir) {
+  std::vector<double> cost;
+  for (const auto& st : stages) cost.push_back(st.expected_s);
+  std::cout << "[demo] " << stages.size() << " stages in " << lanes << " lane" << (lanes == 1 ? "" : "s")
+            << ", longest first (expected about " << static_cast<long>(plan_wall_s(plan_lanes(cost, lanes)))
+            << " s); each a `cog experiment` child, its JSON and log under " << dir << std::endl;
+}
+
 }  // namespace
 
 int cmd_demo(int argc, char** argv) {
@@ -144,11 +154,7 @@ int cmd_demo(int argc, char** argv) {
     stages.push_back({st.key, reg.get(st.experiment).description, child_args(st, dirs), st.expected_s});
   const std::optional<long> jobs = args.has("jobs") ? std::optional<long>(args.get_int("jobs", 0)) : std::nullopt;
   const int lanes = lane_count(jobs, online_cpus(), stages.size());
-  std::vector<double> cost;
-  for (const auto& st : stages) cost.push_back(st.expected_s);
-  std::cout << "[demo] " << stages.size() << " stages in " << lanes << " lane" << (lanes == 1 ? "" : "s")
-            << ", longest first (expected about " << static_cast<long>(plan_wall_s(plan_lanes(cost, lanes)))
-            << " s); each a `cog experiment` child, its JSON and log under " << dirs.out << "/demo" << std::endl;
+  say_plan(stages, lanes, dirs.out + "/demo");
   const int status = run_demo(self_binary(argv[0]), stages, lanes, dirs.out + "/demo", args.flag("json"), std::cout);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << "demo finished in " << wall << " s wall time; figures under " << dirs.out << "\n";

@@ -48,7 +48,8 @@ std::string row(const std::string& summary, const std::string& key) {
 // `cog experiment NAME` fast on the stand-in, its figures and checkpoints under `dir`.
 ChildStage stand_in(const std::string& name, double expected_s, const std::string& dir) {
   return {name, "stand-in " + name,
-          {"experiment", name, "--json", "--seed", "1", "--fast", "--out", dir + "/out", "--db", dir + "/db"}, expected_s};
+          {"experiment", name, "--json", "--progress", "--seed", "1", "--fast", "--out", dir + "/out", "--db", dir + "/db"},
+          expected_s};
 }
 
 std::vector<ChildStage> cheap_stages(const std::string& dir) {
@@ -80,6 +81,9 @@ TEST(DemoRunner, TwoLanesGiveTheResultsOfOneBitForBit) {
     const auto log = progress.str();
     EXPECT_LT(log.find("[demo] start movers"), log.find("[demo] start pointing")) << log;
     EXPECT_NE(log.find("[demo] postures done in"), std::string::npos) << log;
+    // The child's own progress lines went to its log, not to the demo's output.
+    EXPECT_NE(read_file(dir + "/demo/movers.log").find("[movers] robot time"), std::string::npos);
+    EXPECT_EQ(log.find("robot time 0 s"), std::string::npos) << log;
   }
   EXPECT_EQ(texts[0], texts[1]);
   EXPECT_EQ(results[0], results[1]);

@@ -1,4 +1,4 @@
-// `cog experiment NAME [--seed S] [--json] [--out DIR] [--fast] [--body cog|kinematic] [--db DIR]`
+// `cog experiment NAME [--seed S] [--json] [--out DIR] [--fast] [--body cog|kinematic] [--db DIR] [--progress]`
 #include <cstdlib>
 #include <iostream>
 
@@ -21,14 +21,14 @@ void print_metrics(const nlohmann::json& j, const std::string& prefix = "") {
 }  // namespace
 
 int cmd_experiment(int argc, char** argv) {
-  Args args(argc, argv, 2, {"json", "list", "fast"}, {"seed", "out", "body", "db"});
+  Args args(argc, argv, 2, {"json", "list", "fast", "progress"}, {"seed", "out", "body", "db"});
   ExperimentRegistry reg;
   register_all_experiments(reg);
   if (args.flag("list") || args.positional().empty()) {
     for (const auto& n : reg.names()) std::cout << n << "  " << reg.get(n).description << "\n";
     return args.positional().empty() && !args.flag("list") ? 2 : 0;
   }
-  COG_REQUIRE(args.positional().size() == 1, "usage: cog experiment NAME [--seed S] [--json] [--out DIR] [--fast] [--body cog|kinematic] [--db DIR]");
+  COG_REQUIRE(args.positional().size() == 1, "usage: cog experiment NAME [--seed S] [--json] [--out DIR] [--fast] [--body cog|kinematic] [--db DIR] [--progress]");
   const auto& e = reg.get(args.positional()[0]);
   ExperimentContext ctx;
   ctx.seed = static_cast<std::uint64_t>(args.get_int("seed", 1));
@@ -37,6 +37,7 @@ int cmd_experiment(int argc, char** argv) {
   ctx.fast = args.flag("fast");
   ctx.body = args.get("body", "");
   ctx.db = args.get("db", "");
+  if (args.flag("progress")) ctx.progress = &std::cerr;  // the scenario experiments' progress lines
   const auto metrics = e.run(ctx);
   if (args.flag("json")) {
     std::cout << metrics.dump(2) << std::endl;

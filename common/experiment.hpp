@@ -5,6 +5,7 @@
 // read) and writes its figures under ctx.out_dir.
 #include <cstdint>
 #include <functional>
+#include <iosfwd>
 #include <map>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@ struct ExperimentContext {
   bool fast = false;                         // the short variant used by the test suite
   std::string body;                          // pamet's experiments: "cog" | "kinematic" (empty: the file's)
   std::string db;                            // pamet's experiments: checkpoint sok space into db/<name> (empty: none)
+  std::ostream* progress = nullptr;          // pamet's experiments: progress lines as robot time passes (null: none)
 };
 
 struct Experiment {

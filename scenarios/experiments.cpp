@@ -18,6 +18,7 @@ nlohmann::json run_named(const std::string& name, const ExperimentContext& ctx,
   o.seed = ctx.seed;
   o.fast = ctx.fast;
   o.body = ctx.body;
+  o.progress = ctx.progress;
   if (!ctx.db.empty()) o.db = ctx.db + "/" + name;
   o.report_html = ctx.out_dir + "/" + name + "/report.html";
   std::filesystem::create_directories(ctx.out_dir + "/" + name);
