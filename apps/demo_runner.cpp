@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -70,17 +71,23 @@ nlohmann::json read_json(const std::string& path) {
   return j.is_object() ? j : nlohmann::json(nlohmann::json::value_t::discarded);
 }
 
-StageOutcome failed(const std::string& why, const std::string& log_path, double wall_s) {
-  return {false, {{"failed", why}, {"log", log_path}}, wall_s};
+StageOutcome failed(const std::string& why, const std::string& log_path, double wall_s, double cpu_s) {
+  return {false, {{"failed", why}, {"log", log_path}}, wall_s, cpu_s};
 }
 
-// The outcome of a child that ended with `status`: its JSON, or why it failed.
-StageOutcome outcome_of(const Running& r, int status) {
+// User + system CPU time of a reaped child (s).
+double cpu_of(const rusage& ru) {
+  const auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return s(ru.ru_utime) + s(ru.ru_stime);
+}
+
+// The outcome of a child that ended with `status` after `cpu_s` of CPU: its JSON, or why it failed.
+StageOutcome outcome_of(const Running& r, int status, double cpu_s) {
   const double wall = std::chrono::duration<double>(Clock::now() - r.t0).count();
-  if (const auto why = exit_failure(status); !why.empty()) return failed(why, r.log_path, wall);
+  if (const auto why = exit_failure(status); !why.empty()) return failed(why, r.log_path, wall, cpu_s);
   auto j = read_json(r.json_path);
-  if (j.is_discarded()) return failed("exit status 0 but its output is not a JSON object", r.log_path, wall);
-  return {true, std::move(j), wall};
+  if (j.is_discarded()) return failed("exit status 0 but its output is not a JSON object", r.log_path, wall, cpu_s);
+  return {true, std::move(j), wall, cpu_s};
 }
 
 void say_start(std::ostream& out, const ChildStage& st, const Running& r) {
@@ -88,11 +95,12 @@ void say_start(std::ostream& out, const ChildStage& st, const Running& r) {
 }
 
 void say_end(std::ostream& out, const ChildStage& st, const StageOutcome& o) {
-  char wall[32];
+  char wall[32], cpu[32];
   std::snprintf(wall, sizeof wall, "%.1f", o.wall_s);
+  std::snprintf(cpu, sizeof cpu, "%.1f", o.cpu_s);
   if (o.ok)
     out << "[demo] " << st.key << " done in " << wall << " s (body " << o.json.value("body", std::string("?"))
-        << ", robot time " << o.json.value("robot_time_s", 0.0) << " s)" << std::endl;
+        << ", robot time " << o.json.value("robot_time_s", 0.0) << " s, CPU " << cpu << " s)" << std::endl;
   else
     out << "[demo] " << st.key << " FAILED after " << wall << " s: " << o.json["failed"].get<std::string>()
         << " (log " << o.json["log"].get<std::string>() << ")" << std::endl;
@@ -172,18 +180,19 @@ std::vector<StageOutcome> run_child_stages(const std::string& binary, const std:
         running.emplace(pid, r);
         continue;
       }
-      outcomes[i] = failed(std::string("could not start ") + binary + ": " + std::strerror(-pid), r.log_path, 0);
+      outcomes[i] = failed(std::string("could not start ") + binary + ": " + std::strerror(-pid), r.log_path, 0, 0);
       say_end(progress, stages[i], outcomes[i]);
     }
     if (running.empty()) continue;
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
+    rusage ru{};
+    const pid_t pid = wait4(-1, &status, 0, &ru);
     if (pid < 0 && errno == EINTR) continue;
-    COG_CHECK(pid > 0, "run_child_stages: waitpid failed: " << std::strerror(errno));
+    COG_CHECK(pid > 0, "run_child_stages: wait4 failed: " << std::strerror(errno));
     const auto it = running.find(pid);
     if (it == running.end()) continue;  // not one of ours
     const auto i = it->second.index;
-    outcomes[i] = outcome_of(it->second, status);
+    outcomes[i] = outcome_of(it->second, status, cpu_of(ru));
     running.erase(it);
     say_end(progress, stages[i], outcomes[i]);
   }

@@ -18,11 +18,12 @@ struct ChildStage {
   double expected_s = 0;          // its expected wall time on one core (s), measured
 };
 
-/// What became of a stage: its JSON, or {"failed": why, "log": path}; and its wall time (s).
+/// What became of a stage: its JSON, or {"failed": why, "log": path}; its wall time and
+/// its child's CPU time (user + system), in s.
 struct StageOutcome {
   bool ok = false;
   nlohmann::json json;
-  double wall_s = 0;
+  double wall_s = 0, cpu_s = 0;
 };
 
 /// A stage key as a file name: lowercase letters and digits, the rest one '-'

@@ -74,6 +74,7 @@ TEST(DemoRunner, TwoLanesGiveTheResultsOfOneBitForBit) {
     for (std::size_t i = 0; i < outcomes.size(); ++i) {
       ASSERT_TRUE(outcomes[i].ok) << stages[i].key << ": " << outcomes[i].json.dump() << "\n" << progress.str();
       EXPECT_EQ(outcomes[i].json.value("body", ""), "kinematic");
+      EXPECT_GT(outcomes[i].cpu_s, 0);
       texts[lanes - 1].push_back(read_file(dir + "/demo/" + stages[i].key + ".json"));
       results[lanes - 1][stages[i].key] = outcomes[i].json;
     }
