@@ -52,8 +52,8 @@ int example_demo(std::uint64_t seed) {
 }
 
 // A row of the stage table: its key, which experiment, on the simulated Cog or not, fast
-// or full, and its wall time measured on a 2-core machine as one of two lanes (s; the
-// scheduler's cost).
+// or full, and its cost for the scheduler: the CPU time its child took in a 2-lane demo
+// on a 2-core machine (s; its wall time on a free core; `cog demo` prints it per stage).
 struct StageSpec {
   std::string key, experiment;
   bool on_cog = false, fast = false;
@@ -62,24 +62,25 @@ struct StageSpec {
 
 // The stand-in curriculum at full length, in the thesis' order.
 std::vector<StageSpec> curriculum_stages() {
-  return {{"movers", "movers", false, false, 20},
-          {"pointing", "pointing", false, false, 6},
-          {"visual-triggers", "visual-triggers", false, false, 6},
-          {"postures", "postures", false, false, 4},
-          {"shaping", "shaping", false, false, 7}};
+  return {{"movers", "movers", false, false, 14},
+          {"pointing", "pointing", false, false, 1.3},
+          {"visual-triggers", "visual-triggers", false, false, 4},
+          {"postures", "postures", false, false, 2.3},
+          {"shaping", "shaping", false, false, 4.5}};
 }
 
 // Without --body: the simulated Cog (MuJoCo, meso's muscles, touch on its FSR pads, vision)
 // runs the curriculum, pointing at full length and the rest in their fast variants; then
-// the stand-in curriculum. With --body: the stand-in curriculum's stages on that body.
+// the stand-in curriculum. With --body: the stand-in curriculum's stages on that body (at
+// the stand-in's costs: on Cog their full variants run far longer, movers most).
 std::vector<StageSpec> stage_table(bool with_cog) {
   std::vector<StageSpec> t;
   if (with_cog)
-    t = {{"movers (Cog, fast)", "movers", true, true, 55},
-         {"pointing (Cog)", "pointing", true, false, 123},
-         {"postures (Cog, fast)", "postures", true, true, 42},
-         {"visual-triggers (Cog, fast)", "visual-triggers", true, true, 300},
-         {"shaping (Cog, fast)", "shaping", true, true, 300}};
+    t = {{"movers (Cog, fast)", "movers", true, true, 59},
+         {"pointing (Cog)", "pointing", true, false, 137},
+         {"postures (Cog, fast)", "postures", true, true, 41},
+         {"visual-triggers (Cog, fast)", "visual-triggers", true, true, 351},
+         {"shaping (Cog, fast)", "shaping", true, true, 375}};
   for (auto& st : curriculum_stages()) t.push_back(st);
   return t;
 }
