@@ -5,5 +5,5 @@ add_executable(cog cog_main.cpp)
 target_link_libraries(cog PRIVATE cog_apps)
 cog_test(apps_test SOURCES cli_args_test.cpp demo_schedule_test.cpp DEPS cog_apps)
 # The demo's parallel runner with real `cog` children (stand-in experiments, seconds).
-cog_test(demo_runner_test SOURCES demo_runner_test.cpp DEPS cog_apps TIMEOUT 120)
+cog_test(demo_runner_test SOURCES demo_runner_test.cpp DEPS cog_apps)
 add_dependencies(demo_runner_test cog)

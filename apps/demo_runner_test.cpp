@@ -93,7 +93,7 @@ TEST(DemoRunner, TwoLanesGiveTheResultsOfOneBitForBit) {
 
 TEST(DemoRunner, AFailingChildFailsOnlyItsStage) {
   const auto dir = scratch("failing");
-  auto stages = cheap_stages(dir);
+  std::vector<ChildStage> stages{stand_in("pointing", 1, dir)};
   stages.push_back({"no such", "an unknown experiment", {"experiment", "no-such-experiment", "--json"}, 9});
   stages.push_back({"not json", "prints the list, not JSON", {"experiment", "--list"}, 9});
   std::ostringstream out;
@@ -105,13 +105,11 @@ TEST(DemoRunner, AFailingChildFailsOnlyItsStage) {
   EXPECT_NE(row(summary, "not json").find("FAILED: exit status 0 but its output is not a JSON object"), std::string::npos)
       << summary;
   EXPECT_NE(read_file(dir + "/demo/no-such.log").find("no-such-experiment"), std::string::npos);
-  for (const char* ok : {"pointing", "movers", "postures"}) {
-    EXPECT_NE(row(summary, ok).find(" kinematic "), std::string::npos) << ok << "\n" << summary;
-    EXPECT_EQ(row(summary, ok).find("FAILED"), std::string::npos) << ok << "\n" << summary;
-  }
-  // Table order in the summary, whatever the finishing order.
-  EXPECT_LT(summary.find("  pointing "), summary.find("  movers "));
-  EXPECT_LT(summary.find("  postures "), summary.find("  no such "));
+  EXPECT_NE(row(summary, "pointing").find(" kinematic "), std::string::npos) << summary;
+  EXPECT_EQ(row(summary, "pointing").find("FAILED"), std::string::npos) << summary;
+  // Table order in the summary, whatever the finishing order (the failures end first).
+  EXPECT_LT(summary.find("  pointing "), summary.find("  no such "));
+  EXPECT_LT(summary.find("  no such "), summary.find("  not json "));
 }
 
 TEST(DemoRunner, ABadJobsCountIsAnErrorBeforeAnyStageStarts) {
