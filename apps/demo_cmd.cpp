@@ -53,7 +53,7 @@ int example_demo(std::uint64_t seed) {
 
 // A row of the stage table: its key, which experiment, on the simulated Cog or not, fast
 // or full, and its cost for the scheduler: the CPU time its child took in a 2-lane demo
-// on a 2-core machine (s; its wall time on a free core; `cog demo` prints it per stage).
+// on an otherwise idle 2-core machine (s; `cog demo` prints it per stage).
 struct StageSpec {
   std::string key, experiment;
   bool on_cog = false, fast = false;
@@ -62,26 +62,27 @@ struct StageSpec {
 
 // The stand-in curriculum at full length, in the thesis' order.
 std::vector<StageSpec> curriculum_stages() {
-  return {{"movers", "movers", false, false, 14},
+  return {{"movers", "movers", false, false, 17},
           {"pointing", "pointing", false, false, 1.3},
-          {"visual-triggers", "visual-triggers", false, false, 4},
-          {"toys", "toys", false, false, 8},
+          {"visual-triggers", "visual-triggers", false, false, 3.7},
+          {"toys", "toys", false, false, 4.3},
           {"postures", "postures", false, false, 2.3},
-          {"shaping", "shaping", false, false, 4.5}};
+          {"shaping", "shaping", false, false, 4.3}};
 }
 
 // Without --body: the simulated Cog (MuJoCo, meso's muscles, touch on its FSR pads, vision)
-// runs the curriculum, pointing at full length and the rest in their fast variants; then
+// runs the curriculum in its fast variants (pointing full was 175 s of CPU, on the path
+// that set the demo's wall time: 578 s, against 10 minutes allowed); then
 // the stand-in curriculum. With --body: the stand-in curriculum's stages on that body (at
 // the stand-in's costs: on Cog their full variants run far longer, movers most).
 std::vector<StageSpec> stage_table(bool with_cog) {
   std::vector<StageSpec> t;
   if (with_cog)
-    t = {{"movers (Cog, fast)", "movers", true, true, 59},
-         {"pointing (Cog)", "pointing", true, false, 137},
-         {"postures (Cog, fast)", "postures", true, true, 41},
-         {"visual-triggers (Cog, fast)", "visual-triggers", true, true, 351},
-         {"shaping (Cog, fast)", "shaping", true, true, 375}};
+    t = {{"movers (Cog, fast)", "movers", true, true, 82},
+         {"pointing (Cog, fast)", "pointing", true, true, 65},
+         {"postures (Cog, fast)", "postures", true, true, 39},
+         {"visual-triggers (Cog, fast)", "visual-triggers", true, true, 391},
+         {"shaping (Cog, fast)", "shaping", true, true, 425}};
   for (auto& st : curriculum_stages()) t.push_back(st);
   return t;
 }
