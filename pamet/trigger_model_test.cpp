@@ -128,15 +128,21 @@ TEST(TriggerModel, RewardCoincidentBasis) {
   EXPECT_NEAR(an.model->stimulus_g.mean[0], 0.9, 0.08);
 }
 
-TEST(TriggerModel, CriterionByHand) {
+// A model on one axis: stimulus N(mt, vt), background N(mf, vf), prior p_t.
+TriggerModel one_axis(double mt, double vt, double mf, double vf, double p_t) {
   TriggerModel m;
   m.stimulus = "s";
   m.actor = "a";
   m.axes = {true};
   m.area = {0.5};
-  m.stimulus_g = {{1.0}, {0.25}};
-  m.background_g = {{0.0}, {1.0}};
-  m.p_t = 0.2;
+  m.stimulus_g = {{mt}, {vt}};
+  m.background_g = {{mf}, {vf}};
+  m.p_t = p_t;
+  return m;
+}
+
+TEST(TriggerModel, CriterionByHand) {
+  TriggerModel m = one_axis(1.0, 0.25, 0.0, 1.0, 0.2);
   const TriggerParams p;
   // log p(1|T) − log p(1|F) = −½ln ¼ + ½ = 1.193147; + ln(0.2/0.8) = −0.193147.
   auto e = evaluate_trigger(p, m, m.background_g, {1.0});
@@ -159,14 +165,7 @@ TEST(TriggerModel, BoundedCriterionClosesTheFiringRegion) {
   // leaves the background, so s = 0 (far from the stimulus at 0.7) fires. Bounded, the
   // background's variance is raised to 0.04 and the ratio is linear with one boundary:
   // −(s − 0.7)²/0.08 + (s − 0.4)²/0.08 = (0.6 s − 0.33)/0.08 > 0 ⇔ s > 0.55.
-  TriggerModel m;
-  m.stimulus = "s";
-  m.actor = "a";
-  m.axes = {true};
-  m.area = {0.5};
-  m.stimulus_g = {{0.7}, {0.04}};
-  m.background_g = {{0.4}, {0.01}};
-  m.p_t = 0.5;
+  const TriggerModel m = one_axis(0.7, 0.04, 0.4, 0.01, 0.5);
   const TriggerParams raw;  // the default: the thesis' criterion
   ASSERT_FALSE(raw.bounded);
   TriggerParams bounded;

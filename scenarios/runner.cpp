@@ -545,9 +545,7 @@ void write_report(const Run& run, const nlohmann::json& result, const std::strin
   for (const auto& [n, t] : reg.triggers) {
     const auto ax = claimed_axes(t.model.axes);
     if (ax.empty()) continue;
-    const auto b = run.params.find("proto-trigger-modeller.child.child.bounded");
-    const bool bounded = b != run.params.end() && b->second == "1";
-    add(trigger_figure(t.model, ax[0], -0.2, 1.2, "stimulus axis " + std::to_string(ax[0]), bounded),
+    add(trigger_figure(t.model, ax[0], -0.2, 1.2, "stimulus axis " + std::to_string(ax[0]), t.bounded),
         "trigger_" + std::to_string(k++) + ".svg", "Fig. 7-11: trigger " + n + " (" + t.model.stimulus + ")");
   }
   std::ofstream f(path);

@@ -165,6 +165,7 @@ class TriggerBody : public Body {
     if (e.fire) ctx.emit(out_, activation(ctx.now(), e.p_t));
     if (e.fire && !entry.firing) ++entry.firings;
     entry.firing = e.fire;
+    entry.bounded = p_.bounded;
     if (++n_ % 50 == 0) ctx.save_params(to_bytes(st_));
   }
 

@@ -64,8 +64,9 @@ class ModelRegistry {
   struct Actor { ActionModel model; std::uint64_t version = 1; std::string state_ref, goal_ref, controller; bool active = false;
                  double onset_t = -1, end_t = -1; int activations = 0; bool expired = false; };
   std::map<std::string, Actor> actors;                      // by actor name
+  // bounded: the trigger's TriggerParams::bounded (its criterion), set by the trigger itself.
   struct Trigger { TriggerModel model; std::uint64_t version = 1; std::string stimulus_ref, actor; int firings = 0;
-                   bool firing = false; };
+                   bool firing = false, bounded = false; };
   std::map<std::string, Trigger> triggers;                  // by trigger name
   std::vector<PametEvent> events;
   std::set<std::string> action_modelled_states;             // state refs with a position-constant modeller
