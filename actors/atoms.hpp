@@ -37,6 +37,7 @@ using hold_end_atom = caf::atom_constant<caf::atom("hold_end")>;
 using ping_atom = caf::atom_constant<caf::atom("ping")>;
 using batch_atom = caf::atom_constant<caf::atom("batch")>;      // (batch, Batch) several data messages at once
 using query_atom = caf::atom_constant<caf::atom("query")>;
+using reply_atom = caf::atom_constant<caf::atom("ctlreply")>;  // (ctlreply, incarnation, tag, ControlReply bytes) a body's control() answer
 
 /// One message for an inport, inside a batch.
 struct Delivery {

@@ -13,6 +13,7 @@
 #include "actors/payload.hpp"
 #include "actors/services.hpp"
 #include "common/rng.hpp"
+#include "messages/control.pb.h"
 #include "messages/ports.pb.h"
 
 namespace cog::actors {
@@ -46,7 +47,14 @@ class BodyContext {
   virtual void set_status(std::string status) = 0;
   /// Asks for on_timer(tag) after `delay_s` robot seconds.
   virtual void after(double delay_s, int tag) = 0;
-  /// The node's shared services (the simulated body, device drivers, ...).
+  /// Sends a control-plane request (spawn, connect, exit, find, ...) to this module's
+  /// node, as any tool would; the node's reply comes back as Body::on_reply(ctx, tag,
+  /// reply) to this body (not to a later incarnation). Requests from one body reach the
+  /// node in the order they were made.
+  virtual void control(const msg::ControlRequest& req, int tag) = 0;
+  /// The node's shared services: device handles that the glue modules of one body share
+  /// (the MuJoCo instance). Nothing else: modules reach each other through ports and
+  /// control().
   virtual Services& services() = 0;
 };
 
@@ -62,6 +70,8 @@ class Body {
   virtual void on_tick(BodyContext& ctx) {}
   /// Called for timers requested with after().
   virtual void on_timer(BodyContext& ctx, int tag) {}
+  /// Called with the node's reply to a control() request made with `tag`.
+  virtual void on_reply(BodyContext& ctx, int tag, const msg::ControlReply& reply) {}
 };
 
 /// A module's declaration: its ports and its loop rate.

@@ -9,13 +9,7 @@
 namespace cog::actors {
 
 namespace {
-
 using clock_dur = caf::actor_clock::duration_type;
-
-clock_dur seconds(double s) {
-  return std::chrono::duration_cast<clock_dur>(std::chrono::duration<double>(s));
-}
-
 }  // namespace
 
 class BodyRuntime final : public BodyContext {
@@ -90,7 +84,22 @@ class BodyRuntime final : public BodyContext {
   }
   void after(double delay_s, int tag) override {
     COG_CHECK(delay_s >= 0 && std::isfinite(delay_s), "after(" << delay_s << ")");
-    host_->delayed_send(host_, seconds(delay_s), timer_atom::value, incarnation_, tag);
+    host_->delayed_send(host_, ctx_->clock_duration(delay_s), timer_atom::value, incarnation_, tag);
+  }
+
+  void control(const msg::ControlRequest& req, int tag) override {
+    auto node = caf::actor_cast<caf::actor>(ctx_->node);
+    auto* host = host_;
+    const auto inc = incarnation_;
+    auto answer = [host, inc, tag](const std::string& error) {
+      msg::ControlReply r;
+      r.set_error(error);
+      host->send(host, reply_atom::value, inc, tag, r.SerializeAsString());
+    };
+    if (!node) return answer("no node to ask: " + spec_.name() + " runs outside a node");
+    host_->request(node, caf::infinite, control_atom::value, req.SerializeAsString())
+        .then([host, inc, tag](const std::string& bytes) { host->send(host, reply_atom::value, inc, tag, bytes); },
+              [answer](const caf::error& e) { answer("the node did not answer: " + caf::to_string(e)); });
   }
 
   Services& services() override { return *ctx_->services; }
@@ -125,7 +134,7 @@ BodyCore::BodyCore(caf::event_based_actor* host, NodeContextPtr ctx, const msg::
     : host_(host),
       decl_(std::move(decl)),
       incarnation_(incarnation),
-      period_(decl_->rate_hz > 0 ? seconds(1.0 / decl_->rate_hz) : clock_dur{0}),
+      period_(decl_->rate_hz > 0 ? ctx->clock_duration(1.0 / decl_->rate_hz) : clock_dur{0}),
       gen_(incarnation << 32),  // generations of different incarnations never meet
       running_(!suspended) {
   const ModuleKind& kind = ctx->kinds->get(spec.kind());
@@ -175,6 +184,13 @@ void BodyCore::timer(std::uint64_t incarnation, int tag) {
   run_callback([&] {
     if (running_) body_->on_timer(*rt_, tag);
   });
+}
+
+void BodyCore::reply(std::uint64_t incarnation, int tag, const std::string& bytes) {
+  if (incarnation != incarnation_) return;  // an earlier body's request
+  msg::ControlReply r;
+  if (!r.ParseFromString(bytes)) r.set_error("malformed control reply");
+  run_callback([&] { body_->on_reply(*rt_, tag, r); });
 }
 
 void BodyCore::set_routes(RouteTablePtr r) { rt_->set_routes(std::move(r)); }
@@ -228,6 +244,7 @@ caf::behavior body_actor_fun(caf::event_based_actor* self, caf::actor shell, Nod
       [=](batch_atom, Batch& b) { core->batch(b); },
       [=](tick_atom, std::uint64_t g) { core->tick(g); },
       [=](timer_atom, std::uint64_t inc, int tag) { core->timer(inc, tag); },
+      [=](reply_atom, std::uint64_t inc, int tag, const std::string& bytes) { core->reply(inc, tag, bytes); },
       [=](routes_atom, RouteTablePtr& r) { core->set_routes(std::move(r)); },
       [=](tap_atom, bool copy_to_shell) { core->set_copy_to_shell(copy_to_shell); },
       [=](suspend_atom) { core->suspend(); },

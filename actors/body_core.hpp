@@ -9,6 +9,7 @@
 // Messages the host forwards to the core (both sent to the host itself by the core):
 //   (tick, generation)       the loop; stale generations (suspend, an earlier body) are ignored
 //   (timer, incarnation, tag) after() timers; another incarnation's are ignored
+//   (ctlreply, incarnation, tag, ControlReply bytes)  the node's answer to control()
 #include <caf/all.hpp>
 
 #include <functional>
@@ -52,6 +53,8 @@ class BodyCore {
   void tick(std::uint64_t generation);
   /// A (timer, incarnation, tag) message.
   void timer(std::uint64_t incarnation, int tag);
+  /// A (ctlreply, incarnation, tag, bytes) message: Body::on_reply (another incarnation's are ignored).
+  void reply(std::uint64_t incarnation, int tag, const std::string& bytes);
   void set_routes(RouteTablePtr r);
   /// Outport traffic is copied to the hooks only while the shell has taps on outports.
   void set_copy_to_shell(bool on);

@@ -18,6 +18,13 @@ struct ModuleKind {
   std::function<ModuleDecl(const msg::ModuleSpec&)> declare;
   /// Makes a fresh body for a spec (called at every (re)spawn).
   std::function<std::unique_ptr<Body>(const msg::ModuleSpec&)> make_body;
+  /// A node service this kind's bodies use (e.g. "cog.sim", the MuJoCo instance the
+  /// body's glue shares): the node refuses to spawn such a module unless the service is
+  /// there or a module of a kind that `provides` it runs on the node (a placement rule).
+  /// `needs` may depend on the spec (a trainer needs the sim only on the Cog body).
+  std::function<std::string(const msg::ModuleSpec&)> needs;
+  /// The node service this kind's bodies create (sim/world makes "cog.sim"); "" for none.
+  std::string provides;
 };
 
 class KindRegistry {

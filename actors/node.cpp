@@ -138,6 +138,33 @@ void attach_locator(node_actor* self, caf::actor loc) {
 
 void spawn_own_locator(node_actor* self) { attach_locator(self, self->spawn(locator_fun)); }
 
+// The placement rule of kinds that share a node-local device (ModuleKind::needs): "" when
+// `spec` may run here — the service is there, or a module that provides it runs here or
+// is among `coming` (a restore's modules) — else the error line.
+std::string missing_service(const NodeState& st, const msg::ModuleSpec& spec, const std::vector<msg::ModuleSpec>& coming) {
+  const auto& kind = st.ctx->kinds->get(spec.kind());
+  std::string svc;
+  try {
+    svc = kind.needs ? kind.needs(spec) : std::string{};
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  if (svc.empty() || st.ctx->services->has(svc)) return {};
+  auto provides = [&](const msg::ModuleSpec& m) {
+    return st.ctx->kinds->has(m.kind()) && st.ctx->kinds->get(m.kind()).provides == svc;
+  };
+  for (const auto& [n, e] : st.modules)
+    if (provides(e.spec)) return {};
+  for (const auto& m : coming)
+    if (provides(m)) return {};
+  std::string who;
+  for (const auto& k : st.ctx->kinds->names())
+    if (st.ctx->kinds->get(k).provides == svc) who += (who.empty() ? "" : " or ") + k;
+  return spec.name() + " (" + spec.kind() + ") must run on the node of " + (who.empty() ? "the module" : who) +
+         ": it uses the node-local service '" + svc + "' that module provides, and node " + st.ctx->node_name +
+         " has none (place it with the rack's placements beside " + (who.empty() ? "it" : who) + ")";
+}
+
 // Validates and spawns one module; returns "" or an error line.
 std::string do_spawn(node_actor* self, msg::ModuleSpec spec, const std::string& params, std::uint32_t restarts) {
   auto& st = self->state;
@@ -148,6 +175,7 @@ std::string do_spawn(node_actor* self, msg::ModuleSpec spec, const std::string& 
     for (auto& k : st.ctx->kinds->names()) known += (known.empty() ? "" : ", ") + k;
     return "unknown module kind '" + spec.kind() + "' (known: " + known + ")";
   }
+  if (const auto missing = missing_service(st, spec, {}); !missing.empty()) return missing;
   ModuleDecl decl;
   try {
     decl = st.ctx->kinds->get(spec.kind()).declare(spec);
@@ -370,6 +398,77 @@ void do_ls(node_actor* self, caf::response_promise rp) {
 }
 
 
+// FIND: the modules whose names start with req.module(), from the node's own table (no
+// shell is asked, so it is cheap enough for pamet's modules to poll): spec, restarts and,
+// with_params, parameter memory. On a rack node (unless local_only) the peers are asked
+// too and the answers merged by name; a peer that does not answer is named in `text`.
+void do_find(node_actor* self, const msg::ControlRequest& req, caf::response_promise rp) {
+  auto& st = self->state;
+  auto reply = std::make_shared<msg::ControlReply>();
+  reply->set_ok(true);
+  const auto& prefix = req.module();
+  for (auto it = st.modules.lower_bound(prefix); it != st.modules.end() && it->first.compare(0, prefix.size(), prefix) == 0; ++it) {
+    auto* m = reply->add_modules();
+    *m->mutable_spec() = it->second.spec;
+    m->set_state(it->second.shell ? "running" : "restarting");
+    m->set_restarts(it->second.cell->restarts());
+    const auto params = it->second.cell->params();
+    m->set_param_bytes(params.size());
+    if (req.with_params()) m->set_param_memory(params);
+  }
+  if (!st.opts.rack || req.local_only() || st.peers.empty()) {
+    rp.deliver(reply->SerializeAsString());
+    return;
+  }
+  auto fwd = req;
+  fwd.set_local_only(true);
+  const auto bytes = fwd.SerializeAsString();
+  auto left = std::make_shared<std::size_t>(st.peers.size());
+  auto finish = [=]() mutable {
+    if (--*left > 0) return;
+    auto* mods = reply->mutable_modules();
+    std::sort(mods->begin(), mods->end(),
+              [](const msg::ModuleInfo& a, const msg::ModuleInfo& b) { return a.spec().name() < b.spec().name(); });
+    rp.deliver(reply->SerializeAsString());
+  };
+  for (const auto& [name, peer] : st.peers) {
+    const auto pname = name;
+    self->request(peer, std::chrono::seconds(10), control_atom::value, bytes)
+        .then(
+            [=](const std::string& b) mutable {
+              msg::ControlReply r;
+              if (r.ParseFromString(b) && r.ok())
+                for (auto& m : *r.mutable_modules()) *reply->add_modules() = std::move(m);
+              else
+                reply->set_text(reply->text() + "node " + pname + " did not answer; ");
+              finish();
+            },
+            [=](const caf::error&) mutable {
+              reply->set_text(reply->text() + "node " + pname + " did not answer; ");
+              finish();
+            });
+  }
+}
+
+// A request for a module that the rack places on another node goes to that node (pamet
+// on n3 spawning its actor, a tool asking any node). Returns false when it is this node's.
+bool forward_to_placement(node_actor* self, const msg::ControlRequest& req, const std::string& module,
+                          caf::response_promise& rp) {
+  auto& st = self->state;
+  if (!st.opts.rack || st.modules.count(module) || module.empty()) return false;
+  const auto where = place(*st.opts.rack, module);
+  if (where == st.ctx->node_name) return false;
+  auto peer = st.peers.find(where);
+  if (peer == st.peers.end()) {
+    rp.deliver(reply_error(module + " belongs on node " + where + " (the rack's placements), which is not reachable"));
+    return true;
+  }
+  self->request(peer->second, std::chrono::seconds(30), control_atom::value, req.SerializeAsString())
+      .then([=](const std::string& bytes) mutable { rp.deliver(bytes); },
+            [=](const caf::error& e) mutable { rp.deliver(reply_error("node " + where + ": " + err_text(e))); });
+  return true;
+}
+
 // ----------------------------------------------------------- checkpoints ----
 
 std::string db_of(const NodeState& st, const msg::ControlRequest& req) {
@@ -504,6 +603,10 @@ std::string check_restore(const NodeState& st, const persistence::Checkpoint& cp
   for (const auto& r : cp.modules)
     if (st.modules.count(r.spec().name())) clash.push_back(r.spec().name());
   if (!clash.empty()) return "modules already running here: " + names_line(clash);
+  std::vector<msg::ModuleSpec> coming;
+  for (const auto& r : cp.modules) coming.push_back(r.spec());
+  for (const auto& r : cp.modules)
+    if (const auto missing = missing_service(st, r.spec(), coming); !missing.empty()) return missing;
   for (const auto& r : cp.modules) {
     try {
       decls[r.spec().name()] = st.ctx->kinds->get(r.spec().kind()).declare(r.spec());
@@ -555,7 +658,11 @@ void do_restore(node_actor* self, const msg::ControlRequest& req, caf::response_
   // The robot's time goes on from the checkpoint's (before anything restored starts).
   st.ctx->continue_robot_time(cp.meta.robot_time_s(), self->clock().now());
   std::vector<msg::Connection> conns;
-  for (const auto& r : cp.modules) {
+  // Modules that provide a node service first (sim/world before the glue that uses it).
+  auto order = cp.modules;
+  std::stable_partition(order.begin(), order.end(),
+                        [&](const msg::ModuleRecord& r) { return !st.ctx->kinds->get(r.spec().kind()).provides.empty(); });
+  for (const auto& r : order) {
     auto spec = r.spec();
     spec.set_node(st.ctx->node_name);
     const auto err = do_spawn(self, spec, r.param_memory(), r.restarts());
@@ -595,9 +702,7 @@ void do_restore(node_actor* self, const msg::ControlRequest& req, caf::response_
 void schedule_checkpoint(node_actor* self) {
   const double s = self->state.opts.checkpoint_every_min * 60.0;
   if (s <= 0) return;
-  self->delayed_send(self,
-                     std::chrono::duration_cast<caf::actor_clock::duration_type>(std::chrono::duration<double>(s)),
-                     ckpt_atom::value);
+  self->delayed_send(self, self->state.ctx->clock_duration(s), ckpt_atom::value);
 }
 
 // ------------------------------------------------------- supervision ----
@@ -824,12 +929,22 @@ bool peer_down(node_actor* self, const caf::actor_addr& who) {
 
 void handle_control(node_actor* self, const msg::ControlRequest& req, caf::response_promise rp) {
   using Op = msg::ControlRequest;
+  auto& st = self->state;
   switch (req.op()) {
     case Op::LS:
       return do_ls(self, rp);
+    case Op::FIND:
+      return do_find(self, req, rp);
     case Op::SPAWN: {
+      const auto& name = req.spec().name();
+      if (st.opts.rack && !req.spec().node().empty() && req.spec().node() != place(*st.opts.rack, name)) {
+        rp.deliver(reply_error("the rack places " + name + " on node " + place(*st.opts.rack, name) + ", not " +
+                               req.spec().node()));
+        return;
+      }
+      if (forward_to_placement(self, req, name, rp)) return;
       const auto err = do_spawn(self, req.spec(), {}, 0);
-      rp.deliver(err.empty() ? reply_ok("spawned " + req.spec().name()) : reply_error(err));
+      rp.deliver(err.empty() ? reply_ok("spawned " + name) : reply_error(err));
       return;
     }
     case Op::CONNECT:
@@ -837,19 +952,23 @@ void handle_control(node_actor* self, const msg::ControlRequest& req, caf::respo
     case Op::DISCONNECT:
       return do_disconnect(self, req.connection(), rp);
     case Op::KILL:
+      if (forward_to_placement(self, req, req.module(), rp)) return;
       if (req.shell()) return kill_shell(self, req.module(), rp);
       return to_shell(self, req.module(), rp, "killed " + req.module() + "'s body", kill_atom::value, req.hold(),
                       req.hold_for_s());
     case Op::SUSPEND:
+      if (forward_to_placement(self, req, req.module(), rp)) return;
       return to_shell(self, req.module(), rp, "suspended " + req.module(), suspend_atom::value);
     case Op::RESUME:
+      if (forward_to_placement(self, req, req.module(), rp)) return;
       return to_shell(self, req.module(), rp, "resumed " + req.module(), resume_atom::value);
     case Op::EXIT:
+      if (forward_to_placement(self, req, req.module(), rp)) return;
       return to_shell(self, req.module(), rp, req.module() + " exited", exit_atom::value);
     case Op::TREE:
       return do_tree(self, rp);
     case Op::DUMP:
-      return do_dump(self, db_of(self->state, req), "dump", [=](std::string r) mutable { rp.deliver(r); });
+      return do_dump(self, db_of(st, req), "dump", [=](std::string r) mutable { rp.deliver(r); });
     case Op::RESTORE:
       return do_restore(self, req, rp);
     case Op::SHUTDOWN:
@@ -862,6 +981,7 @@ void handle_control(node_actor* self, const msg::ControlRequest& req, caf::respo
 }
 
 caf::behavior node_fun(node_actor* self, NodeContextPtr ctx, NodeOptions opts) {
+  ctx->node = self->address();  // before any shell: bodies send their control requests here
   self->state.ctx = std::move(ctx);
   self->state.opts = opts;
   self->set_down_handler([=](caf::down_msg& dm) {

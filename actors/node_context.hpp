@@ -39,11 +39,20 @@ struct NodeContext {
   double restart_window_s = 10.0;    // body restart intensity: at most
   int restart_max = 20;              // restart_max restarts in restart_window_s
 
+  double time_scale = 1.0;           // robot seconds per actor-clock second (real mode: > 1 runs the robot faster)
+  // The node actor (weak: the node holds this context). Set by the node before it spawns
+  // any shell; bodies send it their control requests.
+  mutable caf::actor_addr node;
+
   mutable std::atomic<double> robot_offset_s{0.0};  // robot time carried over from a restored checkpoint (s)
 
   /// Robot seconds at actor-clock time t.
   double robot_time(caf::actor_clock::time_point t) const {
-    return std::chrono::duration<double>(t - epoch).count() + robot_offset_s.load(std::memory_order_relaxed);
+    return std::chrono::duration<double>(t - epoch).count() * time_scale + robot_offset_s.load(std::memory_order_relaxed);
+  }
+  /// The actor-clock duration of `robot_s` robot seconds (for delayed messages).
+  caf::actor_clock::duration_type clock_duration(double robot_s) const {
+    return std::chrono::duration_cast<caf::actor_clock::duration_type>(std::chrono::duration<double>(robot_s / time_scale));
   }
   /// Makes robot time at actor-clock time `now` at least `s` seconds (a restored robot
   /// continues its own time); robot time never runs backwards.

@@ -75,10 +75,64 @@ class BrokenStartBody : public Body {
   void start(BodyContext&) override { throw std::runtime_error("broken at start"); }
 };
 
+// Spawns a signal generator and connects it to an accumulator through the node's control
+// plane, as pamet's modellers do; its status counts the replies ("ok=2" when both worked).
+class SpawnerBody : public Body {
+ public:
+  void start(BodyContext& ctx) override {
+    msg::ControlRequest spawn;
+    spawn.set_op(msg::ControlRequest::SPAWN);
+    spawn.mutable_spec()->set_kind("signal");
+    spawn.mutable_spec()->set_name("made/src");
+    (*spawn.mutable_spec()->mutable_params())["shape"] = "constant";
+    (*spawn.mutable_spec()->mutable_params())["rate"] = "10";
+    ctx.control(spawn, 1);
+    msg::ControlRequest conn;
+    conn.set_op(msg::ControlRequest::CONNECT);
+    auto* c = conn.mutable_connection();
+    c->set_src_module("made/src");
+    c->set_src_port("STATE.out");
+    c->set_dst_module("acc");
+    c->set_dst_port("STATE.in");
+    ctx.control(conn, 2);
+    msg::ControlRequest bad = conn;
+    bad.mutable_connection()->set_dst_port("STATE.nope");
+    ctx.control(bad, 3);
+  }
+  void on_reply(BodyContext& ctx, int tag, const msg::ControlReply& r) override {
+    ok_ += r.ok();
+    if (!r.ok()) last_error_ = std::to_string(tag) + ": " + r.error();
+    ctx.set_status("ok=" + std::to_string(ok_) + " error=" + last_error_);
+  }
+  int ok_ = 0;
+  std::string last_error_;
+};
+
+// Uses the node service "test.device"; "test/provider" makes it.
+class ProviderBody : public Body {
+ public:
+  void start(BodyContext& ctx) override {
+    if (!ctx.services().has("test.device")) ctx.services().put("test.device", std::make_shared<int>(42));
+  }
+};
+
 KindRegistry& kinds() {
   static KindRegistry reg = [] {
     KindRegistry r;
     register_generic_kinds(r);
+    r.add(ModuleKind{"test/spawner", "spawns and connects through the control plane",
+                     [](const msg::ModuleSpec&) { return ModuleDecl{}; },
+                     [](const msg::ModuleSpec&) { return std::make_unique<SpawnerBody>(); }});
+    {
+      ModuleKind user{"test/user", "needs test.device", [](const msg::ModuleSpec&) { return ModuleDecl{}; },
+                      [](const msg::ModuleSpec&) { return std::make_unique<Body>(); }};
+      user.needs = [](const msg::ModuleSpec&) { return std::string("test.device"); };
+      r.add(user);
+      ModuleKind provider{"test/provider", "makes test.device", [](const msg::ModuleSpec&) { return ModuleDecl{}; },
+                          [](const msg::ModuleSpec&) { return std::make_unique<ProviderBody>(); }};
+      provider.provides = "test.device";
+      r.add(provider);
+    }
     r.add(ModuleKind{"test/timer", "one after() timer per start",
                      [](const msg::ModuleSpec&) { return ModuleDecl{}; },
                      [](const msg::ModuleSpec&) { return std::make_unique<TimerBody>(); }});
@@ -296,7 +350,65 @@ TEST(Runtime, ABodyThatCannotStartEndsFailed) {
   EXPECT_EQ(m.state(), "failed");
   EXPECT_EQ(m.restarts(), 20u);
   EXPECT_NE(m.last_exit().find("body crashed: broken at start"), std::string::npos) << m.last_exit();
+  // The reason is its status too (sok ls, sok tree), not only a field few tools print.
+  EXPECT_EQ(m.status(), "failed after 20 restarts in 10 s: body crashed: broken at start");
   EXPECT_FALSE(rt.control(op(msg::ControlRequest::KILL, "b")).ok());  // nothing to kill
+}
+
+// A body spawns and connects modules through the node's control plane: what it makes is a
+// module like any other (listed, fed by its connection), and a refused request comes back
+// to it as an error reply.
+TEST(Runtime, ABodySpawnsAndConnectsThroughTheControlPlane) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("accumulator", "acc").ok());
+  ASSERT_TRUE(rt.spawn("test/spawner", "sp").ok());
+  rt.advance(1.0, 0.01);
+  EXPECT_EQ(info(rt, "sp").status(), "ok=2 error=3: acc has no inport 'STATE.nope' (inports: STATE.in)");
+  EXPECT_EQ(info(rt, "made/src").spec().kind(), "signal");
+  EXPECT_GT(sum_of(rt.ls(), "acc"), 5.0);  // ~10 samples of 1.0 arrived through the new connection
+}
+
+// FIND lists modules under a name prefix from the node's table, with their parameter
+// memory when asked.
+TEST(Runtime, FindListsModulesByPrefixWithParameterMemory) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("signal", "a/src", {{"shape", "constant"}, {"rate", "10"}}).ok());
+  ASSERT_TRUE(rt.spawn("accumulator", "a/acc").ok());
+  ASSERT_TRUE(rt.spawn("accumulator", "b/acc").ok());
+  ASSERT_TRUE(rt.connect("a/src:STATE.out", "a/acc:STATE.in").ok());
+  rt.advance(1.0, 0.01);
+  auto find_req = op(msg::ControlRequest::FIND, "a/");
+  auto r = rt.control(find_req);
+  ASSERT_TRUE(r.ok()) << r.error();
+  ASSERT_EQ(r.modules_size(), 2);
+  EXPECT_EQ(r.modules(0).spec().name(), "a/acc");
+  EXPECT_EQ(r.modules(1).spec().name(), "a/src");
+  EXPECT_TRUE(r.modules(0).param_memory().empty());  // not asked for
+  EXPECT_GT(r.modules(0).param_bytes(), 0u);
+  find_req.set_with_params(true);
+  r = rt.control(find_req);
+  double sum = 0;
+  ASSERT_EQ(r.modules(0).param_memory().size(), sizeof sum);  // the accumulator keeps its sum there
+  std::memcpy(&sum, r.modules(0).param_memory().data(), sizeof sum);
+  EXPECT_GT(sum, 5.0);
+  EXPECT_EQ(rt.control(op(msg::ControlRequest::FIND, "")).modules_size(), 3);
+  EXPECT_EQ(rt.control(op(msg::ControlRequest::FIND, "zz")).modules_size(), 0);
+}
+
+// The placement rule of a node-local device: a kind that needs a node service spawns only
+// where the service is or a module that provides it runs; the refusal says so and changes
+// nothing.
+TEST(Runtime, AKindThatNeedsANodeServiceSpawnsOnlyBesideItsProvider) {
+  Runtime rt(det(), kinds());
+  const auto refused = rt.spawn("test/user", "u");
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().find("u (test/user) must run on the node of test/provider"), std::string::npos)
+      << refused.error();
+  EXPECT_EQ(rt.ls().modules_size(), 0);
+  ASSERT_TRUE(rt.spawn("test/provider", "p").ok());
+  EXPECT_TRUE(rt.spawn("test/user", "u").ok());
+  rt.run();
+  EXPECT_TRUE(rt.services().has("test.device"));
 }
 
 TEST(Runtime, SuspendStopsTheLoopAndResumeRestartsIt) {

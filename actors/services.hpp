@@ -37,6 +37,11 @@ class Services {
     COG_REQUIRE(p != nullptr, "this node has no service '" << name << "'");
     return p;
   }
+  /// Whether a service of any type is there under `name`.
+  bool has(const std::string& name) const {
+    std::lock_guard<std::mutex> g(m_);
+    return items_.count(name) != 0;
+  }
   void remove(const std::string& name) {
     std::lock_guard<std::mutex> g(m_);
     items_.erase(name);

@@ -1,5 +1,6 @@
 #include "actors/shell.hpp"
 
+#include <cstdio>
 #include <deque>
 
 #include "actors/arbitrator.hpp"
@@ -9,6 +10,7 @@
 #include "actors/payload_inspect.hpp"
 #include "common/check.hpp"
 #include "common/hash.hpp"
+#include "supervision/supervisor.hpp"
 
 namespace cog::actors {
 
@@ -21,12 +23,6 @@ std::string describe(const msg::Connection& c) {
 }
 
 namespace {
-
-using clock_dur = caf::actor_clock::duration_type;
-
-clock_dur seconds(double s) {
-  return std::chrono::duration_cast<clock_dur>(std::chrono::duration<double>(s));
-}
 
 // --------------------------------------------------------------- shell ----
 
@@ -145,6 +141,12 @@ void spawn_body(shell_actor* self) {
   });
 }
 
+// An exit reason as a person reads it: the crash's own message ("body crashed: ...").
+std::string exit_text(const caf::error& reason) {
+  const auto s = supervision::error_text(reason);
+  return s.empty() ? caf::to_string(reason) : s;
+}
+
 // The body is gone (`reason`): respawn it unless the module is leaving, held or has
 // used up its restart intensity.
 void body_down(shell_actor* self, const caf::error& reason) {
@@ -162,7 +164,12 @@ void body_down(shell_actor* self, const caf::error& reason) {
   while (!st.restart_times.empty() && now - st.restart_times.front() > st.ctx->restart_window_s)
     st.restart_times.pop_front();
   if (static_cast<int>(st.restart_times.size()) >= st.ctx->restart_max) {
+    // Says why, where a person looks: the status line (sok ls, sok tree) and the node's log.
     st.state = "failed";
+    st.status = "failed after " + std::to_string(st.restart_times.size()) + " restarts in " +
+                std::to_string(static_cast<int>(st.ctx->restart_window_s)) + " s: " + exit_text(reason);
+    std::fprintf(stderr, "cog node %s: module %s %s\n", st.ctx->node_name.c_str(), st.spec.name().c_str(),
+                 st.status.c_str());
     return;
   }
   st.restart_times.push_back(now);
@@ -301,6 +308,10 @@ caf::behavior shell_fun(shell_actor* self, NodeContextPtr ctx, msg::ModuleSpec s
         auto& st = self->state;
         if (st.core) run_body(self, [&] { st.core->timer(inc, tag); });
       },
+      [=](reply_atom, std::uint64_t inc, int tag, const std::string& bytes) {
+        auto& st = self->state;
+        if (st.core) run_body(self, [&] { st.core->reply(inc, tag, bytes); });
+      },
       [=](params_atom, std::string& bytes) {
         if (self->state.cell) self->state.cell->set_params(bytes);
         self->state.params = std::move(bytes);
@@ -380,7 +391,7 @@ caf::behavior shell_fun(shell_actor* self, NodeContextPtr ctx, msg::ModuleSpec s
         st.held = hold;
         if (hold && hold_for_s > 0) {
           const auto g = ++st.hold_gen;
-          self->delayed_send(self, seconds(hold_for_s), hold_end_atom::value, g);
+          self->delayed_send(self, st.ctx->clock_duration(hold_for_s), hold_end_atom::value, g);
         }
         if (st.body)
           self->send_exit(st.body, caf::exit_reason::kill);
