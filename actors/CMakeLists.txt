@@ -1,5 +1,5 @@
 # The module runtime: sok on CAF 0.17.
-cog_library(cog_actors_core SOURCES payload.cpp arbitrator.cpp module_kind.cpp
+cog_library(cog_actors_core SOURCES payload.cpp arbitrator.cpp module_kind.cpp requests.cpp
   DEPS cog_messages cog_common)
 cog_library(cog_actors SOURCES shell.cpp body_core.cpp node.cpp locator.cpp runtime.cpp generic_kinds.cpp sup_tree.cpp cluster.cpp
   DEPS cog_actors_core cog_persistence cog_supervision CAF::core CAF::io CAF::openssl)

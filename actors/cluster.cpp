@@ -55,12 +55,17 @@ msg::Rack load_rack(const std::string& path) {
   return parse_rack(ss.str(), "rack file '" + path + "'");
 }
 
-std::string place(const msg::Rack& rack, const std::string& module) {
+std::string placement(const msg::Rack& rack, const std::string& module) {
   const msg::Placement* best = nullptr;
   for (const auto& p : rack.placements())
     if (module.compare(0, p.prefix().size(), p.prefix()) == 0 && (!best || p.prefix().size() > best->prefix().size()))
       best = &p;
-  if (best) return best->node();
+  return best ? best->node() : std::string{};
+}
+
+std::string place(const msg::Rack& rack, const std::string& module) {
+  const auto p = placement(rack, module);
+  if (!p.empty()) return p;
   return rack.locator_node().empty() ? rack.nodes(0).name() : rack.locator_node();
 }
 

@@ -36,6 +36,8 @@ msg::Rack load_rack(const std::string& path);
 /// The rack node a module goes to: the longest matching placement prefix; without one,
 /// the rack's locator_node, else its first node.
 std::string place(const msg::Rack& rack, const std::string& module);
+/// The node of the longest placement prefix matching `module`; "" when none matches.
+std::string placement(const msg::Rack& rack, const std::string& module);
 /// The rack node named `name` (throws cog::InputError naming the rack's nodes if none).
 const msg::RackNode& rack_node(const msg::Rack& rack, const std::string& name);
 

@@ -84,6 +84,36 @@ ModuleDecl declare_signal(const msg::ModuleSpec& s) {
   return d;
 }
 
+// --------------------------------------------------------------- activator
+class ActivatorBody : public Body {
+ public:
+  explicit ActivatorBody(const msg::ModuleSpec& s)
+      : level_(param_double(s, "level", 1.0)), from_(param_double(s, "from", 0.0)), for_(param_double(s, "for_s", 0.0)) {}
+  void start(BodyContext& ctx) override { out_ = ctx.port("AOUT.out"); }
+  void on_tick(BodyContext& ctx) override {
+    const double t = ctx.now();
+    if (t < from_ || (for_ > 0 && t >= from_ + for_)) return;  // silence is "off"
+    msg::Activation a;
+    a.set_t(t);
+    a.set_a(level_);
+    ctx.emit(out_, make_payload(std::move(a)));
+  }
+
+ private:
+  double level_, from_, for_;
+  std::size_t out_ = 0;
+};
+
+ModuleDecl declare_activator(const msg::ModuleSpec& s) {
+  const double level = param_double(s, "level", 1.0), from = param_double(s, "from", 0.0), dur = param_double(s, "for_s", 0.0);
+  COG_REQUIRE(std::isfinite(level) && std::isfinite(from) && std::isfinite(dur) && dur >= 0,
+              s.name() << ": level, from and for_s must be finite, for_s >= 0");
+  ModuleDecl d;
+  d.ports.push_back(outport("AOUT.out", type_of("cog.msg.Activation")));
+  d.rate_hz = 50;
+  return d;
+}
+
 // ----------------------------------------------------------------- lowpass
 class LowpassBody : public Body {
  public:
@@ -273,6 +303,7 @@ void register_generic_kinds(KindRegistry& reg) {
   reg.add(kind<AccumulatorBody>("accumulator", "running sum kept in parameter memory", declare_accumulator));
   reg.add(kind<RecorderBody>("recorder", "writes port streams to a file", declare_recorder));
   reg.add(kind<AgeBody>("age", "the robot's age in days, broadcast each robot-second", declare_age));
+  reg.add(kind<ActivatorBody>("activator", "a 50 Hz Activation while on (drive an actor's ACT.in by hand)", declare_activator));
 }
 
 std::vector<msg::ModuleSpec> example_network_modules() {

@@ -8,6 +8,9 @@
 //   age          the robot's age in days on STATE.age each robot-second; rate = days of
 //                age per day of robot time; CTL.adjust (Vector[1], days) adds or removes
 //                an interval; age kept in parameter memory
+//   activator    AOUT.out: an Activation of `level` (default 1) at 50 Hz from robot time
+//                `from` for `for_s` seconds (0: until it exits) — a hand on an actor's
+//                ACT.in, to make a learned action happen from the command line
 #include "actors/module_kind.hpp"
 
 namespace cog::actors {

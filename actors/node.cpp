@@ -399,8 +399,8 @@ void do_ls(node_actor* self, caf::response_promise rp) {
 
 
 // FIND: the modules whose names start with req.module(), from the node's own table (no
-// shell is asked, so it is cheap enough for pamet's modules to poll): spec, restarts and,
-// with_params, parameter memory. On a rack node (unless local_only) the peers are asked
+// shell is asked, so it is cheap enough for pamet's modules to poll): spec, restarts,
+// connections and, with_params, parameter memory. On a rack node (unless local_only) the peers are asked
 // too and the answers merged by name; a peer that does not answer is named in `text`.
 void do_find(node_actor* self, const msg::ControlRequest& req, caf::response_promise rp) {
   auto& st = self->state;
@@ -415,6 +415,8 @@ void do_find(node_actor* self, const msg::ControlRequest& req, caf::response_pro
     const auto params = it->second.cell->params();
     m->set_param_bytes(params.size());
     if (req.with_params()) m->set_param_memory(params);
+    for (const auto& c : st.conns)
+      if (c.src_module() == it->first || c.dst_module() == it->first) *m->add_connections() = c;
   }
   if (!st.opts.rack || req.local_only() || st.peers.empty()) {
     rp.deliver(reply->SerializeAsString());
@@ -450,14 +452,15 @@ void do_find(node_actor* self, const msg::ControlRequest& req, caf::response_pro
   }
 }
 
-// A request for a module that the rack places on another node goes to that node (pamet
-// on n3 spawning its actor, a tool asking any node). Returns false when it is this node's.
+// A request for a module that a placement of the rack puts on another node goes to that
+// node (pamet on n3 spawning its actor, a tool asking any node). A module no placement
+// names stays where it was asked for. Returns false when it is this node's.
 bool forward_to_placement(node_actor* self, const msg::ControlRequest& req, const std::string& module,
                           caf::response_promise& rp) {
   auto& st = self->state;
   if (!st.opts.rack || st.modules.count(module) || module.empty()) return false;
-  const auto where = place(*st.opts.rack, module);
-  if (where == st.ctx->node_name) return false;
+  const auto where = placement(*st.opts.rack, module);
+  if (where.empty() || where == st.ctx->node_name) return false;
   auto peer = st.peers.find(where);
   if (peer == st.peers.end()) {
     rp.deliver(reply_error(module + " belongs on node " + where + " (the rack's placements), which is not reachable"));
@@ -937,8 +940,9 @@ void handle_control(node_actor* self, const msg::ControlRequest& req, caf::respo
       return do_find(self, req, rp);
     case Op::SPAWN: {
       const auto& name = req.spec().name();
-      if (st.opts.rack && !req.spec().node().empty() && req.spec().node() != place(*st.opts.rack, name)) {
-        rp.deliver(reply_error("the rack places " + name + " on node " + place(*st.opts.rack, name) + ", not " +
+      if (st.opts.rack && !req.spec().node().empty() && !placement(*st.opts.rack, name).empty() &&
+          req.spec().node() != placement(*st.opts.rack, name)) {
+        rp.deliver(reply_error("the rack places " + name + " on node " + placement(*st.opts.rack, name) + ", not " +
                                req.spec().node()));
         return;
       }

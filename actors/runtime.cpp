@@ -1,9 +1,11 @@
 #include "actors/runtime.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "actors/atoms.hpp"
 #include "actors/payload_inspect.hpp"
+#include "actors/requests.hpp"
 #include "common/check.hpp"
 #include "common/hash.hpp"
 
@@ -43,6 +45,9 @@ Runtime::Runtime(RuntimeOptions opts, const KindRegistry& kinds) : opts_(std::mo
   if (opts_.threads > 0) cfg_->set("scheduler.max-threads", opts_.threads);
   cfg_->set("logger.verbosity", caf::atom("quiet"));
   COG_REQUIRE(!opts_.deterministic || !opts_.network, "a deterministic runtime has no network");
+  COG_REQUIRE(std::isfinite(opts_.time_scale) && opts_.time_scale > 0 && opts_.time_scale <= 100,
+              "the time scale must be in (0, 100] robot seconds per wall second, got " << opts_.time_scale);
+  COG_REQUIRE(!opts_.deterministic || opts_.time_scale == 1.0, "a deterministic runtime runs in virtual time (time scale 1)");
   if (opts_.network) configure_network(*cfg_, opts_.net);
   sys_ = std::make_unique<caf::actor_system>(*cfg_);
   auto ctx = std::make_shared<NodeContext>();
@@ -51,6 +56,7 @@ Runtime::Runtime(RuntimeOptions opts, const KindRegistry& kinds) : opts_(std::mo
   ctx->kinds = &kinds;
   ctx->epoch = sys_->clock().now();
   ctx->deterministic = opts_.deterministic;
+  ctx->time_scale = opts_.time_scale;
   if (opts_.digest) {
     digest_ = std::make_unique<DeliveryDigest>();
     ctx->digest = digest_.get();
@@ -128,32 +134,11 @@ msg::ControlReply Runtime::control(const msg::ControlRequest& req) {
 
 msg::ControlReply Runtime::spawn(const std::string& kind, const std::string& name,
                                  const std::map<std::string, std::string>& params) {
-  msg::ControlRequest req;
-  req.set_op(msg::ControlRequest::SPAWN);
-  req.mutable_spec()->set_kind(kind);
-  req.mutable_spec()->set_name(name);
-  for (auto& [k, v] : params) (*req.mutable_spec()->mutable_params())[k] = v;
-  return control(req);
-}
-
-std::pair<std::string, std::string> split_port_ref(const std::string& ref) {
-  const auto pos = ref.rfind(':');
-  COG_REQUIRE(pos != std::string::npos && pos > 0 && pos + 1 < ref.size(),
-              "expected MODULE:PORT, got '" << ref << "'");
-  return {ref.substr(0, pos), ref.substr(pos + 1)};
+  return control(spawn_request(kind, name, params));
 }
 
 msg::ControlReply Runtime::connect(const std::string& src, const std::string& dst) {
-  msg::ControlRequest req;
-  req.set_op(msg::ControlRequest::CONNECT);
-  auto [sm, sp] = split_port_ref(src);
-  auto [dm, dp] = split_port_ref(dst);
-  auto* c = req.mutable_connection();
-  c->set_src_module(sm);
-  c->set_src_port(sp);
-  c->set_dst_module(dm);
-  c->set_dst_port(dp);
-  return control(req);
+  return control(connect_request(src, dst));
 }
 
 msg::ControlReply Runtime::ls() {

@@ -11,6 +11,7 @@
 
 #include "actors/cluster.hpp"
 #include "actors/node.hpp"
+#include "actors/requests.hpp"
 #include "messages/control.pb.h"
 
 namespace cog::actors {
@@ -24,6 +25,7 @@ struct RuntimeOptions {
   bool digest = false;         // hash every delivered message
   NodeOptions node;
   int threads = 0;             // real mode: scheduler threads (0 = CAF default)
+  double time_scale = 1.0;     // real mode: robot seconds per wall second (modules' loops and timers run that much faster)
 };
 
 /// Registers cog's message types with a CAF config (Payload travels between nodes).
@@ -57,6 +59,7 @@ class Runtime {
   /// Spawns the modules, then makes the connections; throws cog::InputError with the
   /// node's reply at the first refusal.
   void build(const std::vector<msg::ModuleSpec>& modules, const std::vector<msg::Connection>& connections);
+  void build(const Plan& plan) { build(plan.modules, plan.connections); }
 
   // -- deterministic mode ---------------------------------------------------
   /// Runs every pending job (no time passes).
@@ -77,9 +80,6 @@ class Runtime {
   NodeContextPtr ctx_;
   caf::actor node_;
 };
-
-/// Parses "module:PORT" into its two halves; throws cog::InputError when malformed.
-std::pair<std::string, std::string> split_port_ref(const std::string& ref);
 
 /// Throws cog::InputError "<what>: <the reply's error>" unless the control reply is ok.
 void require_ok(const msg::ControlReply& r, const std::string& what);

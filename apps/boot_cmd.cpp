@@ -1,10 +1,11 @@
-// `cog boot --rack FILE [--example]`: connects to every node of a rack, waits until the
-// nodes see each other, then (with --example) spawns the example network with each
-// module on the node its placement names, and makes the connections (across nodes
-// where the ends are on different nodes).
+// `cog boot --rack FILE [--example | --robot ...]`: connects to every node of a rack,
+// waits until the nodes see each other, then spawns the example network or the robot
+// (scenarios/robot_plan.hpp) with each module on the node its placement names, and makes
+// the connections (across nodes where the ends are on different nodes).
 #include <caf/io/all.hpp>
 
 #include <iostream>
+#include <optional>
 
 #include "actors/atoms.hpp"
 #include "actors/cluster.hpp"
@@ -12,14 +13,24 @@
 #include "actors/runtime.hpp"
 #include "apps/cli_args.hpp"
 #include "apps/commands.hpp"
+#include "apps/robot_args.hpp"
 #include "common/check.hpp"
 
 namespace cog::apps {
 
 int cmd_boot(int argc, char** argv) {
-  Args args(argc, argv, 2, {"example"}, {"rack", "certs"});
-  COG_REQUIRE(args.has("rack") && args.positional().empty(), "usage: cog boot --rack FILE [--example] [--certs DIR]");
+  auto flags = robot_flags();
+  flags.insert("example");
+  auto options = robot_options();
+  options.insert({"rack", "certs", "seed"});
+  Args args(argc, argv, 2, flags, options);
+  COG_REQUIRE(args.has("rack") && args.positional().empty(),
+              "usage: cog boot --rack FILE [--example | --robot [--body B] [--vision] [--groups G] [--stimuli S] "
+              "[--lesson FILE [--fast]]] [--certs DIR]");
+  COG_REQUIRE(!(args.flag("example") && args.flag("robot")), "--example and --robot exclude each other");
   const auto rack = actors::load_rack(args.get("rack", ""));
+  std::optional<RobotArgs> robot;
+  if (args.flag("robot")) robot = robot_args(args, static_cast<std::uint64_t>(args.get_int("seed", 1)));
   caf::actor_system_config cfg;
   actors::add_cog_types(cfg);
   actors::configure_network(cfg, tool_net(args));
@@ -48,24 +59,30 @@ int cmd_boot(int argc, char** argv) {
     COG_REQUIRE(err.empty(), "node " << name << " does not reach its peers: " << err);
   }
   std::size_t spawned = 0, connected = 0;
-  if (args.flag("example")) {
-    for (auto spec : actors::example_network_modules()) {
+  // Each module on the node its placement names; each connection made by its source's node.
+  auto build = [&](const actors::Plan& plan) {
+    for (auto spec : plan.modules) {
       const auto node = actors::place(rack, spec.name());
       spec.set_node(node);
-      msg::ControlRequest r;
-      r.set_op(msg::ControlRequest::SPAWN);
-      *r.mutable_spec() = spec;
-      call(node, r);
+      call(node, actors::spawn_request(spec));
       std::cout << "spawned " << spec.name() << " on " << node << "\n";
       ++spawned;
     }
-    for (const auto& c : actors::example_network_connections()) {
-      msg::ControlRequest r;
-      r.set_op(msg::ControlRequest::CONNECT);
-      *r.mutable_connection() = c;
-      call(actors::place(rack, c.src_module()), r);
+    for (const auto& c : plan.connections) {
+      call(actors::place(rack, c.src_module()), actors::connect_request(c));
       ++connected;
     }
+  };
+  if (args.flag("example")) {
+    actors::Plan example;
+    example.modules = actors::example_network_modules();
+    example.connections = actors::example_network_connections();
+    build(example);
+  }
+  if (robot) {
+    const auto plan = pamet::plan_robot(robot->config);
+    build(plan.plan);
+    if (!robot->lesson_text.empty()) build(pamet::trainer_plan(robot->config, plan.ports, robot->lesson_text, robot->fast));
   }
   std::cout << "booted rack " << rack.name() << ": " << nodes.size() << " nodes, " << spawned << " modules, "
             << connected << " connections" << std::endl;

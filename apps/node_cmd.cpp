@@ -1,5 +1,7 @@
 // `cog node`: runs a node in real time until SIGINT/SIGTERM or `cog sok` asks it to stop.
+#include <atomic>
 #include <chrono>
+#include <optional>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -13,13 +15,51 @@
 #include "actors/runtime.hpp"
 #include "apps/cli_args.hpp"
 #include "apps/commands.hpp"
+#include "apps/robot_args.hpp"
 #include "common/check.hpp"
+#include "devices/cog_sim.hpp"
+#include "devices/modules/sim_world.hpp"
 
 namespace cog::apps {
 
+namespace {
+
+// Every 10 s of wall time: how fast the robot's world runs against the clock. Robot time
+// is the clock times --time-scale; the simulated body keeps up or its sim time slips
+// (sim/world), and this says so rather than fall behind silently.
+void watch_time_scale(actors::Runtime& rt, double asked, std::atomic<bool>& stop) {
+  auto world = rt.services().find<devices::SimWorld>(devices::kSimWorldService);
+  if (!world) return;
+  auto sim_now = [&] {
+    auto lk = world->lock();
+    return devices::sim_time(world->sim());
+  };
+  auto wall0 = std::chrono::steady_clock::now();
+  double sim0 = sim_now();
+  while (!stop.load()) {
+    for (int i = 0; i < 100 && !stop.load(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (stop.load()) return;
+    const auto wall = std::chrono::steady_clock::now();
+    const double sim = sim_now(), dt = std::chrono::duration<double>(wall - wall0).count();
+    const double held = (sim - sim0) / dt;
+    std::cout << "robot: time scale x" << asked << " asked, the simulated body held x" << held << " (robot time "
+              << rt.now() << " s, sim time " << sim << " s)" << std::endl;
+    if (held < 0.95 * asked)
+      std::cerr << "cog node: the machine does not hold time scale x" << asked << ": the body's sim time runs at x" << held
+                << " and slips behind robot time" << std::endl;
+    wall0 = wall;
+    sim0 = sim;
+  }
+}
+
+}  // namespace
+
 int cmd_node(int argc, char** argv) {
-  Args args(argc, argv, 2, {"example", "restore", "insecure", "caf-defaults"},
-            {"name", "listen", "seed", "threads", "db", "checkpoint-every", "rack", "certs"});
+  auto flags = robot_flags();
+  flags.insert({"example", "restore", "insecure", "caf-defaults"});
+  auto options = robot_options();
+  options.insert({"name", "listen", "seed", "threads", "db", "checkpoint-every", "rack", "certs", "time-scale"});
+  Args args(argc, argv, 2, flags, options);
   // Only cluster members get in: TLS with the node's certificate, or an explicit --insecure.
   COG_REQUIRE(!(args.has("certs") && args.flag("insecure")), "--certs and --insecure exclude each other");
   COG_REQUIRE(args.has("certs") || args.flag("insecure"),
@@ -60,12 +100,32 @@ int cmd_node(int argc, char** argv) {
   opts.node.checkpoint_every_min = args.get_double("checkpoint-every", 0);
   COG_REQUIRE(std::isfinite(opts.node.checkpoint_every_min) && opts.node.checkpoint_every_min >= 0,
               "--checkpoint-every takes robot minutes > 0");
+  opts.time_scale = args.get_double("time-scale", 1.0);
+  COG_REQUIRE(!(args.flag("robot") && args.flag("restore")), "--robot and --restore exclude each other: a restore brings the robot back");
+  COG_REQUIRE(!(args.flag("robot") && args.flag("example")), "--robot and --example exclude each other");
+  COG_REQUIRE(!(args.flag("robot") && rack), "a rack's robot is booted by `cog boot --rack FILE --robot`, not by one node");
+  std::optional<RobotArgs> robot;
+  if (args.flag("robot")) robot = robot_args(args, opts.seed);  // bad robot options: refused before anything starts
   actors::Runtime rt(opts, kinds);
   auto bound = actors::publish_node(rt.system(), rt.node(), host, port);
   COG_REQUIRE(bound, "cannot listen on " << host << ":" << port << ": " << rt.system().render(bound.error()));
   if (args.flag("example")) {
     rt.build(actors::example_network_modules(), actors::example_network_connections());
   }
+  if (robot) {
+    const auto plan = pamet::plan_robot(robot->config);
+    rt.build(plan.plan);
+    if (!robot->lesson_text.empty()) rt.build(pamet::trainer_plan(robot->config, plan.ports, robot->lesson_text, robot->fast));
+    std::cout << "robot booted: " << plan.plan.modules.size() << " modules on body " << plan.ports.name
+              << (robot->lesson_text.empty() ? "" : ", with a trainer playing its lesson") << ", time scale x"
+              << opts.time_scale << std::endl;
+  }
+  std::atomic<bool> stop_watch{false};
+  std::thread watcher([&] {
+    for (int i = 0; i < 50 && !rt.services().has(devices::kSimWorldService) && !stop_watch.load(); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    watch_time_scale(rt, opts.time_scale, stop_watch);
+  });
   if (!net.tls) std::cerr << "cog node: --insecure: no TLS, any process that reaches " << host << " can join" << std::endl;
   std::cout << "node " << opts.node_name << " listening on " << host << ":" << *bound << std::endl;
   std::thread waiter([&] {
@@ -81,6 +141,8 @@ int cmd_node(int argc, char** argv) {
   // Wake the waiter if the node stopped by request rather than by a signal.
   pthread_kill(waiter.native_handle(), SIGTERM);
   waiter.join();
+  stop_watch = true;
+  watcher.join();
   std::cout << "node " << opts.node_name << " stopped" << std::endl;
   // The node and its supervision tree are down and every checkpoint write was synced
   // (persistence is SIGKILL-safe), so the process ends here: CAF's actor_system

@@ -11,37 +11,22 @@
 #include "actors/runtime.hpp"
 #include "apps/cli_args.hpp"
 #include "apps/commands.hpp"
+#include "apps/tool_client.hpp"
 #include "common/check.hpp"
+#include "pamet/modules/registry.hpp"
 
 namespace cog::apps {
 namespace {
 
 using actors::control_atom;
 
+// One node reached by a tool.
 struct Client {
-  caf::actor_system_config cfg;
-  std::unique_ptr<caf::actor_system> sys;
+  ToolClient tool;
   caf::actor node;
-
-  Client(const std::string& where, const actors::NetOptions& net) {
-    const auto [host, port] = parse_host_port(where);
-    actors::add_cog_types(cfg);
-    actors::configure_network(cfg, net);
-    cfg.set("logger.verbosity", caf::atom("quiet"));
-    sys = std::make_unique<caf::actor_system>(cfg);
-    auto n = actors::reach_node(*sys, host, port);
-    COG_REQUIRE(n, "cannot reach a node at " << where << ": " << actors::reach_error(*sys, n.error()));
-    node = *n;
-  }
-
-  msg::ControlReply call(const msg::ControlRequest& req) {
-    msg::ControlReply reply;
-    caf::scoped_actor self{*sys};
-    self->request(node, std::chrono::seconds(30), control_atom::value, req.SerializeAsString())
-        .receive([&](const std::string& r) { reply.ParseFromString(r); },
-                 [&](const caf::error& e) { reply.set_error("node did not answer: " + sys->render(e)); });
-    return reply;
-  }
+  caf::actor_system* sys;
+  Client(const std::string& where, const actors::NetOptions& net) : tool(net), node(tool.reach(where)), sys(&tool.system()) {}
+  msg::ControlReply call(const msg::ControlRequest& req) { return tool.call(node, req); }
 };
 
 msg::Connection parse_connection(const std::vector<std::string>& pos) {
@@ -124,13 +109,55 @@ int echo(Client& client, const std::string& ref, long count) {
   return 0;
 }
 
+// `cog sok registry`: what pamet has learned, read from sok space (FIND of the run-time
+// modules and their parameter memory, across the rack), as text or JSON.
+int registry(Client& client, bool json) {
+  const auto reply = client.call(pamet::find_request());
+  if (!reply.ok()) throw InputError(reply.error());
+  std::vector<std::string> problems;
+  const auto reg = pamet::registry_of(reply, &problems);
+  nlohmann::json j;
+  j["movers"] = nlohmann::json::array();
+  for (const auto& [n, m] : reg.movers)
+    j["movers"].push_back({{"name", n}, {"mover", m.model.mover}, {"module", m.mover_module}, {"state", m.state_ref},
+                           {"axes", pamet::claimed_axes(m.model.axes)}, {"m", m.model.m}, {"r2", m.model.r2}});
+  j["controllers"] = nlohmann::json::array();
+  for (const auto& [n, c] : reg.controllers)
+    j["controllers"].push_back({{"name", n}, {"state", c.state_ref}, {"movers", c.movers}, {"axes", pamet::claimed_axes(c.axes)}});
+  j["actors"] = nlohmann::json::array();
+  for (const auto& [n, a] : reg.actors)
+    j["actors"].push_back({{"name", n}, {"state", a.state_ref}, {"goal_state", a.goal_ref}, {"controller", a.controller},
+                           {"axes", pamet::claimed_axes(a.model.axes)}, {"goal", pamet::goal_offset(a.model)},
+                           {"active", a.active}, {"activations", a.activations}, {"merges", a.model.merges}});
+  j["triggers"] = nlohmann::json::array();
+  for (const auto& [n, t] : reg.triggers)
+    j["triggers"].push_back({{"name", n}, {"stimulus", t.stimulus_ref}, {"actor", t.actor},
+                             {"axes", pamet::claimed_axes(t.model.axes)}, {"lag_s", t.model.lag_s}, {"firings", t.firings}});
+  j["problems"] = problems;
+  if (json) {
+    std::cout << j.dump(2) << std::endl;
+    return 0;
+  }
+  for (const char* family : {"movers", "controllers", "actors", "triggers"}) {
+    std::cout << family << " (" << j[family].size() << ")\n";
+    for (const auto& e : j[family]) {
+      std::cout << "  " << e["name"].get<std::string>();
+      for (auto it = e.begin(); it != e.end(); ++it)
+        if (it.key() != "name") std::cout << "  " << it.key() << "=" << it->dump();
+      std::cout << "\n";
+    }
+  }
+  for (const auto& p : problems) std::cout << "unreadable: " << p << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int cmd_sok(int argc, char** argv) {
   Args args(argc, argv, 2, {"json", "hold", "shell"}, {"node", "count", "for", "db", "id", "certs"});
   const auto& pos = args.positional();
   COG_REQUIRE(!pos.empty(),
-              "usage: cog sok ls|connect|disconnect|spawn|kill|suspend|resume|exit|echo|tree|dump|restore|shutdown ... "
+              "usage: cog sok ls|registry|connect|disconnect|spawn|kill|suspend|resume|exit|echo|tree|dump|restore|shutdown ... "
               "[--node HOST:PORT]");
   const std::string verb = pos[0];
   const std::string where = args.get("node", "127.0.0.1:4242");
@@ -184,6 +211,10 @@ int cmd_sok(int argc, char** argv) {
     req.set_op(Op::TREE);
   } else if (verb == "shutdown") {
     req.set_op(Op::SHUTDOWN);
+  } else if (verb == "registry") {
+    COG_REQUIRE(pos.size() == 1, "usage: cog sok registry [--json]");
+    Client client(where, net);
+    return registry(client, args.flag("json"));
   } else if (verb == "echo") {
     COG_REQUIRE(pos.size() == 2, "usage: cog sok echo MODULE:PORT [--count N]");
     Client client(where, net);

@@ -31,17 +31,24 @@ double log_ratio_at(const TriggerModel& m, std::size_t j, double v, bool bounded
 SvgChart mover_fit_figure(const MoverModellerParams& p, const std::vector<MoverEpisode>& episodes,
                           const MoverModel& m, const std::vector<std::size_t>& axes,
                           const std::vector<std::string>& axis_names) {
-  validate(m);
-  COG_REQUIRE(axes.size() == axis_names.size(), "mover figure: one name per axis");
   std::vector<std::vector<double>> v;
   std::vector<double> a;
   for (const auto& e : episodes) episode_pairs(p, e, v, a);
+  return mover_fit_figure(a, v, m, axes, axis_names);
+}
+
+SvgChart mover_fit_figure(const std::vector<double>& a, const std::vector<std::vector<double>>& v, const MoverModel& m,
+                          const std::vector<std::size_t>& axes, const std::vector<std::string>& axis_names) {
+  validate(m);
+  COG_REQUIRE(axes.size() == axis_names.size(), "mover figure: one name per axis");
+  COG_REQUIRE(a.size() == v.size(), "mover figure: one velocity row per activation");
   SvgChart c("Mover model " + m.mover + " on " + m.state, "activation A", "velocity (units/s)");
   double amin = 0, amax = 0;
   for (double x : a) { amin = std::min(amin, x); amax = std::max(amax, x); }
   for (std::size_t i = 0; i < axes.size(); ++i) {
     const std::size_t k = axes[i];
     COG_REQUIRE(k < m.m.size(), "mover figure: axis out of range");
+    for (const auto& row : v) COG_REQUIRE(k < row.size(), "mover figure: a velocity row is shorter than the model");
     SvgSeries pts{axis_names[i], kColors[i % 6], {}, true};
     const std::size_t stride = std::max<std::size_t>(1, a.size() / 600);  // keep the file small
     for (std::size_t n = 0; n < a.size(); n += stride) pts.points.emplace_back(a[n], v[n][k]);

@@ -17,6 +17,9 @@ namespace cog::pamet {
 SvgChart mover_fit_figure(const MoverModellerParams& p, const std::vector<MoverEpisode>& episodes,
                           const MoverModel& m, const std::vector<std::size_t>& axes,
                           const std::vector<std::string>& axis_names);
+/// The same from the (A, velocity row) pairs themselves (e.g. fit_pairs' sample of them).
+SvgChart mover_fit_figure(const std::vector<double>& a, const std::vector<std::vector<double>>& v, const MoverModel& m,
+                          const std::vector<std::size_t>& axes, const std::vector<std::string>& axis_names);
 
 /// Figs. 6-3/7-6/7-10: the empirical CDFs of T and F samples of one axis; the title
 /// carries the CDF area.

@@ -1,5 +1,6 @@
 #include "pamet/serialize.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -133,7 +134,7 @@ std::string_view open(std::string_view bytes, ModelTag* tag_out) {
   Reader c(bytes.substr(bytes.size() - 8));
   COG_REQUIRE(c.u64() == fnv1a64(bytes.substr(0, bytes.size() - 8)), "model bytes: checksum mismatch");
   const auto tag = static_cast<std::uint8_t>(bytes[4]);
-  COG_REQUIRE(tag >= 1 && tag <= 11, "model bytes: unknown type tag " << int{tag});
+  COG_REQUIRE(tag >= 1 && tag <= 14, "model bytes: unknown type tag " << int{tag});
   *tag_out = static_cast<ModelTag>(tag);
   return bytes.substr(10, len);
 }
@@ -197,6 +198,28 @@ void get_ids(Reader& r, std::size_t n_models, std::vector<std::uint32_t>& ids, s
   for (auto id : ids) COG_REQUIRE(id < next, "model bytes: id not below next id");
 }
 
+void put(Writer& w, const ActorState& s) {
+  w.f64(s.created_t); w.u8(s.proven); w.u8(s.pursuing); w.f64(s.pursuit_start_t); w.u8(s.external_prev);
+  w.u8(s.expired);
+}
+bool get_flag(Reader& r) {
+  const std::uint8_t v = r.u8();
+  COG_REQUIRE(v <= 1, "model bytes: bad flag value");
+  return v == 1;
+}
+ActorState get_actor_state(Reader& r) {
+  ActorState s;
+  s.created_t = r.f64(); s.proven = get_flag(r); s.pursuing = get_flag(r); s.pursuit_start_t = r.f64();
+  s.external_prev = get_flag(r); s.expired = get_flag(r);
+  COG_REQUIRE(std::isfinite(s.created_t) && std::isfinite(s.pursuit_start_t), "model bytes: non-finite actor times");
+  return s;
+}
+double get_time(Reader& r) {
+  const double t = r.f64();
+  COG_REQUIRE(std::isfinite(t), "model bytes: non-finite time");
+  return t;
+}
+
 template <typename T, typename Get>
 T decode(std::string_view bytes, ModelTag tag, const char* what, Get get) {
   Reader r(open_as(bytes, tag, what));
@@ -206,6 +229,10 @@ T decode(std::string_view bytes, ModelTag tag, const char* what, Get get) {
 }
 
 }  // namespace
+
+bool tagged(std::string_view bytes, ModelTag tag) {
+  return bytes.size() >= 18 && std::memcmp(bytes.data(), kMagic, 4) == 0 && static_cast<std::uint8_t>(bytes[4]) == static_cast<std::uint8_t>(tag);
+}
 
 ModelTag peek_tag(std::string_view bytes) {
   ModelTag t;
@@ -278,8 +305,7 @@ std::string to_bytes(const TransformModel& m) {
 
 std::string to_bytes(const ActorState& s) {
   Writer w;
-  w.f64(s.created_t); w.u8(s.proven); w.u8(s.pursuing); w.f64(s.pursuit_start_t); w.u8(s.external_prev);
-  w.u8(s.expired);
+  put(w, s);
   return w.finish(ModelTag::kActorState);
 }
 std::string to_bytes(const TriggerState& s) {
@@ -367,18 +393,7 @@ TransformModel transform_model_from_bytes(std::string_view bytes) {
 }
 
 ActorState actor_state_from_bytes(std::string_view bytes) {
-  return decode<ActorState>(bytes, ModelTag::kActorState, "actor state", [](Reader& r) {
-    auto flag = [&r] {
-      const std::uint8_t v = r.u8();
-      COG_REQUIRE(v <= 1, "model bytes: bad flag value");
-      return v == 1;
-    };
-    ActorState s;
-    s.created_t = r.f64(); s.proven = flag(); s.pursuing = flag(); s.pursuit_start_t = r.f64();
-    s.external_prev = flag(); s.expired = flag();
-    COG_REQUIRE(std::isfinite(s.created_t) && std::isfinite(s.pursuit_start_t), "model bytes: non-finite actor times");
-    return s;
-  });
+  return decode<ActorState>(bytes, ModelTag::kActorState, "actor state", get_actor_state);
 }
 
 TriggerState trigger_state_from_bytes(std::string_view bytes) {
@@ -387,6 +402,115 @@ TriggerState trigger_state_from_bytes(std::string_view bytes) {
     validate(s.background, "trigger state background");
     return s;
   });
+}
+
+std::string to_bytes(const MoverModellerRecord& rec) {
+  Writer w;
+  w.u8(rec.model.has_value());
+  if (rec.model) {
+    validate(*rec.model);
+    put(w, *rec.model);
+  }
+  w.u8(rec.gave_up);
+  w.u32(static_cast<std::uint32_t>(std::max(0, rec.batches)));
+  w.vec(rec.r2);
+  w.f64(rec.found_t);
+  COG_REQUIRE(rec.fit_a.size() == rec.fit_v.size(), "mover modeller record: one velocity row per activation");
+  w.vec(rec.fit_a);
+  for (const auto& v : rec.fit_v) w.vec(v);
+  return w.finish(ModelTag::kMoverModellerRecord);
+}
+MoverModellerRecord mover_modeller_record_from_bytes(std::string_view bytes) {
+  return decode<MoverModellerRecord>(bytes, ModelTag::kMoverModellerRecord, "mover modeller record", [](Reader& r) {
+    MoverModellerRecord rec;
+    if (get_flag(r)) {
+      rec.model = get_mover(r);
+      validate(*rec.model);
+    }
+    rec.gave_up = get_flag(r);
+    rec.batches = static_cast<int>(r.u32());
+    rec.r2 = r.vec();
+    rec.found_t = get_time(r);
+    rec.fit_a = r.vec();
+    for (std::size_t i = 0; i < rec.fit_a.size(); ++i) rec.fit_v.push_back(r.vec());
+    return rec;
+  });
+}
+
+std::string to_bytes(const ActorRecord& rec) {
+  validate(rec.model);
+  Writer w;
+  put(w, rec.model);
+  w.u64(rec.version);
+  put(w, rec.state);
+  w.u32(static_cast<std::uint32_t>(std::max(0, rec.activations)));
+  w.u8(rec.active);
+  w.f64(rec.onset_t);
+  w.f64(rec.end_t);
+  return w.finish(ModelTag::kActorRecord);
+}
+ActorRecord actor_record_from_bytes(std::string_view bytes) {
+  return decode<ActorRecord>(bytes, ModelTag::kActorRecord, "actor record", [](Reader& r) {
+    ActorRecord rec;
+    rec.model = get_action(r);
+    rec.version = r.u64();
+    rec.state = get_actor_state(r);
+    rec.activations = static_cast<int>(r.u32());
+    rec.active = get_flag(r);
+    rec.onset_t = get_time(r);
+    rec.end_t = get_time(r);
+    return rec;
+  });
+}
+
+std::string to_bytes(const TriggerRecord& rec) {
+  validate(rec.model);
+  validate(rec.state.background, "trigger state background");
+  Writer w;
+  put(w, rec.model);
+  w.u64(rec.version);
+  w.gauss(rec.state.background);
+  w.u32(static_cast<std::uint32_t>(std::max(0, rec.firings)));
+  w.u8(rec.bounded);
+  return w.finish(ModelTag::kTriggerRecord);
+}
+TriggerRecord trigger_record_from_bytes(std::string_view bytes) {
+  return decode<TriggerRecord>(bytes, ModelTag::kTriggerRecord, "trigger record", [](Reader& r) {
+    TriggerRecord rec;
+    rec.model = get_trigger(r);
+    rec.version = r.u64();
+    rec.state.background = r.gauss();
+    validate(rec.state.background, "trigger state background");
+    rec.firings = static_cast<int>(r.u32());
+    rec.bounded = get_flag(r);
+    return rec;
+  });
+}
+
+std::string to_hex(const std::string& bytes) {
+  static const char* d = "0123456789abcdef";
+  std::string s;
+  s.reserve(bytes.size() * 2);
+  for (unsigned char c : bytes) {
+    s.push_back(d[c >> 4]);
+    s.push_back(d[c & 15]);
+  }
+  return s;
+}
+
+std::string from_hex(const std::string& hex) {
+  COG_REQUIRE(hex.size() % 2 == 0, "hex string of odd length " << hex.size());
+  auto val = [](char c) -> int {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    COG_REQUIRE(false, "not a hex digit: '" << c << "'");
+    return 0;
+  };
+  std::string out(hex.size() / 2, '\0');
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = static_cast<char>(val(hex[2 * i]) << 4 | val(hex[2 * i + 1]));
+  return out;
 }
 
 }  // namespace cog::pamet

@@ -10,6 +10,7 @@
 #include "pamet/actor.hpp"
 #include "pamet/mover.hpp"
 #include "pamet/mover_modeller.hpp"
+#include "pamet/records.hpp"
 #include "pamet/transform.hpp"
 #include "pamet/transform_model.hpp"
 #include "pamet/trigger_model.hpp"
@@ -29,10 +30,15 @@ enum class ModelTag : std::uint8_t {
   kTransformModel = 9,
   kActorState = 10,
   kTriggerState = 11,
+  kMoverModellerRecord = 12,
+  kActorRecord = 13,
+  kTriggerRecord = 14,
 };
 
 /// The tag of an encoding (validates header and checksum; throws InputError otherwise).
 ModelTag peek_tag(std::string_view bytes);
+/// Whether bytes begin as an encoding of `tag` does (header only, no checksum: cheap).
+bool tagged(std::string_view bytes, ModelTag tag);
 
 std::string to_bytes(const MoverModel& m);
 std::string to_bytes(const ActionModel& m);
@@ -45,6 +51,9 @@ std::string to_bytes(const MoverGroupState& s);
 std::string to_bytes(const TransformModel& m);
 std::string to_bytes(const ActorState& s);
 std::string to_bytes(const TriggerState& s);
+std::string to_bytes(const MoverModellerRecord& r);
+std::string to_bytes(const ActorRecord& r);
+std::string to_bytes(const TriggerRecord& r);
 
 MoverModel mover_model_from_bytes(std::string_view bytes);
 ActionModel action_model_from_bytes(std::string_view bytes);
@@ -57,6 +66,14 @@ MoverGroupState mover_group_state_from_bytes(std::string_view bytes);
 TransformModel transform_model_from_bytes(std::string_view bytes);
 ActorState actor_state_from_bytes(std::string_view bytes);
 TriggerState trigger_state_from_bytes(std::string_view bytes);
+MoverModellerRecord mover_modeller_record_from_bytes(std::string_view bytes);
+ActorRecord actor_record_from_bytes(std::string_view bytes);
+TriggerRecord trigger_record_from_bytes(std::string_view bytes);
+
+/// Hex encoding of model bytes for ModuleSpec parameters (proto3 strings must be UTF-8).
+std::string to_hex(const std::string& bytes);
+/// Inverse of to_hex; throws cog::InputError on odd length or a non-hex digit.
+std::string from_hex(const std::string& hex);
 
 /// Decodes bytes into `out` only if they are valid; on error `out` is untouched.
 template <typename T, typename Decode>

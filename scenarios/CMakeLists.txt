@@ -12,7 +12,8 @@ target_include_directories(cog_scenario_proto PUBLIC ${PROJECT_BINARY_DIR} ${PRO
 target_link_libraries(cog_scenario_proto PUBLIC protobuf::libprotobuf)
 target_compile_options(cog_scenario_proto PRIVATE -w)
 
-cog_library(cog_scenarios SOURCES runner.cpp trainer.cpp scenario_body.cpp experiments.cpp
+cog_library(cog_scenarios SOURCES scenario_file.cpp measure.cpp lesson.cpp trainer.cpp trainer_module.cpp sim_effector.cpp
+  robot_plan.cpp report.cpp runner.cpp experiments.cpp
   DEPS cog_pamet_modules cog_devices_modules cog_meso_modules cog_perception_modules cog_scenario_proto cog_persistence
        nlohmann_json::nlohmann_json)
 target_compile_definitions(cog_scenarios PRIVATE COG_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,8 +1,8 @@
 #pragma once
-// Runs a trainer's scenario (scenarios/scenario.proto) on pamet's modules in a
-// deterministic Runtime (virtual robot time): boots the body stand-in, the trainer, the
-// movers, emo/happy, age and the proto-modules, plays the phases, and computes the
-// measurements the file names. Namespace cog::pamet (the scenarios are pamet's).
+// Runs a trainer's scenario (scenarios/scenario.proto) in a deterministic Runtime
+// (virtual robot time): boots the robot (scenarios/robot_plan.hpp: the body, the learner)
+// and the trainer module with the lesson, lets robot time pass until the trainer has
+// played it, and returns what the trainer measured. Namespace cog::pamet.
 #include <cstdint>
 #include <ostream>
 #include <string>
@@ -11,38 +11,27 @@
 
 #include "actors/module_kind.hpp"
 #include "scenarios/scenario.pb.h"
+#include "scenarios/scenario_file.hpp"
 
 namespace cog::pamet {
-
-/// Parses a scenario from Protobuf text; throws cog::InputError naming the file and the
-/// parser's complaint, or the first inconsistency (unknown group, empty posture, ...).
-scenario::Scenario parse_scenario(const std::string& text, const std::string& origin = "<text>");
-/// Reads and parses a file (InputError when unreadable).
-scenario::Scenario load_scenario(const std::string& path);
-/// Throws cog::InputError unless the scenario is usable.
-void validate(const scenario::Scenario& s);
-/// The scenario as `body` is taught and tested on it: on "cog" each posture with cog_joints takes them.
-scenario::Scenario for_body(const scenario::Scenario& s, const std::string& body);
 
 struct ScenarioOptions {
   std::uint64_t seed = 1;
   bool fast = false;           // use fast_duration_s and fast_params
   std::string report_html;     // write the HTML report here (empty: none)
-  std::string db;              // save the model registry to this CheckpointStore dir (empty: none)
+  std::string db;              // checkpoint sok space into this CheckpointStore dir at the end (empty: none)
   std::ostream* progress = nullptr;  // a progress line per 10 % of robot time
   std::string body;            // "cog" | "kinematic"; empty: the file's body (default "cog")
 };
 
-/// Runs the scenario. Returns {"scenario", "body": "cog"|"kinematic", "seed", "fast",
-/// "robot_time_s", "measurements": {name: value, ...}, "learned": {...}, "phases": [...],
-/// "spawn_errors": [...]}.
+/// Runs the scenario. Returns the trainer's result (Lesson::result: "scenario", "body",
+/// "seed", "fast", "robot_time_s", "measurements": {name: value, ...}, "learned": {...},
+/// "phases": [...], ...) with "module_status", "spawn_errors" (refused requests), "db",
+/// "report".
 nlohmann::json run_scenario(const scenario::Scenario& s, const ScenarioOptions& opts);
 
 /// Every module kind a scenario's network uses: generic, pamet, the simulated body
-/// (devices + meso) and perception.
+/// (devices + meso), perception and the trainer.
 const actors::KindRegistry& scenario_kinds();
-
-/// The source tree's scenarios folder ($COG_SOURCE_DIR/scenarios, else the compiled-in path).
-std::string scenarios_dir();
 
 }  // namespace cog::pamet

@@ -9,7 +9,7 @@
 #include "meso/modules/testing_kinds.hpp"
 #include "messages/payloads.pb.h"
 #include "scenarios/runner.hpp"
-#include "scenarios/scenario_body.hpp"
+#include "scenarios/robot_plan.hpp"
 #include "pamet/reward.hpp"
 
 namespace cog::pamet {
@@ -43,15 +43,15 @@ struct Rig {
   actors::Runtime rt{det(), kinds()};
   std::shared_ptr<meso::testing::Sink> tactile = std::make_shared<meso::testing::Sink>();
   std::shared_ptr<meso::testing::Sink> arm = std::make_shared<meso::testing::Sink>();
-  ScenarioBody body;
+  BootedBody body;
   Rig() {
     body = boot_scenario_body(rt, kCogBody, false, {});
     rt.services().put("tactile", tactile);
     rt.services().put("arm", arm);
     ok(rt.spawn("test/sink", "tactile", {{"channel", "tactile"}, {"dim", "6"}}));
     ok(rt.spawn("test/sink", "arm", {{"channel", "arm"}, {"dim", "6"}}));
-    ok(rt.connect(body.tactile, "tactile:IN"));
-    ok(rt.connect(body.arm, "arm:IN"));
+    ok(rt.connect(body.ports.tactile, "tactile:IN"));
+    ok(rt.connect(body.ports.arm, "arm:IN"));
     rt.advance(1.0);
   }
   // Largest value of tactile channel c since robot time t0.
@@ -68,12 +68,12 @@ struct Rig {
 
 TEST(CogBody, BootsTheSimulatedRobotWithTouchAndTheTrainersHands) {
   Rig r;
-  EXPECT_EQ(r.body.name, kCogBody);
-  EXPECT_EQ(r.body.arm, "motor/msprings:STATE.arm");
-  EXPECT_EQ(r.body.visual, "");  // no cameras unless asked
+  EXPECT_EQ(r.body.ports.name, kCogBody);
+  EXPECT_EQ(r.body.ports.arm, "motor/msprings:STATE.arm");
+  EXPECT_EQ(r.body.ports.visual, "");  // no cameras unless asked
   ASSERT_NE(r.body.effector, nullptr);
   ASSERT_NE(r.body.world, nullptr);
-  EXPECT_EQ(r.body.mover_params.at("velocity_scale"), "0.15");
+  EXPECT_EQ(r.body.ports.mover_params.at("velocity_scale"), "0.15");
 }
 
 TEST(CogBody, ATapOnTheOuterFingerIsFeltOnThatChannelOnly) {
@@ -85,7 +85,7 @@ TEST(CogBody, ATapOnTheOuterFingerIsFeltOnThatChannelOnly) {
   r.rt.advance(1.5);
   EXPECT_GT(r.peak(3, t0), 0.5) << "finger_outer";
   for (std::size_t c : {0u, 1u, 2u, 4u, 5u}) EXPECT_LT(r.peak(c, t0), 0.3) << "channel " << c;
-  EXPECT_EQ(dynamic_cast<SimEffector&>(*r.body.effector).refused(), 1u);
+  EXPECT_EQ(r.body.effector->refused(), 1u);
 }
 
 // The trainer's squeeze through the pads, touch and emo/happy is a reward event to pamet's
@@ -96,14 +96,14 @@ TEST(CogBody, ASqueezeIsARewardEventAndATapIsNot) {
   r.rt.services().put("reward", reward);
   ok(r.rt.spawn("emo/happy", "emo/happy"));
   ok(r.rt.spawn("test/sink", "reward", {{"channel", "reward"}, {"dim", "1"}}));
-  ok(r.rt.connect(r.body.tactile, "emo/happy:STATE.tactile"));
+  ok(r.rt.connect(r.body.ports.tactile, "emo/happy:STATE.tactile"));
   ok(r.rt.connect("emo/happy:STATE.reward", "reward:IN"));
   r.rt.advance(2.0);
   const double t_squeeze = r.rt.now() + 1.0, t_tap = t_squeeze + 4.0;
   ASSERT_TRUE(r.body.effector->touch({0, 2}, 1.0, 0.5, t_squeeze));
   ASSERT_TRUE(r.body.effector->touch({3}, 0.6, 0.3, t_tap));
   r.rt.advance(8.0);
-  EXPECT_TRUE(r.body.reward_params.empty()) << "pamet's own conditioning on Cog (rise 0.5/s)";
+  EXPECT_TRUE(r.body.ports.reward_params.empty()) << "pamet's own conditioning on Cog (rise 0.5/s)";
   RewardParams rp;  // the modellers' conditioning; R sampled at their rate
   std::vector<double> R;
   std::vector<double> ts;

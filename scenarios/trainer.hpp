@@ -6,8 +6,7 @@
 #include <vector>
 
 #include "common/rng.hpp"
-#include "pamet/modules/kinds.hpp"
-#include "pamet/modules/services.hpp"
+#include "pamet/modules/registry.hpp"
 #include "scenarios/scenario.pb.h"
 
 namespace cog::pamet {
@@ -28,6 +27,19 @@ bool is_squeeze(const scenario::Touch& tc);
 /// How long a Touch lasts (s): its duration_s, else 0.5 for a squeeze and 1 for a tap.
 double touch_duration(const scenario::Touch& tc);
 scenario::Posture lerp_posture(const scenario::Posture& a, const scenario::Posture& b, double f);
+
+/// What the trainer senses each 50 Hz step, and what it does.
+struct TrainerInput {
+  double t = 0;
+  std::vector<double> arm, hand;  // joint angles (rad), empty until the body has spoken
+};
+struct TrainerOutput {
+  std::vector<double> tactile = std::vector<double>(6, 0.0);  // stand-in: six tactile channels (>= 0)
+  std::vector<double> visual;                                 // stand-in: feature vector of what is in view
+  std::vector<double> guide_target;                           // stand-in: 8 joint targets (rad) while guiding
+  std::vector<double> guide_weight;                           // 8 weights: 1 guided, 0 free
+  double mover_rate_scale = -1;                               // in [0, 1]: sent to the movers; < 0: nothing
+};
 
 struct TrainerEvent {
   double t = 0;
@@ -58,13 +70,15 @@ class TrainerEffector {
   virtual bool guide(const std::vector<double>& target, double move_s, double hold_s, double now) = 0;
 };
 
-class ScenarioTrainer : public TrainerHook {
+/// Plays a phase's rules. It reads which actors exist and which are active from `reg` (the
+/// registry its module keeps from sok space and the actors' AOUT.active streams).
+class ScenarioTrainer {
  public:
-  ScenarioTrainer(std::uint64_t seed, std::shared_ptr<ModelRegistry> reg) : rng_(seed), reg_(std::move(reg)) {}
+  ScenarioTrainer(std::uint64_t seed, std::shared_ptr<const ModelRegistry> reg) : rng_(seed), reg_(std::move(reg)) {}
   /// Starts phase `index` at robot time t.
   void begin_phase(int index, const scenario::Phase& p, double t, double duration_s);
-  TrainerOutput step(const TrainerInput& in) override;
-  std::size_t visual_dim() const override { return 4; }
+  /// One 50 Hz step.
+  TrainerOutput step(const TrainerInput& in);
   /// Acts through e from now on (nullptr: the stand-in senses).
   void set_effector(std::shared_ptr<TrainerEffector> e) { effector_ = std::move(e); }
 
@@ -81,7 +95,7 @@ class ScenarioTrainer : public TrainerHook {
   /// Whether object came into view in (t − window_s, t] (window_s <= 0: 5 s).
   bool shown_within(const std::string& object, double t, double window_s) const;
   Rng rng_;
-  std::shared_ptr<ModelRegistry> reg_;
+  std::shared_ptr<const ModelRegistry> reg_;
   scenario::Phase phase_;
   int index_ = -1;
   double start_ = 0, duration_ = 1;

@@ -6,10 +6,18 @@
 // a driver for real boards could stand in for the sim behind the same interfaces.
 //
 // sim/world          1 kHz: steps the sim (and the trainer) so sim time follows robot time;
-//                    renders the cameras at 30 frames per robot-second if render=1
+//                    renders the cameras at 30 frames per robot-second if render=1. The
+//                    first sim/world of a node makes the SimWorld service ("cog.sim": the
+//                    MuJoCo instance, at rest) from its params; a restarted one steps it on.
+//   in  CTL.cameras  cog.msg.Vector[1]  0: render nothing (a lesson that shows nothing yet)
 //   out STATE.frame  cog.msg.Vector[1]  number of the frame just rendered
 //   params: render=0|1 fps=30 max_catchup=50 (steps per tick) detached=0|1 (real mode)
 //           cameras=NAME,... (kCameras to render; default all four, ~4–8 ms a frame each)
+//           seed=1 (sensor noise) model=MJCF path table_x=M (m; default the model's)
+//           person=walking|aside
+// Placement rule: the glue modules (and the trainer on the Cog body) share the SimWorld of
+// their node, so they run only on the node of sim/world (ModuleKind::needs: a spawn
+// elsewhere is refused naming sim/world).
 // glue/mei           the MEI torque boards (arms, hand, torso)
 //   in  CTL.torque   cog.msg.Vector[17] joint torques (N·m), kTorqueJoints order; NaN/inf or
 //                    wrong size refused and counted; no good command for `timeout` s → zero torque

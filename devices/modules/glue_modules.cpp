@@ -45,10 +45,14 @@ double rate_param(const msg::ModuleSpec& s, const char* key, double dflt, double
   return r;
 }
 
+// A glue kind: it drives the node's SimWorld, so it runs only beside sim/world (the
+// node-local MuJoCo instance; the node checks this placement rule at spawn).
 template <class B>
 ModuleKind kind(std::string name, std::string desc, ModuleDecl (*declare)(const msg::ModuleSpec&)) {
-  return ModuleKind{std::move(name), std::move(desc), declare,
-                    [](const msg::ModuleSpec& s) -> std::unique_ptr<Body> { return std::make_unique<B>(s); }};
+  ModuleKind k{std::move(name), std::move(desc), declare,
+               [](const msg::ModuleSpec& s) -> std::unique_ptr<Body> { return std::make_unique<B>(s); }};
+  k.needs = [](const msg::ModuleSpec&) { return std::string(kSimWorldService); };
+  return k;
 }
 
 // ------------------------------------------------------------------ glue/mei

@@ -6,6 +6,7 @@
 #include "devices/modules/devices_kinds.hpp"
 #include "devices/modules/sim_world.hpp"
 #include "devices/renderer.hpp"
+#include "devices/trainer.hpp"
 #include "messages/payloads.pb.h"
 
 namespace cog::devices {
@@ -17,6 +18,9 @@ struct WorldConfig {
   double fps;
   long max_catchup;
   std::vector<std::size_t> cameras;  // kCameras indices rendered
+  CogSimParams sim;                  // the world it makes when the node has none
+  double table_x;                    // where the table stands (m; NaN: the model's place)
+  bool person_aside;                 // the walking person stands aside, out of view
 };
 
 WorldConfig config(const msg::ModuleSpec& s) {
@@ -31,6 +35,15 @@ WorldConfig config(const msg::ModuleSpec& s) {
   COG_REQUIRE(!c.cameras.empty(), s.name() << ": cameras names none of " << kCameras.size() << " cameras");
   c.max_catchup = param_int(s, "max_catchup", 50);
   COG_REQUIRE(c.max_catchup >= 1 && c.max_catchup <= 10000, s.name() << ": max_catchup must be in [1, 10000]");
+  const long seed = param_int(s, "seed", 1);
+  COG_REQUIRE(seed >= 0, s.name() << ": seed must be >= 0");
+  c.sim.seed = static_cast<std::uint64_t>(seed);
+  c.sim.model_path = param_string(s, "model", "");
+  c.table_x = param_double(s, "table_x", std::nan(""));
+  COG_REQUIRE(std::isnan(c.table_x) || (c.table_x > 0.3 && c.table_x < 3.0), s.name() << ": table_x must be in (0.3, 3) m");
+  const auto person = param_string(s, "person", "walking");
+  COG_REQUIRE(person == "walking" || person == "aside", s.name() << ": person is walking or aside, got '" << person << "'");
+  c.person_aside = person == "aside";
   return c;
 }
 
@@ -40,6 +53,7 @@ ModuleDecl declare(const msg::ModuleSpec& s) {
   COG_REQUIRE(det == 0 || det == 1, s.name() << ": detached is 0 or 1");
   ModuleDecl d;
   d.ports.push_back(outport("STATE.frame", vector_type(1, {"frame"})));
+  d.ports.push_back(inport("CTL.cameras", vector_type(1, {"on"})));
   d.rate_hz = 1000;
   d.detached = det == 1;  // real mode: its own thread, which owns the renderer's GL context
   return d;
@@ -50,8 +64,20 @@ class WorldBody : public Body {
   explicit WorldBody(const msg::ModuleSpec& s) : c_(config(s)) {}
 
   void start(BodyContext& ctx) override {
-    world_ = ctx.services().get<SimWorld>(kSimWorldService);
+    // The simulated robot and room live as long as the node: a restarted world module
+    // steps the one it made before; the first one makes it (at rest, sim time 0 now).
+    world_ = ctx.services().find<SimWorld>(kSimWorldService);
+    if (!world_) {
+      world_ = std::make_shared<SimWorld>(c_.sim, ctx.now());
+      {
+        auto lk = world_->lock();
+        if (std::isfinite(c_.table_x)) move_table(world_->trainer(), world_->sim(), c_.table_x);
+        if (c_.person_aside) walk_person(world_->trainer(), {{0.0, -2.5, 0.0}});
+      }
+      ctx.services().put(kSimWorldService, world_);
+    }
     frame_port_ = ctx.port("STATE.frame");
+    cameras_port_ = ctx.port("CTL.cameras");
     status_ = "stepping";
     if (c_.render) {
       try {
@@ -65,6 +91,17 @@ class WorldBody : public Body {
       }
     }
     ctx.set_status(status_);
+  }
+
+  // CTL.cameras: 0 closes the eyes (no frame is rendered while nothing is shown: a lesson
+  // says so), anything else opens them.
+  void on_input(BodyContext& ctx, std::size_t port) override {
+    if (port != cameras_port_) return;
+    double t;
+    std::vector<double> v;
+    if (!payload_values(ctx.take(port), t, v) || v.size() != 1 || !std::isfinite(v[0])) return;
+    auto lk = world_->lock();
+    world_->set_cameras_on(v[0] != 0);
   }
 
   void on_tick(BodyContext& ctx) override {
@@ -124,7 +161,7 @@ class WorldBody : public Body {
   std::unique_ptr<CogSim> mirror_;
   std::unique_ptr<Renderer> renderer_;
   Image img_;
-  std::size_t frame_port_ = 0;
+  std::size_t frame_port_ = 0, cameras_port_ = 0;
   long last_frame_ = -1;
   double slipped_ = 0;
   long ticks_ = 0;
@@ -135,8 +172,10 @@ class WorldBody : public Body {
 }  // namespace
 
 ModuleKind world_kind() {
-  return ModuleKind{"sim/world", "the simulated robot and room: 1 kHz physics, cameras at 30 fps", declare,
-                    [](const msg::ModuleSpec& s) -> std::unique_ptr<Body> { return std::make_unique<WorldBody>(s); }};
+  ModuleKind k{"sim/world", "the simulated robot and room: 1 kHz physics, cameras at 30 fps", declare,
+               [](const msg::ModuleSpec& s) -> std::unique_ptr<Body> { return std::make_unique<WorldBody>(s); }};
+  k.provides = kSimWorldService;
+  return k;
 }
 
 }  // namespace cog::devices

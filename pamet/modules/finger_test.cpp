@@ -54,8 +54,23 @@ class FingerTrainerBody : public Body {
     scale_ = ctx.port("CTL.rate_scale");
     guide_ = ctx.port("CTL.guide");
   }
+  // The registry as sok space holds it, read at each step: the controllers, and the
+  // actors and triggers (not the mover modellers' large records).
+  void on_reply(BodyContext&, int tag, const msg::ControlReply& r) override {
+    if (!r.ok()) return;
+    auto now = registry_of(r);
+    if (tag == 0) reg_.controllers = std::move(now.controllers);
+    else {
+      reg_.actors = std::move(now.actors);
+      reg_.triggers = std::move(now.triggers);
+    }
+  }
   void on_tick(BodyContext& ctx) override {
-    auto& reg = *ctx.services().get<ModelRegistry>(kRegistryService);
+    auto controllers = find_request("_CTRL/");
+    controllers.set_with_params(false);
+    ctx.control(controllers, 0);
+    ctx.control(find_request("_P"), 1);
+    const auto& reg = reg_;
     auto& log = *ctx.services().get<FingerLog>("finger");
     const double now = ctx.now();
     double t;
@@ -118,6 +133,7 @@ class FingerTrainerBody : public Body {
   std::size_t finger_ = 0, touch_ = 0, scale_ = 0, guide_ = 0;
   double next_reward_ = 0, squeeze_until_ = -1, squeeze_at_ = -1, tap_from_ = -1, tap_until_ = -1, next_trial_ = 0;
   bool acting_prev_ = false;
+  ModelRegistry reg_;
 };
 
 const actors::KindRegistry& kinds() {
@@ -172,11 +188,11 @@ struct FingerRun : testing::Fixture {
              {"age:STATE.age", "proto-action-modeller:STATE.age"},
              {"age:STATE.age", "proto-trigger-modeller:STATE.age"}})
       ok(rt.connect(a, b));
-    while (log->test_from < 0 && rt.now() < 4000) advance_with_spawns(rt, *spawns, 10, 0.5, 0.005);
+    while (log->test_from < 0 && rt.now() < 4000) advance(10);
     // 20 trials: the first kSettle after the trainer saw the trigger; the last one's
     // control window ends 8 s after it, before a 21st.
     if (log->test_from >= 0)
-      advance_with_spawns(rt, *spawns, log->test_from + kSettle + 19 * kTestEvery + 8.5 - rt.now(), 0.5, 0.005);
+      advance(log->test_from + kSettle + 19 * kTestEvery + 8.5 - rt.now());
   }
   // When θ first comes within kNear of `goal` in [from, from + 2 s) (s after from; NaN: not).
   double points(double from, double goal) const {
@@ -193,7 +209,7 @@ struct FingerRun : testing::Fixture {
   std::string fingerprint() const {
     std::ostringstream o;
     o.precision(17);
-    for (const auto& e : reg->events) o << e.t << ' ' << e.what << ' ' << e.name << ' ' << e.detail << '\n';
+    for (const auto& e : reg.events) o << e.t << ' ' << e.what << ' ' << e.name << ' ' << e.detail << '\n';
     for (const auto& r : log->rows) o << r.theta << '\n';
     return o.str();
   }
@@ -201,8 +217,8 @@ struct FingerRun : testing::Fixture {
 
 TEST(FingerRobotModules, LearnsToPointAndToPointWhenTapped) {
   FingerRun run(2003);
-  for (const auto& e : run.spawns->errors) ADD_FAILURE() << e;
-  auto& reg = *run.reg;
+  for (const auto& e : run.refusals()) ADD_FAILURE() << e;
+  auto& reg = run.reg;
   // Mover models on θ for both movers, none on touch.
   int on_theta = 0;
   for (const auto& [n, m] : reg.movers) {

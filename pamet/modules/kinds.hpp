@@ -23,40 +23,19 @@
 //   emo/happy, emo/sad           §5.4.2, 40 Hz
 //   pamet/kinematic-body         stand-in body (6 arm + 2 hand joints) for runs without MuJoCo
 //   pamet/finger-body            the one-finger toy robot of §5.1 (finger_body.hpp)
-//   pamet/trainer                the scenario trainer's hands and objects (TrainerHook service)
+// Run-time modules spawn, connect and exit through the node's control plane
+// (BodyContext::control) and read the model registry from sok space (registry.hpp): what
+// pamet makes is a module like any other, listed, killable, checkpointed and placed by
+// the rack's placements. What each keeps in parameter memory is in pamet/records.hpp.
 // Implemented by family in kinds_movers/controllers/actions/triggers/bodies.cpp.
 // Proto-modules wake when the age module's STATE.age reaches their wake age (§5.4.1).
 // Parameters starting with "child." on a proto-module or modeller are passed (without
 // the prefix) to what it spawns.
-#include <string>
-#include <vector>
-
 #include "actors/module_kind.hpp"
 
 namespace cog::pamet {
 
 /// Registers every kind above.
 void register_pamet_kinds(actors::KindRegistry& reg);
-
-/// What the trainer module asks its hook each 50 Hz step, and gets back.
-struct TrainerInput {
-  double t = 0;
-  std::vector<double> arm, hand;  // joint angles (rad), empty until the body has spoken
-};
-struct TrainerOutput {
-  std::vector<double> tactile = std::vector<double>(6, 0.0);  // six tactile channels (>= 0)
-  std::vector<double> visual;                                 // feature vector of what is in view
-  std::vector<double> guide_target;                           // 8 joint targets (rad) while guiding
-  std::vector<double> guide_weight;                           // 8 weights: 1 guided, 0 free
-  double mover_rate_scale = -1;                               // in [0, 1]: sent to the movers; < 0: nothing
-};
-/// The scenario side of the trainer module (service "pamet.trainer").
-class TrainerHook {
- public:
-  virtual ~TrainerHook() = default;
-  virtual TrainerOutput step(const TrainerInput& in) = 0;
-  virtual std::size_t visual_dim() const = 0;
-};
-inline constexpr const char* kTrainerService = "pamet.trainer";
 
 }  // namespace cog::pamet

@@ -21,41 +21,41 @@ using namespace kinds_detail;
 class ProtoActionModellerBody : public ProtoBody {
  public:
   explicit ProtoActionModellerBody(const msg::ModuleSpec& s)
-      : ProtoBody(s, "proto-action-modeller"), spec_(s), goals_(param_list(s, "goals", "")),
+      : ProtoBody(s, "proto-action-modeller", "_", false), spec_(s), goals_(param_list(s, "goals", "")),
         constant_(param_int(s, "position_constant", 1) != 0) {}
-  void work(BodyContext& ctx, ModelRegistry& reg, SpawnService& sp) override {
+  void work(BodyContext& ctx, ModelRegistry& reg) override {
     const auto reward = param_string(spec_, "reward", "emo/happy:STATE.reward");
     for (const auto& [cn, c] : reg.controllers) {
       if (constant_ && !reg.action_modelled_states.count(c.state_ref)) {
         const auto name = hashed_name(prefix::kPositionConstantModeller,
                                       action_description("position-constant-modeller", c.state_ref, "", 0));
-        spawn(sp, name, cn, c.state_ref, "", reward);
+        spawn(ctx, name, cn, c.state_ref, "", reward);
         reg.action_modelled_states.insert(c.state_ref);
-        reg.log(ctx.now(), "action-modeller", name, c.state_ref);
       }
       for (const auto& g : goals_) {
         const auto key = c.state_ref + "|" + g;
         if (g == c.state_ref || reg.action_modelled_pairs.count(key)) continue;
         const auto name = hashed_name(prefix::kPositionParameterModeller,
                                       action_description("position-parameter-modeller", c.state_ref, g, 0));
-        spawn(sp, name, cn, c.state_ref, g, reward);
+        spawn(ctx, name, cn, c.state_ref, g, reward);
         reg.action_modelled_pairs.insert(key);
-        reg.log(ctx.now(), "action-modeller", name, c.state_ref + " to " + g);
       }
     }
+    ctx.set_status(std::to_string(reg.action_modelled_states.size() + reg.action_modelled_pairs.size()) +
+                   " action modellers" + requests().summary());
   }
 
  private:
-  void spawn(SpawnService& sp, const std::string& name, const std::string& controller, const std::string& state,
+  void spawn(BodyContext& ctx, const std::string& name, const std::string& controller, const std::string& state,
              const std::string& goal, const std::string& reward) {
     auto params = child_params(spec_);
     params["state"] = state;
     params["controller"] = controller;
     if (!goal.empty()) params["goal"] = goal;
-    sp.spawn("pamet/action-modeller", name, params);
-    sp.connect(state, name + ":STATE.in");
-    if (!goal.empty()) sp.connect(goal, name + ":STATE.goal");
-    sp.connect(reward, name + ":STATE.reward");
+    requests().spawn(ctx, "pamet/action-modeller", name, params);
+    requests().connect(ctx, state, name + ":STATE.in");
+    if (!goal.empty()) requests().connect(ctx, goal, name + ":STATE.goal");
+    requests().connect(ctx, reward, name + ":STATE.reward");
   }
   msg::ModuleSpec spec_;
   std::vector<std::string> goals_;
@@ -109,6 +109,8 @@ std::optional<ActionModel> restrict_axes(const ActionModel& m, const std::vector
 }
 
 // Position-constant (no goal=) or position-parameter (goal=MODULE:PORT, STATE.goal) modeller.
+// Reads the controllers of its state from sok space once a second (FIND _CTRL/); spawns an
+// actor per new model and sends a merged model to its actor on CTL.model.
 class ActionModellerBody : public Body {
  public:
   explicit ActionModellerBody(const msg::ModuleSpec& s)
@@ -117,8 +119,25 @@ class ActionModellerBody : public Body {
   void start(BodyContext& ctx) override {
     in_ = ctx.port("STATE.in");
     rew_ = ctx.port("STATE.reward");
+    model_out_ = ctx.port("CTL.model");
     if (!goal_.empty()) goal_in_ = ctx.port("STATE.goal");
     if (!ctx.params().empty()) load_into(st_, ctx.params(), action_modeller_state_from_bytes);
+    read_controllers(ctx);
+  }
+  void on_timer(BodyContext& ctx, int) override { read_controllers(ctx); }
+  void on_reply(BodyContext& ctx, int tag, const msg::ControlReply& r) override {
+    if (tag != kFindTag) return req_.reply(r);
+    ctx.after(1.0, 0);
+    if (!r.ok()) return;
+    // The controllers of this state now (a controller may have been replaced since spawn);
+    // models keep only the axes they can move.
+    controllable_.clear();
+    for (const auto& [cn, c] : registry_of(r).controllers)
+      if (c.state_ref == state_) {
+        controller_ = cn;
+        controllable_.resize(std::max(controllable_.size(), c.axes.size()), false);
+        for (std::size_t a = 0; a < c.axes.size(); ++a) controllable_[a] = controllable_[a] || c.axes[a];
+      }
   }
   std::string actor_name(std::uint32_t id) const {
     if (goal_.empty())
@@ -144,58 +163,47 @@ class ActionModellerBody : public Body {
     const auto an = goal_.empty() ? analyse_position_constant(p_, b_.s, b_.r, state_)
                                   : analyse_position_parameter(p_, b_.s, b_.g, b_.r, state_, goal_);
     b_ = {};
-    auto& reg = *service<ModelRegistry>(ctx, kRegistryService);
     ++batches_;
-    if (!an.model) {
-      ctx.set_status(std::to_string(batches_) + " batches, " + std::to_string(st_.models.size()) + " models");
-      return;
-    }
-    // The controller of this state now (a controller may have been replaced since spawn);
-    // the model keeps only the axes it can move.
-    std::vector<bool> controllable;
-    for (const auto& [cn, c] : reg.controllers)
-      if (c.state_ref == state_) {
-        controller_ = cn;
-        controllable.resize(c.axes.size(), false);
-        for (std::size_t a = 0; a < c.axes.size(); ++a) controllable[a] = controllable[a] || c.axes[a];
-      }
-    const auto m = restrict_axes(*an.model, controllable);
+    if (an.model) incorporate_model(ctx, *an.model);
+    ctx.set_status(std::to_string(batches_) + " batches, " + std::to_string(st_.models.size()) + " models" + req_.summary());
+  }
+
+ private:
+  void incorporate_model(BodyContext& ctx, const ActionModel& found) {
+    const auto m = restrict_axes(found, controllable_);
     if (!m) return;
     const auto d = incorporate(p_, st_, *m);
     const auto name = actor_name(d.id);
     if (d.merged) {
-      auto& a = reg.actors[name];
-      a.model = st_.models[d.index];
-      ++a.version;
-      reg.log(ctx.now(), "action-merge", name, "");
+      // Version 1 is the model the actor was spawned with; each merge adds one.
+      const auto& merged = st_.models[d.index];
+      ctx.emit(model_out_, model_payload(ctx.now(), name, to_bytes(merged), 1 + std::uint64_t{merged.merges}));
     } else {
       auto params = child_params(spec_);
       params["model"] = to_hex(to_bytes(*m));
       params["state"] = state_;
       params["controller"] = controller_;
-      auto& sp = *service<SpawnService>(ctx, kSpawnService);
-      sp.spawn("pamet/actor", name, params);
-      sp.connect(state_, name + ":STATE.in");
-      if (!goal_.empty()) sp.connect(goal_, name + ":STATE.goal");
-      sp.connect(name + ":VEL.out", controller_ + ":VEL.in");
-      auto& a = reg.actors[name];
-      a.model = *m;
-      a.state_ref = state_;
-      a.goal_ref = goal_;
-      a.controller = controller_;
-      reg.log(ctx.now(), "action-model", name, goal_.empty() ? state_ : state_ + " to " + goal_);
+      req_.spawn(ctx, "pamet/actor", name, params);
+      req_.connect(ctx, state_, name + ":STATE.in");
+      if (!goal_.empty()) req_.connect(ctx, goal_, name + ":STATE.goal");
+      req_.connect(ctx, name + ":VEL.out", controller_ + ":VEL.in");
+      req_.connect(ctx, ctx.spec().name() + ":CTL.model", name + ":CTL.model");
     }
     ctx.save_params(to_bytes(st_));
-    ctx.set_status(std::to_string(batches_) + " batches, " + std::to_string(st_.models.size()) + " models");
   }
-
- private:
+  void read_controllers(BodyContext& ctx) {
+    auto r = find_request("_CTRL/");
+    r.set_with_params(false);  // spawn parameters say all a controller is
+    ctx.control(r, kFindTag);
+  }
   msg::ModuleSpec spec_;
   ActionModellerParams p_;
   std::string state_, controller_, goal_;
   ActionModellerState st_;
   ActionBatch b_;
-  std::size_t in_ = 0, rew_ = 0, goal_in_ = 0;
+  std::vector<bool> controllable_;
+  Requests req_;
+  std::size_t in_ = 0, rew_ = 0, goal_in_ = 0, model_out_ = 0;
   int batches_ = 0;
 };
 
@@ -207,6 +215,7 @@ ModuleDecl declare_action_modeller(const msg::ModuleSpec& s) {
   d.ports.push_back(inport("STATE.in", vector_type(0)));
   d.ports.push_back(inport("STATE.reward", vector_type(1)));
   if (!param_string(s, "goal", "").empty()) d.ports.push_back(inport("STATE.goal", vector_type(0)));
+  d.ports.push_back(outport("CTL.model", type_of("cog.msg.Model")));  // merged models, to the actors it made
   return d;
 }
 
@@ -224,73 +233,73 @@ ActorParams actor_params(const msg::ModuleSpec& s) {
   return p;
 }
 
+// Keeps its model, state and activity in parameter memory (ActorRecord: the registry
+// reads it there), takes merged models from its modeller on CTL.model, says who it is on
+// AOUT.active (Activation.source) and leaves sok space when its deadline passes unproven.
 class ActorBody : public Body {
  public:
-  explicit ActorBody(const msg::ModuleSpec& s)
-      : p_(actor_params(s)), m_(action_model_from_bytes(from_hex(param_string(s, "model", "")))) {}
+  explicit ActorBody(const msg::ModuleSpec& s) : p_(actor_params(s)) {
+    rec_.model = action_model_from_bytes(from_hex(param_string(s, "model", "")));
+  }
   void start(BodyContext& ctx) override {
     in_ = ctx.port("STATE.in");
     act_ = ctx.port("ACT.in");
     vel_ = ctx.port("VEL.out");
     aout_ = ctx.port("AOUT.active");
-    if (m_.kind == ActionKind::kPositionParameter) goal_ = ctx.port("STATE.goal");
-    st_ = init_actor(ctx.now());
-    if (!ctx.params().empty()) load_into(st_, ctx.params(), actor_state_from_bytes);
-    // Restored from a checkpoint (the registry is new): register the model again.
-    auto& entry = service<ModelRegistry>(ctx, kRegistryService)->actors[ctx.spec().name()];
-    if (entry.model.axes.empty()) {
-      entry.model = m_;
-      entry.state_ref = param_string(ctx.spec(), "state", m_.state);
-      entry.goal_ref = m_.goal_state;
-      entry.controller = param_string(ctx.spec(), "controller", "");
+    model_in_ = ctx.port("CTL.model");
+    if (rec_.model.kind == ActionKind::kPositionParameter) goal_ = ctx.port("STATE.goal");
+    rec_.state = init_actor(ctx.now());
+    if (!ctx.params().empty()) {
+      if (peek_tag(ctx.params()) == ModelTag::kActorState)  // a checkpoint of before the records
+        load_into(rec_.state, ctx.params(), actor_state_from_bytes);
+      else
+        load_into(rec_, ctx.params(), actor_record_from_bytes);
     }
+    rec_.active = false;  // a body (re)starts at rest
+  }
+  void on_input(BodyContext& ctx, std::size_t port) override {
+    if (port == model_in_ && take_model(ctx, port, rec_, action_model_from_bytes)) ctx.save_params(to_bytes(rec_));
   }
   void on_tick(BodyContext& ctx) override {
-    if (st_.expired) return;
-    auto& reg = *service<ModelRegistry>(ctx, kRegistryService);
-    auto& entry = reg.actors[ctx.spec().name()];
-    if (entry.version != version_) {
-      if (version_ != 0 && !entry.model.axes.empty()) m_ = entry.model;
-      version_ = entry.version;
-    }
+    if (rec_.state.expired) return;
+    const auto& m = rec_.model;
     const auto s = values(ctx, in_);
-    if (s.size() != m_.axes.size()) return;
+    if (s.size() != m.axes.size()) return;
     std::vector<double> g;  // s_g of a position-parameter actor
-    if (m_.kind == ActionKind::kPositionParameter) {
+    if (m.kind == ActionKind::kPositionParameter) {
       g = values(ctx, goal_);
       bool finite = true;
       for (double x : g) finite = finite && std::isfinite(x);
-      if (g.size() != m_.axes.size() || !finite) return;
+      if (g.size() != m.axes.size() || !finite) return;
     }
     const bool external = recent_activation(ctx, act_).has_value();
-    const auto out = step_actor(p_, m_, st_, ctx.now(), kDt, s, g, external, ctx.rng());
+    const auto out = step_actor(p_, m, rec_.state, ctx.now(), kDt, s, g, external, ctx.rng());
     if (out.expired) {
-      entry.expired = true;
-      entry.active = false;
-      reg.log(ctx.now(), "actor-expired", ctx.spec().name());
-      service<SpawnService>(ctx, kSpawnService)->exit(ctx.spec().name());
+      rec_.active = false;
+      ctx.save_params(to_bytes(rec_));
+      ctx.set_status("expired");
+      ctx.control(actors::module_request(msg::ControlRequest::EXIT, ctx.spec().name()), kRequestTag);
       return;
     }
     if (out.active) {
       ctx.emit(vel_, velocity_drive(ctx.now(), out.velocity));
-      ctx.emit(aout_, activation(ctx.now(), 1.0));
+      ctx.emit(aout_, activation(ctx.now(), 1.0, ctx.spec().name()));
     }
-    if (out.active && !entry.active) {
-      entry.onset_t = ctx.now();
-      ++entry.activations;
+    const bool changed = out.active != rec_.active;
+    if (out.active && !rec_.active) {
+      rec_.onset_t = ctx.now();
+      ++rec_.activations;
     }
-    if (!out.active && entry.active) entry.end_t = ctx.now();
-    entry.active = out.active;
-    if (++ticks_ % 50 == 0) ctx.save_params(to_bytes(st_));
-    ctx.set_status(std::string(out.active ? "active" : "idle") + (st_.proven ? ", proven" : ""));
+    if (!out.active && rec_.active) rec_.end_t = ctx.now();
+    rec_.active = out.active;
+    if (changed || ++ticks_ % 50 == 0) ctx.save_params(to_bytes(rec_));
+    ctx.set_status(std::string(out.active ? "active" : "idle") + (rec_.state.proven ? ", proven" : ""));
   }
 
  private:
   ActorParams p_;
-  ActionModel m_;
-  ActorState st_;
-  std::uint64_t version_ = 0;
-  std::size_t in_ = 0, act_ = 0, vel_ = 0, aout_ = 0, goal_ = 0;
+  ActorRecord rec_;
+  std::size_t in_ = 0, act_ = 0, vel_ = 0, aout_ = 0, goal_ = 0, model_in_ = 0;
   long ticks_ = 0;
 };
 
@@ -302,6 +311,7 @@ ModuleDecl declare_actor(const msg::ModuleSpec& s) {
   if (m.kind == ActionKind::kPositionParameter)
     d.ports.push_back(inport("STATE.goal", vector_type(static_cast<std::uint32_t>(m.axes.size()))));
   d.ports.push_back(inport("ACT.in", type_of("cog.msg.Activation")));
+  d.ports.push_back(inport("CTL.model", type_of("cog.msg.Model")));  // merged models from its modeller
   d.ports.push_back(outport("VEL.out", type_of("cog.msg.VelocityDrive", static_cast<std::uint32_t>(m.axes.size()))));
   d.ports.push_back(outport("AOUT.active", type_of("cog.msg.Activation")));
   d.rate_hz = 50;

@@ -1,4 +1,4 @@
-// emo/happy, emo/sad (thesis §5.4.2), pamet/kinematic-body, pamet/finger-body (§5.1) and pamet/trainer.
+// emo/happy, emo/sad (thesis §5.4.2), pamet/kinematic-body and pamet/finger-body (§5.1).
 #include <algorithm>
 #include <cmath>
 
@@ -62,6 +62,8 @@ ModuleDecl declare_emotion(const msg::ModuleSpec& s) {
 // Joint velocity 0.1 × commanded muscle velocity; uncommanded joints relax to 0 at
 // `relax` 1/s; limits ±1.2 rad; potentiometer noise; a guiding hand pulls joints to its
 // target at 3/s. Joints: ShA ShB ShC El WrA WrB (STATE.arm), Paddle Thumb (STATE.hand).
+// Its senses are what the trainer does to it: CTL.touch (six channels) and CTL.show (the
+// features of what is shown) come out as STATE.tactile and STATE.visual as they arrive.
 class KinematicBody : public Body {
  public:
   explicit KinematicBody(const msg::ModuleSpec& s)
@@ -72,6 +74,14 @@ class KinematicBody : public Body {
     guide_ = ctx.port("CTL.guide");
     arm_ = ctx.port("STATE.arm");
     hand_ = ctx.port("STATE.hand");
+    touch_ = ctx.port("CTL.touch");
+    show_ = ctx.port("CTL.show");
+    tactile_ = ctx.port("STATE.tactile");
+    visual_ = ctx.port("STATE.visual");
+  }
+  void on_input(BodyContext& ctx, std::size_t port) override {
+    if (port == touch_) ctx.emit(tactile_, ctx.take(port));
+    else if (port == show_) ctx.emit(visual_, ctx.take(port));
   }
   void on_tick(BodyContext& ctx) override {
     static const int kSlot[8] = {0, 1, 2, 3, 4, 5, 7, 8};  // meso muscle of each joint
@@ -96,7 +106,7 @@ class KinematicBody : public Body {
  private:
   double relax_, noise_, gain_;
   double q_[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-  std::size_t cmd_ = 0, guide_ = 0, arm_ = 0, hand_ = 0;
+  std::size_t cmd_ = 0, guide_ = 0, arm_ = 0, hand_ = 0, touch_ = 0, show_ = 0, tactile_ = 0, visual_ = 0;
 };
 
 ModuleDecl declare_kinematic_body(const msg::ModuleSpec& s) {
@@ -107,50 +117,10 @@ ModuleDecl declare_kinematic_body(const msg::ModuleSpec& s) {
   d.ports.push_back(inport("CTL.guide", vector_type(16)));
   d.ports.push_back(outport("STATE.arm", vector_type(6, {"ShA", "ShB", "ShC", "El", "WrA", "WrB"})));
   d.ports.push_back(outport("STATE.hand", vector_type(2, {"Paddle", "Thumb"})));
-  d.rate_hz = 50;
-  return d;
-}
-
-// ------------------------------------------------------------------ trainer
-class TrainerBody : public Body {
- public:
-  explicit TrainerBody(const msg::ModuleSpec&) {}
-  void start(BodyContext& ctx) override {
-    arm_ = ctx.port("STATE.arm");
-    hand_ = ctx.port("STATE.hand");
-    tactile_ = ctx.port("STATE.tactile");
-    visual_ = ctx.port("STATE.visual");
-    guide_ = ctx.port("CTL.guide");
-    scale_ = ctx.port("CTL.rate_scale");
-  }
-  void on_tick(BodyContext& ctx) override {
-    auto hook = service<TrainerHook>(ctx, kTrainerService);
-    TrainerInput in{ctx.now(), values(ctx, arm_), values(ctx, hand_)};
-    const auto out = hook->step(in);
-    ctx.emit(tactile_, vec(ctx.now(), out.tactile));
-    ctx.emit(visual_, vec(ctx.now(), out.visual));
-    if (out.guide_target.size() == 8 && out.guide_weight.size() == 8) {
-      auto g = out.guide_target;
-      g.insert(g.end(), out.guide_weight.begin(), out.guide_weight.end());
-      ctx.emit(guide_, vec(ctx.now(), g));
-    }
-    if (out.mover_rate_scale >= 0) ctx.emit(scale_, vec(ctx.now(), {out.mover_rate_scale}));
-  }
-
- private:
-  std::size_t arm_ = 0, hand_ = 0, tactile_ = 0, visual_ = 0, guide_ = 0, scale_ = 0;
-};
-
-ModuleDecl declare_trainer(const msg::ModuleSpec& s) {
-  const long vdim = param_int(s, "visual_dim", 4);
-  COG_REQUIRE(vdim >= 1 && vdim <= 64, s.name() << ": visual_dim must be 1..64");
-  ModuleDecl d;
-  d.ports.push_back(inport("STATE.arm", vector_type(6)));
-  d.ports.push_back(inport("STATE.hand", vector_type(2)));
+  d.ports.push_back(inport("CTL.touch", vector_type(6)));
+  d.ports.push_back(inport("CTL.show", vector_type(4)));
   d.ports.push_back(outport("STATE.tactile", vector_type(6)));
-  d.ports.push_back(outport("STATE.visual", vector_type(static_cast<std::uint32_t>(vdim))));
-  d.ports.push_back(outport("CTL.guide", vector_type(16)));
-  d.ports.push_back(outport("CTL.rate_scale", vector_type(1)));
+  d.ports.push_back(outport("STATE.visual", vector_type(4)));
   d.rate_hz = 50;
   return d;
 }
@@ -163,7 +133,6 @@ void register_body_and_emotion_kinds(actors::KindRegistry& reg) {
   reg.add(kind<KinematicBody>("pamet/kinematic-body", "stand-in arm+hand (8 joints) for runs without MuJoCo",
                               declare_kinematic_body));
   register_finger_body(reg);
-  reg.add(kind<TrainerBody>("pamet/trainer", "the scenario trainer's touch, objects and guiding hand", declare_trainer));
 }
 
 }  // namespace cog::pamet

@@ -18,15 +18,18 @@ class ProtoControllerBody : public ProtoBody {
  public:
   explicit ProtoControllerBody(const msg::ModuleSpec& s)
       : ProtoBody(s, "proto-controller"), spec_(s), settle_s_(param_double(s, "settle_s", 300.0)) {}
-  void work(BodyContext& ctx, ModelRegistry& reg, SpawnService& sp) override {
+  void work(BodyContext& ctx, ModelRegistry& reg) override {
     double last_model_t = -1e300;
-    for (const auto& e : reg.events)
-      if (e.what == "mover-model") last_model_t = std::max(last_model_t, e.t);
+    for (const auto& [n, d] : reg.mover_diag)
+      if (d.found) last_model_t = std::max(last_model_t, d.found_t);
     // Wait until every mover modeller has finished (a model or gave up), or settle_s
     // has passed since the last model, so a controller covers a whole group at once.
     bool all_done = !reg.mover_diag.empty();
     for (const auto& [n, d] : reg.mover_diag) all_done = all_done && (d.found || d.gave_up);
-    if (reg.movers.empty() || (!all_done && ctx.now() - last_model_t < settle_s_)) return;
+    if (reg.movers.empty() || (!all_done && ctx.now() - last_model_t < settle_s_)) {
+      ctx.set_status(std::to_string(reg.controllers.size()) + " controllers" + requests().summary());
+      return;
+    }
     std::vector<const RegisteredMover*> rm;
     std::vector<MoverModel> models;
     for (const auto& [n, m] : reg.movers) {
@@ -53,33 +56,35 @@ class ProtoControllerBody : public ProtoBody {
       const auto& state = rm[g[0]]->state_ref;
       const auto name = hashed_name(prefix::kController, controller_description(state, csv));
       auto params = child_params(spec_);
-      std::string hex;
-      for (auto i : g) hex += (hex.empty() ? "" : ",") + to_hex(to_bytes(rm[i]->model));
+      std::string hex, movers_csv;
+      std::vector<std::string> movers;
+      for (auto i : g) {
+        hex += (hex.empty() ? "" : ",") + to_hex(to_bytes(rm[i]->model));
+        movers.push_back(rm[i]->mover_module + "/" + rm[i]->model.mover);
+        movers_csv += (movers_csv.empty() ? "" : ",") + movers.back();
+      }
       params["models"] = hex;
       params["state"] = state;
+      params["movers"] = movers_csv;  // what the registry reads of it (ids in its ACT.k order)
       for (const auto& old : retire) {
-        sp.exit(old);
+        requests().exit(ctx, old);
         reg.controllers.erase(old);
-        reg.log(ctx.now(), "controller-retired", old, "replaced by " + name);
       }
-      sp.spawn("pamet/controller", name, params);
+      requests().spawn(ctx, "pamet/controller", name, params);
       std::vector<bool> axes(models[g[0]].axes.size(), false);
-      std::vector<std::string> movers;
       for (std::size_t k = 0; k < g.size(); ++k) {
         const auto* r = rm[g[k]];
-        sp.connect(name + ":ACT." + std::to_string(k), r->mover_module + ":ACT." + r->model.mover);
-        movers.push_back(r->mover_module + "/" + r->model.mover);
+        requests().connect(ctx, name + ":ACT." + std::to_string(k), r->mover_module + ":ACT." + r->model.mover);
         for (std::size_t a = 0; a < axes.size(); ++a) axes[a] = axes[a] || r->model.axes[a];
       }
       for (auto& [an, a] : reg.actors)  // actors of a retired controller drive the new one
         if (std::find(retire.begin(), retire.end(), a.controller) != retire.end() && !a.expired) {
-          sp.connect(an + ":VEL.out", name + ":VEL.in");
+          requests().connect(ctx, an + ":VEL.out", name + ":VEL.in");
           a.controller = name;
         }
       reg.controllers[name] = ModelRegistry::Controller{state, movers, axes};
-      reg.log(ctx.now(), "controller", name, state + " with " + std::to_string(g.size()) + " movers");
     }
-    ctx.set_status(std::to_string(reg.controllers.size()) + " controllers");
+    ctx.set_status(std::to_string(reg.controllers.size()) + " controllers" + requests().summary());
   }
 
  private:

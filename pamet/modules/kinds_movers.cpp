@@ -126,10 +126,12 @@ ModuleDecl declare_movers(const msg::ModuleSpec& s) {
 // movers=MODULE:GROUP,...  states=MODULE:PORT,...
 class ProtoMoverModellerBody : public ProtoBody {
  public:
-  explicit ProtoMoverModellerBody(const msg::ModuleSpec& s) : ProtoBody(s, "proto-mover-modeller"), spec_(s) {}
-  void work(BodyContext& ctx, ModelRegistry&, SpawnService& sp) override {
+  explicit ProtoMoverModellerBody(const msg::ModuleSpec& s)
+      : ProtoBody(s, "proto-mover-modeller", "_MvMOD/"), spec_(s) {}
+  void work(BodyContext& ctx, ModelRegistry&) override {
     if (done_ || ctx.params() == "spawned") {
       done_ = true;
+      ctx.set_status("spawned its mover modellers" + requests().summary());
       return;
     }
     int n = 0;
@@ -145,9 +147,9 @@ class ProtoMoverModellerBody : public ProtoBody {
           params["mover"] = m.name;
           params["mover_module"] = module;
           params["state"] = st;
-          sp.spawn("pamet/mover-modeller", name, params);
-          sp.connect(module + ":AOUT." + m.name, name + ":ACT.mover");
-          sp.connect(st, name + ":STATE.in");
+          requests().spawn(ctx, "pamet/mover-modeller", name, params);
+          requests().connect(ctx, module + ":AOUT." + m.name, name + ":ACT.mover");
+          requests().connect(ctx, st, name + ":STATE.in");
           ++n;
         }
       }
@@ -188,67 +190,88 @@ MoverModellerParams mover_modeller_params(const msg::ModuleSpec& s) {
   return p;
 }
 
+// Every k-th of the (activation, velocity) pairs the batch's episodes give, at most
+// kFigurePairs: what Fig. 7-4 plots of a model (parameter memory stays small for FIND's readers).
+constexpr std::size_t kFigurePairs = 200;
+void sample_fit_pairs(const MoverModellerParams& p, const std::vector<MoverEpisode>& episodes, MoverModellerRecord& rec) {
+  std::vector<std::vector<double>> v;
+  std::vector<double> a;
+  for (const auto& e : episodes) episode_pairs(p, e, v, a);
+  const std::size_t stride = std::max<std::size_t>(1, (a.size() + kFigurePairs - 1) / kFigurePairs);
+  rec.fit_a.clear();
+  rec.fit_v.clear();
+  for (std::size_t i = 0; i < a.size(); i += stride) {
+    rec.fit_a.push_back(a[i]);
+    rec.fit_v.push_back(v[i]);
+  }
+}
+
+// Records its regression in parameter memory (MoverModellerRecord: the registry reads it
+// there). A model found is registered so; a modeller that gives up says so there for
+// linger_s and then leaves sok space (§5.3.1: "simply gives up and exits gracefully").
 class MoverModellerBody : public Body {
  public:
   explicit MoverModellerBody(const msg::ModuleSpec& s)
       : p_(mover_modeller_params(s)),
         mover_(param_string(s, "mover", "")),
-        module_(param_string(s, "mover_module", "")),
-        state_(param_string(s, "state", "")) {}
+        state_(param_string(s, "state", "")),
+        linger_s_(param_double(s, "linger_s", 10.0)) {}
   void start(BodyContext& ctx) override {
     act_ = ctx.port("ACT.mover");
     in_ = ctx.port("STATE.in");
-    auto& reg = *service<ModelRegistry>(ctx, kRegistryService);
-    auto& d = reg.mover_diag[ctx.spec().name()];
-    d.mover = mover_;
-    d.state_ref = state_;
-    if (!ctx.params().empty()) {  // a model found before a restart: register it again
-      const auto m = mover_model_from_bytes(ctx.params());
-      reg.movers[ctx.spec().name()] = RegisteredMover{m, ctx.spec().name(), module_, state_};
-      done_ = true;
-      d.found = true;
+    if (ctx.params().empty()) return;
+    if (peek_tag(ctx.params()) == ModelTag::kMoverModel) {  // a checkpoint of before the records: the bare model
+      rec_.model = mover_model_from_bytes(ctx.params());
+      rec_.found_t = ctx.now();
+    } else {
+      load_into(rec_, ctx.params(), mover_modeller_record_from_bytes);
     }
+    if (rec_.gave_up) ctx.after(linger_s_, kLeave);
+    ctx.set_status(rec_.model ? "model registered" : rec_.gave_up ? "gave up" : "restarted");
   }
   void on_input(BodyContext& ctx, std::size_t port) override {
-    if (port != in_ || done_) return;
+    if (port != in_ || rec_.model || rec_.gave_up) return;
     const auto s = values(ctx, in_);
     ctx.take(in_);
     if (s.empty()) return;
     if (!record_mover_sample(p_, st_, recent_activation(ctx, act_), s)) return;
-    auto& reg = *service<ModelRegistry>(ctx, kRegistryService);
-    auto& d = reg.mover_diag[ctx.spec().name()];
-    d.r2 = regress_mover(p_, st_.episodes).r2;
-    ++d.batches;
+    rec_.r2 = regress_mover(p_, st_.episodes).r2;
+    ++rec_.batches;
     auto episodes = st_.episodes;
     const auto r = analyse_mover_batch(p_, st_, mover_, state_);
     if (r.model) {
-      d.episodes = std::move(episodes);
-      reg.movers[ctx.spec().name()] = RegisteredMover{*r.model, ctx.spec().name(), module_, state_};
-      reg.log(ctx.now(), "mover-model", ctx.spec().name(), mover_ + " on " + state_);
-      ctx.save_params(to_bytes(*r.model));
-      d.found = done_ = true;
+      rec_.model = *r.model;
+      rec_.found_t = ctx.now();
+      sample_fit_pairs(p_, episodes, rec_);
       ctx.set_status("model registered");
     } else if (r.give_up) {
-      d.gave_up = done_ = true;
-      reg.log(ctx.now(), "mover-gave-up", ctx.spec().name(), mover_ + " on " + state_);
-      service<SpawnService>(ctx, kSpawnService)->exit(ctx.spec().name());
+      rec_.gave_up = true;
+      ctx.set_status("gave up after " + std::to_string(rec_.batches) + " batches");
+      ctx.after(linger_s_, kLeave);
     } else {
       ctx.set_status("no model after " + std::to_string(st_.batches_tried) + " batches");
     }
+    ctx.save_params(to_bytes(rec_));
+  }
+  void on_timer(BodyContext& ctx, int tag) override {
+    if (tag == kLeave) ctx.control(actors::module_request(msg::ControlRequest::EXIT, ctx.spec().name()), kRequestTag);
   }
 
  private:
+  static constexpr int kLeave = 1;
   MoverModellerParams p_;
-  std::string mover_, module_, state_;
+  std::string mover_, state_;
+  double linger_s_;
   MoverModellerState st_;
+  MoverModellerRecord rec_;
   std::size_t act_ = 0, in_ = 0;
-  bool done_ = false;
 };
 
 ModuleDecl declare_mover_modeller(const msg::ModuleSpec& s) {
   mover_modeller_params(s);
   COG_REQUIRE(!param_string(s, "mover", "").empty() && !param_string(s, "state", "").empty(),
               s.name() << ": needs mover= and state=");
+  COG_REQUIRE(param_double(s, "linger_s", 10.0) >= 0, s.name() << ": linger_s must be >= 0");
   ModuleDecl d;
   d.ports.push_back(inport("ACT.mover", type_of("cog.msg.Activation")));
   d.ports.push_back(inport("STATE.in", vector_type(0)));

@@ -16,8 +16,8 @@ using namespace kinds_detail;
 // ---------------------------------------------------- proto-trigger-modeller
 class ProtoTriggerModellerBody : public ProtoBody {
  public:
-  explicit ProtoTriggerModellerBody(const msg::ModuleSpec& s) : ProtoBody(s, "proto-trigger-modeller"), spec_(s) {}
-  void work(BodyContext& ctx, ModelRegistry& reg, SpawnService& sp) override {
+  explicit ProtoTriggerModellerBody(const msg::ModuleSpec& s) : ProtoBody(s, "proto-trigger-modeller", "_P"), spec_(s) {}
+  void work(BodyContext& ctx, ModelRegistry& reg) override {
     const auto reward = param_string(spec_, "reward", "emo/happy:STATE.reward");
     for (const auto& [an, a] : reg.actors) {
       if (a.expired) continue;
@@ -28,14 +28,14 @@ class ProtoTriggerModellerBody : public ProtoBody {
         auto params = child_params(spec_);
         params["stimulus"] = stim;
         params["actor"] = an;
-        sp.spawn("pamet/trigger-modeller", name, params);
-        sp.connect(stim, name + ":STATE.in");
-        sp.connect(an + ":AOUT.active", name + ":ACT.actor");
-        sp.connect(reward, name + ":STATE.reward");
+        requests().spawn(ctx, "pamet/trigger-modeller", name, params);
+        requests().connect(ctx, stim, name + ":STATE.in");
+        requests().connect(ctx, an + ":AOUT.active", name + ":ACT.actor");
+        requests().connect(ctx, reward, name + ":STATE.reward");
         reg.trigger_modelled.insert(key);
-        reg.log(ctx.now(), "trigger-modeller", name, stim + " -> " + an);
       }
     }
+    ctx.set_status(std::to_string(reg.trigger_modelled.size()) + " trigger modellers" + requests().summary());
   }
 
  private:
@@ -66,6 +66,7 @@ class TriggerModellerBody : public Body {
     in_ = ctx.port("STATE.in");
     act_ = ctx.port("ACT.actor");
     rew_ = ctx.port("STATE.reward");
+    model_out_ = ctx.port("CTL.model");
     if (!ctx.params().empty()) load_into(st_, ctx.params(), trigger_modeller_state_from_bytes);
   }
   void on_input(BodyContext& ctx, std::size_t port) override {
@@ -78,31 +79,25 @@ class TriggerModellerBody : public Body {
     const auto an = analyse_trigger(p_, b_.s, b_.active, b_.r, stim_, actor_);
     b_ = {};
     ++batches_;
-    ctx.set_status(std::to_string(batches_) + " batches, " + std::to_string(an.rewarded_actions) + " rewarded actions");
+    ctx.set_status(std::to_string(batches_) + " batches, " + std::to_string(an.rewarded_actions) + " rewarded actions" +
+                   req_.summary());
     if (!an.model) return;
-    auto& reg = *service<ModelRegistry>(ctx, kRegistryService);
     const auto d = incorporate(p_, st_, *an.model);
     const auto name = hashed_name(prefix::kPositionTrigger, trigger_description(stim_, actor_, d.id));
-    if (d.merged) {
-      auto& t = reg.triggers[name];
-      t.model = st_.models[d.index];
-      ++t.version;
-      reg.log(ctx.now(), "trigger-merge", name);
+    if (d.merged) {  // version 1 is the spawn's model; each merge adds one
+      const auto& merged = st_.models[d.index];
+      ctx.emit(model_out_, model_payload(ctx.now(), name, to_bytes(merged), 1 + std::uint64_t{merged.merges}));
     } else {
       auto params = child_params(spec_);
       params["model"] = to_hex(to_bytes(*an.model));
-      auto& sp = *service<SpawnService>(ctx, kSpawnService);
-      sp.spawn("pamet/trigger", name, params);
-      sp.connect(stim_, name + ":STATE.in");
-      sp.connect(name + ":AOUT.out", actor_ + ":ACT.in");
-      auto& t = reg.triggers[name];
-      t.model = *an.model;
-      t.stimulus_ref = stim_;
-      t.actor = actor_;
-      reg.log(ctx.now(), "trigger-model", name, stim_ + " -> " + actor_);
+      req_.spawn(ctx, "pamet/trigger", name, params);
+      req_.connect(ctx, stim_, name + ":STATE.in");
+      req_.connect(ctx, name + ":AOUT.out", actor_ + ":ACT.in");
+      req_.connect(ctx, ctx.spec().name() + ":CTL.model", name + ":CTL.model");
     }
     ctx.save_params(to_bytes(st_));
   }
+  void on_reply(BodyContext&, int, const msg::ControlReply& r) override { req_.reply(r); }
 
  private:
   msg::ModuleSpec spec_;
@@ -110,7 +105,8 @@ class TriggerModellerBody : public Body {
   std::string stim_, actor_;
   TriggerModellerState st_;
   TriggerBatch b_;
-  std::size_t in_ = 0, act_ = 0, rew_ = 0;
+  Requests req_;
+  std::size_t in_ = 0, act_ = 0, rew_ = 0, model_out_ = 0;
   int batches_ = 0;
 };
 
@@ -122,6 +118,7 @@ ModuleDecl declare_trigger_modeller(const msg::ModuleSpec& s) {
   d.ports.push_back(inport("STATE.in", vector_type(0)));
   d.ports.push_back(inport("ACT.actor", type_of("cog.msg.Activation")));
   d.ports.push_back(inport("STATE.reward", vector_type(1)));
+  d.ports.push_back(outport("CTL.model", type_of("cog.msg.Model")));  // merged models, to the triggers it made
   return d;
 }
 
@@ -138,44 +135,52 @@ TriggerParams trigger_params(const msg::ModuleSpec& s) {
   return p;
 }
 
+// Keeps its model, adapting background and firings in parameter memory (TriggerRecord),
+// takes merged models from its modeller on CTL.model.
 class TriggerBody : public Body {
  public:
-  explicit TriggerBody(const msg::ModuleSpec& s)
-      : p_(trigger_params(s)), m_(trigger_model_from_bytes(from_hex(param_string(s, "model", "")))) {}
+  explicit TriggerBody(const msg::ModuleSpec& s) : p_(trigger_params(s)) {
+    rec_.model = trigger_model_from_bytes(from_hex(param_string(s, "model", "")));
+    rec_.bounded = p_.bounded;
+  }
   void start(BodyContext& ctx) override {
     in_ = ctx.port("STATE.in");
     out_ = ctx.port("AOUT.out");
-    st_ = init_trigger(m_);
-    if (!ctx.params().empty()) load_into(st_, ctx.params(), trigger_state_from_bytes);
+    model_in_ = ctx.port("CTL.model");
+    rec_.state = init_trigger(rec_.model);
+    if (!ctx.params().empty()) {
+      if (peek_tag(ctx.params()) == ModelTag::kTriggerState)  // a checkpoint of before the records
+        load_into(rec_.state, ctx.params(), trigger_state_from_bytes);
+      else
+        load_into(rec_, ctx.params(), trigger_record_from_bytes);
+    }
+    rec_.bounded = p_.bounded;
   }
   void on_input(BodyContext& ctx, std::size_t port) override {
+    if (port == model_in_) {
+      if (take_model(ctx, port, rec_, trigger_model_from_bytes)) ctx.save_params(to_bytes(rec_));
+      return;
+    }
     if (port != in_) return;
     const auto s = values(ctx, in_);
     ctx.take(in_);
-    if (s.size() != m_.axes.size()) return;
-    auto& reg = *service<ModelRegistry>(ctx, kRegistryService);
-    auto& entry = reg.triggers[ctx.spec().name()];
-    if (entry.version != version_) {
-      if (version_ != 0 && !entry.model.axes.empty()) m_ = entry.model;
-      version_ = entry.version;
-    }
+    if (s.size() != rec_.model.axes.size()) return;
     const double dt = last_t_ < 0 ? kDt : std::clamp(ctx.now() - last_t_, 1e-3, 1.0);
     last_t_ = ctx.now();
-    const auto e = step_trigger(p_, m_, st_, s, dt);
+    const auto e = step_trigger(p_, rec_.model, rec_.state, s, dt);
     if (e.fire) ctx.emit(out_, activation(ctx.now(), e.p_t));
-    if (e.fire && !entry.firing) ++entry.firings;
-    entry.firing = e.fire;
-    entry.bounded = p_.bounded;
-    if (++n_ % 50 == 0) ctx.save_params(to_bytes(st_));
+    if (e.fire && !firing_) ++rec_.firings;
+    const bool onset = e.fire && !firing_;
+    firing_ = e.fire;
+    if (onset || ++n_ % 50 == 0) ctx.save_params(to_bytes(rec_));
   }
 
  private:
   TriggerParams p_;
-  TriggerModel m_;
-  TriggerState st_;
-  std::uint64_t version_ = 0;
-  std::size_t in_ = 0, out_ = 0;
+  TriggerRecord rec_;
+  std::size_t in_ = 0, out_ = 0, model_in_ = 0;
   double last_t_ = -1;
+  bool firing_ = false;
   long n_ = 0;
 };
 
@@ -184,6 +189,7 @@ ModuleDecl declare_trigger(const msg::ModuleSpec& s) {
   const auto m = trigger_model_from_bytes(from_hex(param_string(s, "model", "")));
   ModuleDecl d;
   d.ports.push_back(inport("STATE.in", vector_type(static_cast<std::uint32_t>(m.axes.size()))));
+  d.ports.push_back(inport("CTL.model", type_of("cog.msg.Model")));  // merged models from its modeller
   d.ports.push_back(outport("AOUT.out", type_of("cog.msg.Activation")));
   return d;
 }

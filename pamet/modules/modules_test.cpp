@@ -11,7 +11,7 @@
 #include "common/hash.hpp"
 #include "messages/payloads.pb.h"
 #include "pamet/modules/kinds.hpp"
-#include "pamet/modules/services.hpp"
+#include "pamet/modules/registry.hpp"
 #include "pamet/modules/test_support.hpp"
 #include "pamet/names.hpp"
 #include "pamet/serialize.hpp"
@@ -116,18 +116,18 @@ TEST(PametModules, ProtoMoverModellerSpawnsModellersThatFindTheHandModels) {
                   {{"movers", "movers/hand:hand"}, {"states", "body:STATE.hand"}, {"child.batch_s", "15"}}));
   f.ok(f.rt.connect("movers/hand:CMD.muscles", "body:CMD.muscles"));
   f.ok(f.rt.connect("age:STATE.age", "proto-mover-modeller:STATE.age"));
-  advance_with_spawns(f.rt, *f.spawns, 120.0, 0.5, 0.005);
-  for (const auto& e : f.spawns->errors) ADD_FAILURE() << e;
+  f.advance(120.0);
+  for (const auto& e : f.refusals()) ADD_FAILURE() << e;
   const auto pinch = hashed_name(prefix::kMoverModeller, mover_modeller_description("pinch", "body:STATE.hand"));
   const auto point = hashed_name(prefix::kMoverModeller, mover_modeller_description("point", "body:STATE.hand"));
   EXPECT_EQ(pinch.substr(0, 9), "_MvMOD/0x");
-  ASSERT_TRUE(f.reg->movers.count(pinch)) << "no pinch model";
-  ASSERT_TRUE(f.reg->movers.count(point)) << "no point model";
-  const auto& m = f.reg->movers[pinch].model;
+  ASSERT_TRUE(f.reg.movers.count(pinch)) << "no pinch model";
+  ASSERT_TRUE(f.reg.movers.count(point)) << "no point model";
+  const auto& m = f.reg.movers[pinch].model;
   EXPECT_EQ(m.axes, (std::vector<bool>{true, true}));
   EXPECT_LT(m.m[0], 0);  // pinch: paddle −, thumb +
   EXPECT_GT(m.m[1], 0);
-  EXPECT_EQ(f.reg->movers[point].mover_module, "movers/hand");
+  EXPECT_EQ(f.reg.movers[point].mover_module, "movers/hand");
   // The model is in the modeller's parameter memory (ls shows it running).
   bool listed = false;
   const auto ls = f.rt.ls();

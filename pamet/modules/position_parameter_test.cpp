@@ -140,7 +140,7 @@ struct Network : testing::Fixture {
              {"age:STATE.age", "proto-controller:STATE.age"},
              {"age:STATE.age", "proto-action-modeller:STATE.age"}})
       ok(rt.connect(a, b));
-    advance_with_spawns(rt, *spawns, kLearnS, 0.5, 0.005);
+    advance(kLearnS);
   }
   // RMS of paddle − (goal[0] + offset) over rows with from <= t < to.
   double rms(double from, double to, double offset) const {
@@ -160,17 +160,17 @@ const std::string kHand = "body:STATE.hand";
 
 TEST(PositionParameter, ModelOfTheOffsetAndAnActorThatTracksTheMovingGoal) {
   Network n(5);
-  for (const auto& e : n.spawns->errors) ADD_FAILURE() << e;
-  ASSERT_FALSE(n.reg->controllers.empty()) << "no controller for the hand";
+  for (const auto& e : n.refusals()) ADD_FAILURE() << e;
+  ASSERT_FALSE(n.reg.controllers.empty()) << "no controller for the hand";
   EXPECT_GT(n.log->rewards, 50);
   const auto pp_modeller =
       hashed_name(prefix::kPositionParameterModeller, action_description("position-parameter-modeller", kHand, "goal:OUT", 0));
   EXPECT_EQ(pp_modeller.substr(0, 9), "_PPMod/0x");
-  EXPECT_TRUE(n.reg->action_modelled_pairs.count(kHand + "|goal:OUT"));
+  EXPECT_TRUE(n.reg.action_modelled_pairs.count(kHand + "|goal:OUT"));
   // Every position-parameter actor: on the hand, towards goal:OUT, the offset on the
   // paddle; at least one claims the paddle alone (the thumb is not rewarded).
   std::string pp;
-  for (const auto& [name, a] : n.reg->actors) {
+  for (const auto& [name, a] : n.reg.actors) {
     if (a.model.kind != ActionKind::kPositionParameter) continue;
     EXPECT_EQ(name.substr(0, 7), "_PPA/0x");
     EXPECT_EQ(a.goal_ref, "goal:OUT");
@@ -181,10 +181,10 @@ TEST(PositionParameter, ModelOfTheOffsetAndAnActorThatTracksTheMovingGoal) {
     if (pp.empty() && a.model.axes == std::vector<bool>{true, false}) pp = name;
   }
   ASSERT_FALSE(pp.empty()) << "no position-parameter actor on the paddle alone";
-  const auto& m = n.reg->actors[pp].model;
+  const auto& m = n.reg.actors[pp].model;
   // The position-constant modeller on the same data finds no fixed paddle posture: it
   // claims none, or a weaker (smaller CDF area) and at least 1.5x broader one.
-  for (const auto& [name, a] : n.reg->actors)
+  for (const auto& [name, a] : n.reg.actors)
     if (a.model.kind == ActionKind::kPositionConstant && a.model.axes[0]) {
       EXPECT_LT(a.model.area[0], m.area[0]) << name;
       EXPECT_GT(std::sqrt(a.model.rewarded.var[0]), 1.5 * std::sqrt(m.rewarded.var[0])) << name;
@@ -194,7 +194,7 @@ TEST(PositionParameter, ModelOfTheOffsetAndAnActorThatTracksTheMovingGoal) {
   const double t0 = n.rt.now();
   n.ok(n.rt.spawn("test/source", "activate", {{"from", std::to_string(t0 + 60)}}));
   n.ok(n.rt.connect("activate:OUT", pp + ":ACT.in"));
-  advance_with_spawns(n.rt, *n.spawns, 120, 0.5, 0.005);
+  n.advance(120);
   const double off = goal_offset(m)[0];
   const double before = n.rms(t0 + 10, t0 + 60, off), during = n.rms(t0 + 70, t0 + 120, off);
   std::cout << "[ measure  ] rewards " << n.log->rewards << ", offset " << off << " (area " << m.area[0]
@@ -203,7 +203,7 @@ TEST(PositionParameter, ModelOfTheOffsetAndAnActorThatTracksTheMovingGoal) {
   EXPECT_LT(during, 0.2 * before);
 
   // A sok-space checkpoint holds the modeller's position-parameter models; restored into
-  // a fresh node with an empty registry, the actor registers itself and tracks again.
+  // a fresh node the registry read from sok space holds the actor, and it tracks again.
   const auto db = ::testing::TempDir() + "cog_pp_" + std::to_string(::getpid());
   std::filesystem::remove_all(db);
   msg::ControlRequest dump;
@@ -230,10 +230,11 @@ TEST(PositionParameter, ModelOfTheOffsetAndAnActorThatTracksTheMovingGoal) {
   restore.set_op(msg::ControlRequest::RESTORE);
   restore.set_db(db);
   back.ok(back.rt.control(restore));
-  ASSERT_TRUE(back.reg->actors.count(pp));
-  EXPECT_EQ(back.reg->actors[pp].model.kind, ActionKind::kPositionParameter);
-  EXPECT_EQ(back.reg->actors[pp].goal_ref, "goal:OUT");
-  advance_with_spawns(back.rt, *back.spawns, 60, 0.5, 0.005);
+  const auto restored = read_registry(back.rt);  // the registry is what sok space holds
+  ASSERT_TRUE(restored.actors.count(pp));
+  EXPECT_EQ(restored.actors.at(pp).model.kind, ActionKind::kPositionParameter);
+  EXPECT_EQ(restored.actors.at(pp).goal_ref, "goal:OUT");
+  back.advance(60);
   double s2 = 0;
   int k = 0;
   for (const auto& r : log2->rows)
@@ -259,9 +260,8 @@ TEST(PositionParameter, AnExitedModuleLeavesNoConnectionInTheCheckpoint) {
     f.ok(f.rt.spawn("test/tracking-trainer", "trainer"));
     f.ok(f.rt.connect("goal:OUT", "trainer:GOAL"));
     f.rt.advance(0.5, 0.005);
-    f.spawns->exit("trainer");
-    advance_with_spawns(f.rt, *f.spawns, 0.5, 0.1, 0.005);
-    ASSERT_TRUE(f.spawns->errors.empty()) << f.spawns->errors[0];
+    f.ok(f.rt.control(actors::module_request(msg::ControlRequest::EXIT, "trainer")));
+    f.rt.advance(0.5, 0.005);
     msg::ControlRequest dump;
     dump.set_op(msg::ControlRequest::DUMP);
     dump.set_db(db);

@@ -1,6 +1,6 @@
 #pragma once
 // Shared harness of pamet's module tests: a deterministic Runtime (virtual time, CAF's
-// test_coordinator) with the registry and spawn services, and small test kinds.
+// test_coordinator) that watches the model registry in sok space, and small test kinds.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -11,7 +11,7 @@
 #include "actors/runtime.hpp"
 #include "messages/payloads.pb.h"
 #include "pamet/modules/kinds.hpp"
-#include "pamet/modules/services.hpp"
+#include "pamet/modules/registry.hpp"
 
 namespace cog::pamet::testing {
 
@@ -64,14 +64,23 @@ inline actors::Payload vec(double t, const std::vector<double>& v) {
   return actors::make_payload(std::move(m));
 }
 
-/// A deterministic Runtime named "pamet" with the registry and spawn services.
+/// A deterministic Runtime named "pamet" and the model registry as read from its sok
+/// space while it runs (advance()).
 struct Fixture {
   actors::Runtime rt;
-  std::shared_ptr<ModelRegistry> reg = std::make_shared<ModelRegistry>();
-  std::shared_ptr<SpawnService> spawns = std::make_shared<SpawnService>();
-  Fixture(std::uint64_t seed, const actors::KindRegistry& kinds) : rt(opts(seed), kinds) {
-    rt.services().put(kRegistryService, reg);
-    rt.services().put(kSpawnService, spawns);
+  ModelRegistry reg;  // kept over the run by advance()
+  Fixture(std::uint64_t seed, const actors::KindRegistry& kinds) : rt(opts(seed), kinds) {}
+  /// Advances robot time, reading the registry every chunk_s.
+  void advance(double seconds, double chunk_s = 0.5, double tick_s = 0.005) {
+    advance_watching(rt, reg, seconds, chunk_s, tick_s);
+  }
+  /// Every status line that reports refused control-plane requests ("" items: none).
+  std::vector<std::string> refusals() {
+    std::vector<std::string> out;
+    const auto listing = rt.ls();
+    for (const auto& m : listing.modules())
+      if (m.status().find("requests refused") != std::string::npos) out.push_back(m.spec().name() + ": " + m.status());
+    return out;
   }
   static actors::RuntimeOptions opts(std::uint64_t seed) {
     actors::RuntimeOptions o;

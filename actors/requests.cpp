@@ -1,0 +1,70 @@
+#include "actors/requests.hpp"
+
+#include "common/check.hpp"
+
+namespace cog::actors {
+
+std::pair<std::string, std::string> split_port_ref(const std::string& ref) {
+  const auto pos = ref.rfind(':');
+  COG_REQUIRE(pos != std::string::npos && pos > 0 && pos + 1 < ref.size(), "expected MODULE:PORT, got '" << ref << "'");
+  return {ref.substr(0, pos), ref.substr(pos + 1)};
+}
+
+msg::ControlRequest spawn_request(const std::string& kind, const std::string& name,
+                                  const std::map<std::string, std::string>& params) {
+  msg::ModuleSpec spec;
+  spec.set_kind(kind);
+  spec.set_name(name);
+  for (const auto& [k, v] : params) (*spec.mutable_params())[k] = v;
+  return spawn_request(spec);
+}
+
+msg::ControlRequest spawn_request(const msg::ModuleSpec& spec) {
+  msg::ControlRequest req;
+  req.set_op(msg::ControlRequest::SPAWN);
+  req.set_module(spec.name());
+  *req.mutable_spec() = spec;
+  return req;
+}
+
+msg::ControlRequest connect_request(const std::string& src, const std::string& dst) {
+  const auto [sm, sp] = split_port_ref(src);
+  const auto [dm, dp] = split_port_ref(dst);
+  msg::Connection c;
+  c.set_src_module(sm);
+  c.set_src_port(sp);
+  c.set_dst_module(dm);
+  c.set_dst_port(dp);
+  return connect_request(c);
+}
+
+msg::ControlRequest connect_request(const msg::Connection& c) {
+  msg::ControlRequest req;
+  req.set_op(msg::ControlRequest::CONNECT);
+  *req.mutable_connection() = c;
+  return req;
+}
+
+msg::ControlRequest module_request(msg::ControlRequest::Op op, const std::string& module) {
+  msg::ControlRequest req;
+  req.set_op(op);
+  req.set_module(module);
+  return req;
+}
+
+msg::ModuleSpec& Plan::spawn(const std::string& kind, const std::string& name,
+                             const std::map<std::string, std::string>& params) {
+  modules.push_back(spawn_request(kind, name, params).spec());
+  return modules.back();
+}
+
+void Plan::connect(const std::string& src, const std::string& dst) {
+  connections.push_back(connect_request(src, dst).connection());
+}
+
+void Plan::append(const Plan& other) {
+  modules.insert(modules.end(), other.modules.begin(), other.modules.end());
+  connections.insert(connections.end(), other.connections.begin(), other.connections.end());
+}
+
+}  // namespace cog::actors

@@ -1,0 +1,109 @@
+#include "scenarios/report.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "common/check.hpp"
+#include "common/svg_plot.hpp"
+#include "pamet/figures.hpp"
+#include "scenarios/scenario_file.hpp"
+
+namespace cog::pamet {
+namespace {
+
+std::string html_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+  return o;
+}
+
+}  // namespace
+
+void write_report(const scenario::Scenario& s, const ModelRegistry& reg, const nlohmann::json& result,
+                  const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path html(path);
+  const auto fig_dir = html.parent_path() / (html.stem().string() + "_figures");
+  fs::create_directories(fig_dir);
+  std::vector<std::pair<std::string, std::string>> figs;  // file, caption
+  auto add = [&](const SvgChart& c, const std::string& file, const std::string& caption) {
+    c.write((fig_dir / file).string());
+    figs.emplace_back(fig_dir.filename().string() + "/" + file, caption);
+  };
+  // Joint traces (the arm over the whole run) with phase markers.
+  {
+    SvgChart c("arm joints over robot time", "robot time (s)", "joint (rad)");
+    static const char* names[] = {"ShA", "ShB", "ShC", "El", "WrA", "WrB"};
+    static const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b"};
+    for (int j = 0; j < 6; ++j) {
+      SvgSeries line;
+      line.label = names[j];
+      line.color = colors[j];
+      for (const auto& x : result["samples"]) {  // [t, arm, hand, acting]
+        const auto& arm = x[1];
+        if (arm.size() == 6) line.points.emplace_back(x[0].get<double>(), arm[static_cast<std::size_t>(j)].get<double>());
+      }
+      c.add(line);
+    }
+    for (const auto& p : result["phases"]) c.marker(p["start_s"].get<double>(), p["name"].get<std::string>());
+    add(c, "joints.svg", "Arm joint angles; markers at phase starts.");
+  }
+  // Fig. 7-4: mover fits of the elbow movers (or the first model found).
+  int fits = 0;
+  for (const auto& [n, d] : reg.mover_diag) {
+    if (!d.found || !d.record || d.record->fit_a.empty() || fits >= 3) continue;
+    if (d.mover != "E+" && d.mover != "pinch" && d.mover != "Sa+") continue;
+    const auto& m = reg.movers.at(n).model;
+    std::vector<std::size_t> axes;
+    std::vector<std::string> names;
+    for (std::size_t a = 0; a < m.axes.size(); ++a) {
+      axes.push_back(a);
+      names.push_back("axis " + std::to_string(a));
+    }
+    add(mover_fit_figure(d.record->fit_a, d.record->fit_v, m, axes, names), "mover_fit_" + std::to_string(fits) + ".svg",
+        "Fig. 7-4: velocity vs activation, mover " + d.mover + " on " + d.state_ref);
+    ++fits;
+  }
+  // Fig. 7-7: action models on their first two claimed axes.
+  {
+    std::map<std::pair<std::size_t, std::size_t>, std::vector<ActionModel>> by_axes;
+    for (const auto& [n, a] : reg.actors) {
+      const auto ax = claimed_axes(a.model.axes);
+      if (ax.size() >= 2) by_axes[{ax[0], ax[1]}].push_back(a.model);
+    }
+    int k = 0;
+    for (const auto& [ax, models] : by_axes) {
+      add(action_models_figure(models, ax.first, ax.second, "joint " + std::to_string(ax.first),
+                               "joint " + std::to_string(ax.second)),
+          "action_models_" + std::to_string(k++) + ".svg", "Fig. 7-7: action models (rewarded means, 1-sigma ellipses)");
+    }
+  }
+  // Fig. 7-11: each trigger's densities on its first claimed axis.
+  int k = 0;
+  for (const auto& [n, t] : reg.triggers) {
+    const auto ax = claimed_axes(t.model.axes);
+    if (ax.empty()) continue;
+    add(trigger_figure(t.model, ax[0], -0.2, 1.2, "stimulus axis " + std::to_string(ax[0]), t.bounded),
+        "trigger_" + std::to_string(k++) + ".svg", "Fig. 7-11: trigger " + n + " (" + t.model.stimulus + ")");
+  }
+  std::ofstream f(path);
+  COG_REQUIRE(f, "cannot write report " << path);
+  f << "<!doctype html><html><head><meta charset='utf-8'><title>" << html_escape(s.name())
+    << "</title></head><body style='font-family:sans-serif'>\n<h1>scenario " << html_escape(s.name()) << "</h1>\n<p>"
+    << html_escape(s.description()) << "</p>\n<p>seed " << result["seed"].get<std::uint64_t>()
+    << (result["fast"].get<bool>() ? ", fast variant" : "") << ", body: "
+    << (result["body"] == kCogBody ? "the simulated Cog (MuJoCo, meso, touch, vision)" : "kinematic stand-in")
+    << ", robot time " << result["robot_time_s"].get<double>() << " s</p>\n<h2>measurements</h2><table border=1>";
+  for (auto it = result["measurements"].begin(); it != result["measurements"].end(); ++it)
+    f << "<tr><td>" << html_escape(it.key()) << "</td><td>" << it->dump() << "</td></tr>";
+  f << "</table>\n<h2>figures</h2>\n";
+  for (const auto& [file, cap] : figs) f << "<figure><img src='" << file << "'><figcaption>" << html_escape(cap) << "</figcaption></figure>\n";
+  f << "<h2>learning events</h2><table border=1><tr><th>t (s)</th><th>what</th><th>module</th><th>detail</th></tr>";
+  for (const auto& e : result["events"])
+    f << "<tr><td>" << e["t"].get<double>() << "</td><td>" << e["what"].get<std::string>() << "</td><td>"
+      << html_escape(e["name"].get<std::string>()) << "</td><td>" << html_escape(e["detail"].get<std::string>()) << "</td></tr>";
+  f << "</table></body></html>\n";
+}
+
+}  // namespace cog::pamet
