@@ -13,7 +13,7 @@ std::string subsystem_of(const std::string& kind) {
   static const std::vector<std::pair<std::string, std::string>> table{
       {"pamet/", "pamet"},           {"emo/", "pamet"},         {"motor/", "meso"},
       {"meso/", "meso"},             {"devices/", "devices"},   {"device/", "devices"},
-      {"sim/", "devices"},           {"body/", "devices"},      {"perception/", "perception"},
+      {"sim/", "devices"},           {"glue/", "devices"},      {"body/", "devices"},      {"perception/", "perception"},
       {"eye/", "perception"},        {"head/", "perception"},   {"vision/", "perception"},
       {"touch", "perception"},       {"saliency", "perception"}, {"attention", "perception"}};
   for (const auto& [prefix, sub] : table)

@@ -29,7 +29,7 @@ using shell_up_atom = caf::atom_constant<caf::atom("shell_up")>;
 const std::vector<std::string>& subsystems();
 
 /// Subsystem of a kind by its name prefix: "pamet/", "emo/" → pamet; "motor/", "meso/" →
-/// meso; "devices/", "device/", "sim/", "body/" → devices; "perception/", "eye/", "head/",
+/// meso; "devices/", "device/", "sim/", "glue/", "body/" → devices; "perception/", "eye/", "head/",
 /// "vision/", "touch", "saliency", "attention" → perception; anything else → generic.
 std::string subsystem_of(const std::string& kind);
 

@@ -1,8 +1,9 @@
-// `cog scenario run FILE [--seed S] [--json] [--fast] [--body cog|kinematic] [--db DIR] [--report FILE.html]`
+// `cog scenario run FILE [--seed S] [--json] [--fast] [--body cog|kinematic] [--db DIR] [--restore DIR] [--report FILE.html]`
 // Runs a trainer's scenario (scenarios/scenario.proto) in deterministic virtual time on
 // pamet's modules, with a progress line on stderr, prints the measurements, and writes
 // an HTML report with the thesis' figures next to the file (FILE without .textproto + .html,
-// in the current directory) unless --report says where.
+// in the current directory) unless --report says where. --restore starts from the robot a
+// checkpoint holds (a deterministic lesson's --db, or a live node's `cog sok dump`).
 // `cog scenario run FILE --node HOST:PORT [--certs DIR] [--fast] [--seed S] [--json]`
 // plays the lesson on a live robot instead (booted with `cog node --robot` or `cog boot
 // --rack FILE --robot`): a trainer module with the lesson is spawned on the robot (in
@@ -85,10 +86,11 @@ nlohmann::json run_on_node(const scenario::Scenario& s, const std::string& where
 }  // namespace
 
 int cmd_scenario(int argc, char** argv) {
-  Args args(argc, argv, 2, {"json", "fast", "quiet"}, {"seed", "db", "report", "body", "node", "certs", "timeout"});
+  Args args(argc, argv, 2, {"json", "fast", "quiet"}, {"seed", "db", "report", "body", "node", "certs", "timeout", "restore"});
   const auto& pos = args.positional();
   COG_REQUIRE(pos.size() == 2 && pos[0] == "run",
-              "usage: cog scenario run FILE [--seed S] [--json] [--fast] [--body cog|kinematic] [--db DIR] [--report FILE.html] "
+              "usage: cog scenario run FILE [--seed S] [--json] [--fast] [--body cog|kinematic] [--db DIR] [--restore DIR] "
+              "[--report FILE.html] "
               "| cog scenario run FILE --node HOST:PORT [--certs DIR] [--fast] [--seed S] [--timeout S] [--json]");
   const auto s = pamet::load_scenario(pos[1]);
   const long seed = args.get_int("seed", 1);
@@ -96,7 +98,7 @@ int cmd_scenario(int argc, char** argv) {
   nlohmann::json r;
   std::string report;
   if (args.has("node")) {
-    COG_REQUIRE(!args.has("db") && !args.has("report") && !args.has("body"),
+    COG_REQUIRE(!args.has("db") && !args.has("report") && !args.has("body") && !args.has("restore"),
                 "--node plays the lesson on a live robot: its body is the robot's; checkpoint it with `cog sok dump`");
     r = run_on_node(s, args.get("node", ""), args, static_cast<std::uint64_t>(seed), args.flag("fast"));
   } else {
@@ -105,6 +107,7 @@ int cmd_scenario(int argc, char** argv) {
     o.fast = args.flag("fast");
     o.db = args.get("db", "");
     o.body = args.get("body", "");
+    o.restore = args.get("restore", "");
     o.report_html = args.get("report", std::filesystem::path(pos[1]).stem().string() + ".html");
     report = o.report_html;
     if (!args.flag("quiet")) o.progress = &std::cerr;

@@ -51,6 +51,7 @@ nlohmann::json to_json(const msg::ModuleInfo& m) {
   j["status"] = m.status();
   j["param_bytes"] = m.param_bytes();
   j["refused"] = m.refused();
+  j["last_exit"] = m.last_exit();
   j["params"] = nlohmann::json::object();
   for (auto& [k, v] : m.spec().params()) j["params"][k] = v;
   j["ports"] = nlohmann::json::array();
@@ -71,6 +72,7 @@ void print_ls(const msg::ControlReply& r) {
     std::cout << m.spec().name() << "  kind=" << m.spec().kind() << "  state=" << m.state()
               << "  restarts=" << m.restarts();
     if (!m.status().empty()) std::cout << "  " << m.status();
+    if (m.restarts() > 0 && !m.last_exit().empty() && m.state() != "failed") std::cout << "  (last exit: " << m.last_exit() << ")";
     std::cout << "\n";
     for (const auto& p : m.ports()) {
       std::cout << "    " << (p.inport() ? "in  " : "out ") << p.name() << "  " << actors::describe_type(p.type());

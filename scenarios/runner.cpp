@@ -93,22 +93,38 @@ nlohmann::json run_scenario(const Scenario& file, const ScenarioOptions& o) {
   ro.deterministic = true;
   actors::Runtime rt(ro, scenario_kinds());
   const auto robot = plan_robot(cfg);
-  rt.build(robot.plan);
+  if (o.restore.empty()) {
+    rt.build(robot.plan);
+  } else {  // the robot that learned before: its checkpoint, and a new trainer for this lesson
+    msg::ControlRequest req;
+    req.set_op(msg::ControlRequest::RESTORE);
+    req.set_db(std::filesystem::absolute(o.restore).lexically_normal().string());
+    actors::require_ok(rt.control(req), "scenario " + s.name() + ": restoring " + o.restore);
+    const auto body_module = body == kCogBody ? "sim/world" : "body";
+    const auto found = rt.control(actors::module_request(msg::ControlRequest::FIND, body_module));
+    COG_REQUIRE(found.ok() && found.modules_size() > 0,
+                "scenario " << s.name() << ": the checkpoint in " << o.restore << " holds no " << body << " robot (no "
+                            << body_module << ")");
+    if (rt.control(actors::module_request(msg::ControlRequest::FIND, kTrainerKind)).modules_size() > 0)
+      actors::require_ok(rt.control(actors::module_request(msg::ControlRequest::EXIT, kTrainerKind)),
+                         "scenario " + s.name() + ": the earlier lesson's trainer");
+    rt.run();
+  }
   if (const char* dir = std::getenv("COG_SCENARIO_RECORD")) record_streams(rt, robot.ports, dir);
   std::string text;
   google::protobuf::TextFormat::PrintToString(file, &text);
   rt.build(trainer_plan(cfg, robot.ports, text, o.fast));
 
   // The trainer plays the lesson; the harness lets robot time pass until it is done.
-  const double total = total_duration(s, o.fast);
+  const double total = total_duration(s, o.fast), t_begin = rt.now();
   double next_progress = 0;
   nlohmann::json memory;
   while (true) {
     rt.advance(0.5, robot.ports.tick_s);
     memory = trainer_memory(rt);
     if (memory.contains("result")) break;
-    COG_REQUIRE(rt.now() < total + 60, "scenario " << s.name() << ": the trainer did not finish its lesson by robot time "
-                                                   << rt.now() << " s (its phases last " << total << " s)");
+    COG_REQUIRE(rt.now() < t_begin + total + 60, "scenario " << s.name() << ": the trainer did not finish its lesson by robot time "
+                                                             << rt.now() << " s (its phases last " << total << " s)");
     if (o.progress && rt.now() >= next_progress) {
       const auto reg = read_registry(rt);
       const auto& pr = memory.contains("progress") ? memory["progress"] : nlohmann::json::object();

@@ -22,6 +22,8 @@ struct ScenarioOptions {
   std::string db;              // checkpoint sok space into this CheckpointStore dir at the end (empty: none)
   std::ostream* progress = nullptr;  // a progress line per 10 % of robot time
   std::string body;            // "cog" | "kinematic"; empty: the file's body (default "cog")
+  std::string restore;         // start from the latest checkpoint in this CheckpointStore dir (the robot
+                               // that learned before, robot time and age going on) instead of a new robot
 };
 
 /// Runs the scenario. Returns the trainer's result (Lesson::result: "scenario", "body",

@@ -84,15 +84,11 @@ class TrainerBody : public Body {
     }
     lesson_ = std::make_unique<Lesson>(c_.lesson, c_.body, c_.fast, c_.seed, param_string(ctx.spec(), "arm", ""),
                                        param_string(ctx.spec(), "hand", ""));
-    if (c_.body == kCogBody) {
-      auto world = ctx.services().get<devices::SimWorld>(devices::kSimWorldService);
-      std::map<std::string, std::string> hands;
-      for (const char* k : {"squeeze_n", "distance_m", "tilt", "tap_s"}) {
-        const auto v = param_string(ctx.spec(), k, "");
-        if (!v.empty()) hands[k] = v;
-      }
-      lesson_->set_effector(std::make_shared<SimEffector>(world, effector_params(hands)));
+    for (const char* k : {"squeeze_n", "distance_m", "tilt", "tap_s"}) {
+      const auto v = param_string(ctx.spec(), k, "");
+      if (!v.empty()) hands_[k] = v;
     }
+    effector_params(hands_);  // bad settings: the body fails at start, saying why
     ctx.set_status(ctx.params().empty() ? "lesson " + c_.lesson.name() + " begins"
                                         : "lesson " + c_.lesson.name() + " begun again (the trainer was restarted)");
   }
@@ -104,7 +100,7 @@ class TrainerBody : public Body {
   }
 
   void on_tick(BodyContext& ctx) override {
-    if (done_ || !lesson_ || finishing_) return;
+    if (done_ || !lesson_ || finishing_ || !in_the_room(ctx)) return;
     const double now = ctx.now();
     if (ticks_++ % kReadEvery == 0) {
       ctx.control(find_request(), kRead);
@@ -148,6 +144,19 @@ class TrainerBody : public Body {
   }
 
  private:
+  // On the Cog body the trainer's hands act through the node's SimWorld; a real-time node
+  // starts its modules concurrently, so it waits for sim/world to have made it.
+  bool in_the_room(BodyContext& ctx) {
+    if (c_.body != kCogBody || hands_on_) return true;
+    auto world = ctx.services().find<devices::SimWorld>(devices::kSimWorldService);
+    if (!world) {
+      ctx.set_status("waiting for sim/world to make the simulated body");
+      return false;
+    }
+    lesson_->set_effector(std::make_shared<SimEffector>(world, effector_params(hands_)));
+    hands_on_ = true;
+    return true;
+  }
   // Every actor's AOUT.active reaches ACT.actors (the trainer cues actions as they begin).
   void watch_new_actors(BodyContext& ctx) {
     for (const auto& [name, a] : lesson_->registry().actors)
@@ -172,6 +181,8 @@ class TrainerBody : public Body {
   std::unique_ptr<Lesson> lesson_;
   std::set<std::string> watched_;
   RecordCache cache_;
+  std::map<std::string, std::string> hands_;  // SimEffector's settings (Cog)
+  bool hands_on_ = false;
   std::size_t arm_ = 0, hand_ = 0, actors_ = 0, touch_ = 0, show_ = 0, guide_ = 0, scale_ = 0, cameras_ = 0, report_ = 0;
   long ticks_ = 0;
   bool done_ = false, finishing_ = false;

@@ -11,6 +11,9 @@ add_dependencies(rack_process_test cog)
 cog_bench(runtime_checkpoint_bench SOURCES runtime_checkpoint_bench.cpp DEPS cog_actors)
 cog_test(tls_process_test SOURCES tls_process_test.cpp DEPS cog_test_process nlohmann_json::nlohmann_json)
 add_dependencies(tls_process_test cog)
+# The robot on nodes: a live robot learns, is checkpointed and restored; a 3-node rack of the simulated Cog.
+cog_test(robot_process_test SOURCES robot_process_test.cpp DEPS cog_test_process nlohmann_json::nlohmann_json TIMEOUT 900)
+add_dependencies(robot_process_test cog)
 cog_bench(net_roundtrip_bench SOURCES net_roundtrip_bench.cpp DEPS cog_actors)
 add_dependencies(net_roundtrip_bench cog)
 

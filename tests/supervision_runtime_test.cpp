@@ -83,6 +83,8 @@ TEST(SupervisionRuntime, SubsystemIsChosenByKindPrefix) {
   EXPECT_EQ(subsystem_of("head/control"), "perception");
   EXPECT_EQ(subsystem_of("touch"), "perception");
   EXPECT_EQ(subsystem_of("devices/arm"), "devices");
+  EXPECT_EQ(subsystem_of("glue/mei"), "devices");
+  EXPECT_EQ(subsystem_of("sim/world"), "devices");
   EXPECT_EQ(subsystem_of("accumulator"), "generic");
 }
 

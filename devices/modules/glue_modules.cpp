@@ -55,6 +55,20 @@ ModuleKind kind(std::string name, std::string desc, ModuleDecl (*declare)(const 
   return k;
 }
 
+// The glue's way to its device: the node's SimWorld, once sim/world has made it. A real-time
+// node starts its modules concurrently, so a glue body may start first: it then waits,
+// saying so, instead of crashing (the placement rule at spawn ensures sim/world is coming).
+class GlueBody : public Body {
+ protected:
+  bool attached(BodyContext& ctx) {
+    if (world_) return true;
+    world_ = ctx.services().find<SimWorld>(kSimWorldService);
+    ctx.set_status(world_ ? "" : "waiting for sim/world to make the simulated body");
+    return world_ != nullptr;
+  }
+  std::shared_ptr<SimWorld> world_;
+};
+
 // ------------------------------------------------------------------ glue/mei
 ModuleDecl declare_mei(const msg::ModuleSpec& s) {
   rate_param(s, "rate", 500, 5000);
@@ -67,16 +81,17 @@ ModuleDecl declare_mei(const msg::ModuleSpec& s) {
   return d;
 }
 
-class MeiBody : public Body {
+class MeiBody : public GlueBody {
  public:
   explicit MeiBody(const msg::ModuleSpec& s) : timeout_(param_double(s, "timeout", 0.015)) {}
   void start(BodyContext& ctx) override {
-    world_ = ctx.services().get<SimWorld>(kSimWorldService);
+    attached(ctx);
     in_ = ctx.port("CTL.torque");
     out_ = ctx.port("STATE.encoders");
     zero(ctx);  // a (re)started board drives nothing until it hears a command
   }
   void on_input(BodyContext& ctx, std::size_t port) override {
+    if (!attached(ctx)) return;
     if (!finite_vector(ctx.take(port), kTorqueJoints.size(), v_)) {
       ++refused_;
       report(ctx);
@@ -92,6 +107,7 @@ class MeiBody : public Body {
     }
   }
   void on_tick(BodyContext& ctx) override {
+    if (!attached(ctx)) return;
     if (!zeroed_ && ctx.now() - last_ok_ > timeout_ + 1e-9) {
       ++timeouts_;
       zero(ctx);
@@ -106,6 +122,7 @@ class MeiBody : public Body {
 
  private:
   void zero(BodyContext& ctx) {
+    if (!attached(ctx)) return;
     auto lk = world_->lock();
     world_->torque_board().command_torques(std::vector<double>(kTorqueJoints.size(), 0.0));
     zeroed_ = true;
@@ -118,7 +135,6 @@ class MeiBody : public Body {
     ctx.set_status(buf);
   }
   double timeout_;
-  std::shared_ptr<SimWorld> world_;
   std::size_t in_ = 0, out_ = 0;
   std::vector<double> v_;
   double last_ok_ = -1e9;
@@ -137,16 +153,17 @@ ModuleDecl declare_uei(const msg::ModuleSpec& s) {
   return d;
 }
 
-class UeiBody : public Body {
+class UeiBody : public GlueBody {
  public:
   explicit UeiBody(const msg::ModuleSpec& s) : tactile_rate_(param_double(s, "tactile_rate", 50)) {}
   void start(BodyContext& ctx) override {
-    world_ = ctx.services().get<SimWorld>(kSimWorldService);
+    attached(ctx);
     theta_ = ctx.port("STATE.theta");
     tactile_ = ctx.port("STATE.tactile");
     next_tactile_ = ctx.now();
   }
   void on_tick(BodyContext& ctx) override {
+    if (!attached(ctx)) return;
     const double now = ctx.now();
     const bool touch = now + 1e-9 >= next_tactile_;
     std::vector<double> pots, tac;
@@ -167,7 +184,6 @@ class UeiBody : public Body {
 
  private:
   double tactile_rate_;
-  std::shared_ptr<SimWorld> world_;
   std::size_t theta_ = 0, tactile_ = 0;
   double next_tactile_ = 0;
 };
@@ -186,17 +202,18 @@ ModuleDecl declare_head(const msg::ModuleSpec& s) {
   return d;
 }
 
-class HeadBody : public Body {
+class HeadBody : public GlueBody {
  public:
   explicit HeadBody(const msg::ModuleSpec& s) : timeout_(param_double(s, "timeout", 0.1)) {}
   void start(BodyContext& ctx) override {
-    world_ = ctx.services().get<SimWorld>(kSimWorldService);
+    attached(ctx);
     pos_ = ctx.port("CTL.position");
     vel_ = ctx.port("VEL.head");
     enc_ = ctx.port("STATE.head");
     encv_ = ctx.port("STATE.head_velocity");
   }
   void on_input(BodyContext& ctx, std::size_t port) override {
+    if (!attached(ctx)) return;
     std::vector<double> v;
     if (!finite_vector(ctx.take(port), kHeadJoints.size(), v)) {
       ++refused_;
@@ -217,6 +234,7 @@ class HeadBody : public Body {
     }
   }
   void on_tick(BodyContext& ctx) override {
+    if (!attached(ctx)) return;
     std::vector<double> e(kHeadJoints.size()), ev(kHeadJoints.size());
     {
       auto lk = world_->lock();
@@ -236,7 +254,6 @@ class HeadBody : public Body {
 
  private:
   double timeout_;
-  std::shared_ptr<SimWorld> world_;
   std::size_t pos_ = 0, vel_ = 0, enc_ = 0, encv_ = 0;
   double last_vel_ = 0;
   bool moving_ = false;
@@ -251,14 +268,15 @@ ModuleDecl declare_gyro(const msg::ModuleSpec& s) {
   return d;
 }
 
-class GyroBody : public Body {
+class GyroBody : public GlueBody {
  public:
   explicit GyroBody(const msg::ModuleSpec&) {}
   void start(BodyContext& ctx) override {
-    world_ = ctx.services().get<SimWorld>(kSimWorldService);
+    attached(ctx);
     out_ = ctx.port("STATE.gyro");
   }
   void on_tick(BodyContext& ctx) override {
+    if (!attached(ctx)) return;
     GyroReading r;
     {
       auto lk = world_->lock();
@@ -269,7 +287,6 @@ class GyroBody : public Body {
   }
 
  private:
-  std::shared_ptr<SimWorld> world_;
   std::size_t out_ = 0;
 };
 
@@ -286,11 +303,11 @@ ModuleDecl declare_framegrabber(const msg::ModuleSpec& s) {
   return d;
 }
 
-class FramegrabberBody : public Body {
+class FramegrabberBody : public GlueBody {
  public:
   explicit FramegrabberBody(const msg::ModuleSpec& s) : camera_(param_string(s, "camera", "")) {}
   void start(BodyContext& ctx) override {
-    world_ = ctx.services().get<SimWorld>(kSimWorldService);
+    attached(ctx);
     out_ = ctx.port("STATE.image");
   }
   void on_input(BodyContext& ctx, std::size_t port) override {
@@ -301,6 +318,7 @@ class FramegrabberBody : public Body {
 
  private:
   void grab(BodyContext& ctx) {
+    if (!attached(ctx)) return;
     const Image img = world_->camera(camera_).grab();
     if (img.rgb.empty()) return;  // nothing rendered yet
     msg::Image m;
@@ -314,7 +332,6 @@ class FramegrabberBody : public Body {
     ctx.set_status("frames=" + std::to_string(++frames_));
   }
   std::string camera_;
-  std::shared_ptr<SimWorld> world_;
   std::size_t out_ = 0;
   long frames_ = 0;
 };

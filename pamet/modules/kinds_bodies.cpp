@@ -32,8 +32,10 @@ class EmotionBody : public Body {
       for (auto& x : v) x = std::isfinite(x) ? std::max(0.0, x) : 0.0;
       return v;
     };
-    const double in = happy_ ? happy_input(clean(values(ctx, in_a_)))
-                             : sad_input(clean(values(ctx, in_a_)), clean(values(ctx, in_b_)));
+    // Nothing heard yet (the body has not spoken): no touch, no pain.
+    const auto a = values(ctx, in_a_), b = happy_ ? std::vector<double>{} : values(ctx, in_b_);
+    const bool silent = a.empty() || (!happy_ && b.empty());
+    const double in = silent ? 0.0 : happy_ ? happy_input(clean(a)) : sad_input(clean(a), clean(b));
     const double r = step_emotion(p_, st_, in);
     ctx.emit(out_, vec(ctx.now(), {r}));
   }
