@@ -162,3 +162,72 @@ TEST(Serialize, InvalidModelsNotEncoded) {
 
 }  // namespace
 }  // namespace cog::pamet
+
+namespace cog::pamet {
+namespace {
+
+// The parameter-memory records of pamet's run-time modules (records.hpp).
+TEST(Serialize, RecordsRoundTripAndRefuseCorruptBytes) {
+  MoverModellerRecord mr;
+  mr.model = a_mover();
+  mr.batches = 3;
+  mr.r2 = {0.08, 0.82};
+  mr.found_t = 123.5;
+  mr.fit_a = {0.5, -0.25};
+  mr.fit_v = {{0.0, 0.01}, {0.0, -0.005}};
+  const auto m2 = mover_modeller_record_from_bytes(to_bytes(mr));
+  ASSERT_TRUE(m2.model.has_value());
+  EXPECT_EQ(m2.model->mover, "E+");
+  EXPECT_EQ(m2.batches, 3);
+  EXPECT_EQ(m2.r2, mr.r2);
+  EXPECT_EQ(m2.found_t, 123.5);
+  EXPECT_EQ(m2.fit_a, mr.fit_a);
+  EXPECT_EQ(m2.fit_v, mr.fit_v);
+  MoverModellerRecord gave_up;
+  gave_up.gave_up = true;
+  gave_up.batches = 2;
+  const auto g2 = mover_modeller_record_from_bytes(to_bytes(gave_up));
+  EXPECT_FALSE(g2.model.has_value());
+  EXPECT_TRUE(g2.gave_up);
+
+  ActorRecord ar;
+  ar.model = an_action();
+  ar.version = 4;
+  ar.state.created_t = 10;
+  ar.state.proven = true;
+  ar.activations = 7;
+  ar.active = true;
+  ar.onset_t = 55;
+  ar.end_t = 50;
+  const auto a2 = actor_record_from_bytes(to_bytes(ar));
+  EXPECT_EQ(a2.model.goal_state, "STATE.gaze");
+  EXPECT_EQ(a2.version, 4u);
+  EXPECT_TRUE(a2.state.proven);
+  EXPECT_EQ(a2.activations, 7);
+  EXPECT_TRUE(a2.active);
+  EXPECT_EQ(a2.onset_t, 55);
+
+  TriggerRecord tr;
+  tr.model = a_trigger();
+  tr.version = 2;
+  tr.state.background = tr.model.background_g;
+  tr.firings = 9;
+  tr.bounded = true;
+  const auto t2 = trigger_record_from_bytes(to_bytes(tr));
+  EXPECT_EQ(t2.model.actor, "_PCA/0x2F788AD2");
+  EXPECT_EQ(t2.firings, 9);
+  EXPECT_TRUE(t2.bounded);
+  EXPECT_EQ(t2.state.background.mean, tr.model.background_g.mean);
+
+  auto bytes = to_bytes(ar);
+  EXPECT_TRUE(tagged(bytes, ModelTag::kActorRecord));
+  EXPECT_FALSE(tagged(bytes, ModelTag::kTriggerRecord));
+  bytes[bytes.size() / 2] ^= 0x40;
+  EXPECT_THROW(actor_record_from_bytes(bytes), InputError);
+  EXPECT_THROW(trigger_record_from_bytes(to_bytes(ar)), InputError);  // another record's bytes
+  mr.fit_v.pop_back();                                                // a pair without its velocity row
+  EXPECT_THROW(to_bytes(mr), InputError);
+}
+
+}  // namespace
+}  // namespace cog::pamet

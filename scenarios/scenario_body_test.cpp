@@ -156,3 +156,34 @@ TEST(CogBody, BadRequestsAreRefused) {
 
 }  // namespace
 }  // namespace cog::pamet
+
+namespace cog::pamet {
+namespace {
+
+// The trainer module: a lesson that does not parse, or a Cog trainer away from the
+// simulated body, is refused at spawn in one line and nothing is spawned.
+TEST(TrainerModule, BadLessonsAndPlacementsAreRefused) {
+  actors::Runtime rt(det(), kinds());
+  const std::map<std::string, std::string> ok_ports{{"arm", "body:STATE.arm"}, {"hand", "body:STATE.hand"},
+                                                    {"body", "kinematic"}};
+  auto p = ok_ports;
+  p["lesson"] = "name: \"x\" phases { name: \"p\" duration_s: 1 } bogus: 3";
+  const auto bad = rt.spawn("trainer", "trainer", p);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().find("trainer's lesson"), std::string::npos) << bad.error();
+  p["lesson"] = "name: \"x\" phases { name: \"p\" duration_s: 1 }";
+  p["arm"] = "no-port-here";
+  EXPECT_NE(rt.spawn("trainer", "trainer", p).error().find("expected MODULE:PORT"), std::string::npos);
+  p = ok_ports;
+  p["lesson"] = "name: \"x\" phases { name: \"p\" duration_s: 1 }";
+  p["body"] = "cog";
+  const auto away = rt.spawn("trainer", "trainer", p);
+  ASSERT_FALSE(away.ok());
+  EXPECT_NE(away.error().find("must run on the node of sim/world"), std::string::npos) << away.error();
+  EXPECT_EQ(rt.ls().modules_size(), 0);
+  p["body"] = "kinematic";
+  EXPECT_TRUE(rt.spawn("trainer", "trainer", p).ok());  // the stand-in's trainer needs no sim
+}
+
+}  // namespace
+}  // namespace cog::pamet

@@ -332,6 +332,39 @@ TEST(Robot, ClosedEyesRenderNothingUntilOpened) {
   EXPECT_GE(img->got.size(), 5u);
 }
 
+// CTL.cameras, the port a lesson closes the eyes with: 0 renders nothing, 1 again.
+TEST(Robot, TheCamerasPortClosesAndOpensTheEyes) {
+  Robot r(rendering({"left_wide"}));
+  auto img = r.sink("glue/framegrabber/left_wide:STATE.image", "cog.msg.Image");
+  auto eyes = std::make_shared<Source>();
+  double open = 0;
+  eyes->make = [&](double t) -> std::optional<Payload> { return vec(t, {open}); };
+  r.rt.services().put("eyes", eyes);
+  ok(r.rt.spawn("test/source", "eyes", {{"channel", "eyes"}, {"rate", "10"}}));
+  ok(r.rt.connect("eyes:OUT", "sim/world:CTL.cameras"));
+  r.rt.advance(0.3);
+  const auto closed = img->got.size();
+  r.rt.advance(0.3);
+  EXPECT_EQ(img->got.size(), closed) << "frames while the eyes are closed";
+  open = 1;
+  r.rt.advance(0.3);
+  EXPECT_GE(img->got.size(), closed + 5);
+}
+
+// The placement rule of the MuJoCo instance: glue spawns only where sim/world runs (or
+// its SimWorld is); elsewhere it is refused naming sim/world, and nothing changes.
+TEST(Robot, GlueIsRefusedOnANodeWithoutTheSimulatedBody) {
+  actors::Runtime rt(det(), kinds());
+  const auto r = rt.spawn("glue/mei", "glue/mei");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().find("glue/mei (glue/mei) must run on the node of sim/world"), std::string::npos) << r.error();
+  EXPECT_EQ(rt.ls().modules_size(), 0);
+  ok(rt.spawn("sim/world", "sim/world"));
+  ok(rt.spawn("glue/mei", "glue/mei"));
+  rt.advance(0.05);
+  EXPECT_NE(sim_world(rt), nullptr);  // sim/world made it
+}
+
 TEST(Robot, ASimResetByMuJoCoShowsInTheWorldsStatus) {
   Robot r;
   r.rt.advance(0.05);
