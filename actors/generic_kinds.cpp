@@ -1,7 +1,11 @@
 #include "actors/generic_kinds.hpp"
 
+#include <google/protobuf/descriptor.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <deque>
 #include <fstream>
 
 #include "common/check.hpp"
@@ -81,6 +85,67 @@ ModuleDecl declare_signal(const msg::ModuleSpec& s) {
   ModuleDecl d;
   d.ports.push_back(outport("STATE.out", vector_type(static_cast<std::uint32_t>(dim))));
   d.rate_hz = rate;
+  return d;
+}
+
+// ------------------------------------------------------------ relay, lag
+std::string message_type(const msg::ModuleSpec& s) {
+  const auto t = param_string(s, "type", "cog.msg.Vector");
+  COG_REQUIRE(google::protobuf::DescriptorPool::generated_pool()->FindMessageTypeByName(t) != nullptr,
+              s.name() << ": unknown message type '" << t << "'");
+  return t;
+}
+
+class RelayBody : public Body {
+ public:
+  void start(BodyContext& ctx) override { out_ = ctx.port("STATE.out"); }
+  void on_input(BodyContext& ctx, std::size_t port) override { ctx.emit(out_, ctx.take(port)); }
+
+ private:
+  std::size_t out_ = 0;
+};
+
+ModuleDecl declare_relay(const msg::ModuleSpec& s) {
+  const auto t = message_type(s);
+  ModuleDecl d;
+  d.ports.push_back(inport("STATE.in", type_of(t)));
+  d.ports.push_back(outport("STATE.out", type_of(t)));
+  return d;
+}
+
+class LagBody : public Body {
+ public:
+  void on_input(BodyContext& ctx, std::size_t port) override {
+    const double now = ctx.now(), t = payload_time(ctx.take(port));
+    if (!std::isfinite(t)) return;
+    ++n_;
+    arrivals_.push_back(now);
+    while (!arrivals_.empty() && arrivals_.front() < now - kWindow) arrivals_.pop_front();
+    lags_[static_cast<std::size_t>(n_ - 1) % lags_.size()] = now - t;
+    if (n_ % 25 != 0) return;
+    const std::size_t have = static_cast<std::size_t>(std::min<long>(n_, static_cast<long>(lags_.size())));
+    std::vector<double> l(lags_.begin(), lags_.begin() + static_cast<std::ptrdiff_t>(have));
+    std::sort(l.begin(), l.end());
+    const double span = std::min(kWindow, now - first_);
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "n=%ld rate=%.1fHz lag p50=%.3fms p99=%.3fms max=%.3fms", n_,
+                  span > 0 ? static_cast<double>(arrivals_.size()) / span : 0.0, 1e3 * l[have / 2],
+                  1e3 * l[std::min(have - 1, have * 99 / 100)], 1e3 * l.back());
+    ctx.set_status(buf);
+  }
+  void start(BodyContext& ctx) override { first_ = ctx.now(); }
+
+ private:
+  static constexpr double kWindow = 5.0;  // s of arrivals the rate is over
+  long n_ = 0;
+  double first_ = 0;
+  std::deque<double> arrivals_;
+  std::vector<double> lags_ = std::vector<double>(2000, 0.0);  // the last 2000 lags (s)
+};
+
+ModuleDecl declare_lag(const msg::ModuleSpec& s) {
+  ModuleDecl d;
+  d.ports.push_back(inport("STATE.in", type_of(message_type(s))));
   return d;
 }
 
@@ -303,6 +368,8 @@ void register_generic_kinds(KindRegistry& reg) {
   reg.add(kind<AccumulatorBody>("accumulator", "running sum kept in parameter memory", declare_accumulator));
   reg.add(kind<RecorderBody>("recorder", "writes port streams to a file", declare_recorder));
   reg.add(kind<AgeBody>("age", "the robot's age in days, broadcast each robot-second", declare_age));
+  reg.add(kind<RelayBody>("relay", "passes STATE.in to STATE.out unchanged (type=MESSAGE)", declare_relay));
+  reg.add(kind<LagBody>("lag", "arrival rate and age of a stream's messages (type=MESSAGE)", declare_lag));
   reg.add(kind<ActivatorBody>("activator", "a 50 Hz Activation while on (drive an actor's ACT.in by hand)", declare_activator));
 }
 

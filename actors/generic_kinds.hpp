@@ -8,6 +8,11 @@
 //   age          the robot's age in days on STATE.age each robot-second; rate = days of
 //                age per day of robot time; CTL.adjust (Vector[1], days) adds or removes
 //                an interval; age kept in parameter memory
+//   relay        STATE.in → STATE.out unchanged (type=MESSAGE, default cog.msg.Vector): e.g.
+//                placed on another node, a stream's round trip through the rack
+//   lag          STATE.in (type=MESSAGE): status "n=… rate=…Hz lag p50=…ms p99=…ms max=…ms" —
+//                the arrival rate over the last 5 robot-seconds and how old each message
+//                is on arrival (now − its t; on the sender's node, a relay's round trip)
 //   activator    AOUT.out: an Activation of `level` (default 1) at 50 Hz from robot time
 //                `from` for `for_s` seconds (0: until it exits) — a hand on an actor's
 //                ACT.in, to make a learned action happen from the command line

@@ -673,3 +673,31 @@ TEST(Runtime, PayloadSurvivesCafSerialization) {
 
 }  // namespace
 }  // namespace cog::actors
+
+namespace cog::actors {
+namespace {
+
+// The generic tools for a live robot: an activator drives an inport at 50 Hz while on, a
+// relay passes a stream on, a lag module reports a stream's rate and the age of its messages.
+TEST(GenericKinds, ActivatorRelayAndLag) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("activator", "act", {{"from", "1"}, {"for_s", "2"}}).ok());
+  ASSERT_TRUE(rt.spawn("relay", "hop", {{"type", "cog.msg.Activation"}}).ok());
+  ASSERT_TRUE(rt.spawn("lag", "lag", {{"type", "cog.msg.Activation"}}).ok());
+  ASSERT_TRUE(rt.connect("act:AOUT.out", "hop:STATE.in").ok());
+  ASSERT_TRUE(rt.connect("hop:STATE.out", "lag:STATE.in").ok());
+  rt.advance(5.0, 0.01);
+  // 2 s at 50 Hz, no time lost on the way (one process, virtual time); silent since t=3.
+  EXPECT_EQ(info(rt, "lag").status().rfind("n=100 rate=", 0), 0u) << info(rt, "lag").status();
+  EXPECT_NE(info(rt, "lag").status().find("lag p50=0.000ms"), std::string::npos) << info(rt, "lag").status();
+  const auto bad = rt.spawn("relay", "bad", {{"type", "cog.msg.Nonesuch"}});
+  EXPECT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().find("unknown message type 'cog.msg.Nonesuch'"), std::string::npos) << bad.error();
+  EXPECT_FALSE(rt.spawn("activator", "bad2", {{"for_s", "-1"}}).ok());
+  // A relay of Vectors does not fit an Activation: refused naming both types.
+  ASSERT_TRUE(rt.spawn("relay", "vec").ok());
+  EXPECT_NE(rt.connect("act:AOUT.out", "vec:STATE.in").error().find("type mismatch"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cog::actors
