@@ -68,16 +68,24 @@ nlohmann::json run_on_node(const scenario::Scenario& s, const std::string& where
               << std::endl;
   const double timeout_s = args.get_double("timeout", 0);
   const auto t0 = std::chrono::steady_clock::now();
+  std::string last_line;
   while (true) {
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     const auto reply = tool.must(node, pamet::find_request(pamet::kTrainerKind), "asking the trainer");
     nlohmann::json memory = nlohmann::json::object();
     for (const auto& m : reply.modules())
       if (m.spec().name() == pamet::kTrainerKind && !m.param_memory().empty()) memory = nlohmann::json::parse(m.param_memory());
-    if (memory.contains("result")) return memory["result"];
-    if (!args.flag("quiet") && memory.contains("progress"))
-      std::cerr << "\r[" << s.name() << "] robot time " << static_cast<long>(memory["progress"]["robot_time_s"].get<double>())
-                << " s, phase " << memory["progress"]["phase_name"].get<std::string>() << "   " << std::flush;
+    if (memory.contains("result")) {
+      if (!last_line.empty()) std::cerr << "\n";
+      return memory["result"];
+    }
+    if (!args.flag("quiet") && memory.contains("progress")) {
+      const auto& p = memory["progress"];
+      const auto line = "[" + s.name() + "] robot time " + std::to_string(static_cast<long>(p["robot_time_s"].get<double>())) +
+                        " s, phase " + p["phase_name"].get<std::string>() + ", learned " + p["learned"].dump();
+      if (line != last_line) std::cerr << "\r" << line << "   " << std::flush;
+      last_line = line;
+    }
     const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     COG_REQUIRE(timeout_s <= 0 || waited < timeout_s, "the lesson did not end within --timeout " << timeout_s << " s");
   }

@@ -22,6 +22,7 @@ using actors::ModuleDecl;
 using actors::param_string;
 
 constexpr int kReadEvery = 25;  // ticks (50 Hz) between readings of sok space: twice a second
+constexpr int kProgressEvery = 250;  // ticks between progress notes in parameter memory (5 s)
 constexpr int kRead = 1, kFinalRead = 2, kConnect = 3;
 
 actors::Payload vec(double t, const std::vector<double>& v) {
@@ -114,7 +115,7 @@ class TrainerBody : public Body {
       ctx.control(find_request(), kFinalRead);
       return;
     }
-    if (lesson_->phase() != phase) {
+    if (lesson_->phase() != phase || ticks_ % kProgressEvery == 0) {
       ctx.save_params(nlohmann::json{{"progress", lesson_->progress(now)}}.dump());
       ctx.emit(cameras_, vec(now, {lesson_->shows() ? 1.0 : 0.0}));
       ctx.set_status("lesson " + c_.lesson.name() + ": phase " + lesson_->scenario().phases(lesson_->phase()).name() +

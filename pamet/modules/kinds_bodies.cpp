@@ -17,6 +17,7 @@ using namespace kinds_detail;
 
 // ---------------------------------------------------------------- emotions
 class EmotionBody : public Body {
+  static constexpr double kStale = 0.1;  // s: older input is a stream that stopped
  public:
   explicit EmotionBody(const msg::ModuleSpec& s) : happy_(s.kind() == "emo/happy") {}
   void start(BodyContext& ctx) override {
@@ -32,8 +33,12 @@ class EmotionBody : public Body {
       for (auto& x : v) x = std::isfinite(x) ? std::max(0.0, x) : 0.0;
       return v;
     };
-    // Nothing heard yet (the body has not spoken): no touch, no pain.
-    const auto a = values(ctx, in_a_), b = happy_ ? std::vector<double>{} : values(ctx, in_b_);
+    // A stream that stopped (or never began) is silence: no touch, no pain.
+    auto heard = [&](std::size_t port) {
+      const double t = actors::payload_time(ctx.latest(port));
+      return std::isfinite(t) && t >= ctx.now() - kStale ? values(ctx, port) : std::vector<double>{};
+    };
+    const auto a = heard(in_a_), b = happy_ ? std::vector<double>{} : heard(in_b_);
     const bool silent = a.empty() || (!happy_ && b.empty());
     const double in = silent ? 0.0 : happy_ ? happy_input(clean(a)) : sad_input(clean(a), clean(b));
     const double r = step_emotion(p_, st_, in);
