@@ -86,15 +86,112 @@ PixelProjection project_point(const CogSim& sim, std::string_view camera, const 
   return out;
 }
 
-struct Renderer::Impl {
-  EGLDisplay display = EGL_NO_DISPLAY;
-  EGLContext context = EGL_NO_CONTEXT;
+namespace {
+
+// What a view and a renderer must share: the model's drawable contents.
+struct ModelShape {
+  int ngeom, nmesh, ntex, nskin;
+  bool operator==(const ModelShape& o) const {
+    return ngeom == o.ngeom && nmesh == o.nmesh && ntex == o.ntex && nskin == o.nskin;
+  }
+};
+ModelShape shape_of(const mjModel* m) { return {m->ngeom, m->nmesh, m->ntex, m->nskin}; }
+
+// Whether a sphere (centre c, radius r; world frame, m) lies wholly outside camera cid's
+// square frustum (half-angle fovy/2 both ways): beyond one of its four side planes, which
+// pass through the camera, or behind the camera.
+bool outside_view(const mjModel* m, const mjData* d, int cid, const float* c, double r) {
+  const double* p = d->cam_xpos + 3 * cid;
+  const double* R = d->cam_xmat + 9 * cid;  // columns: camera x (right), y (up), z (back)
+  const double dx = c[0] - p[0], dy = c[1] - p[1], dz = c[2] - p[2];
+  const double x = R[0] * dx + R[3] * dy + R[6] * dz;
+  const double y = R[1] * dx + R[4] * dy + R[7] * dz;
+  const double z = -(R[2] * dx + R[5] * dy + R[8] * dz);  // along the view
+  const double t = std::tan(m->cam_fovy[cid] * M_PI / 360.0);
+  // A side plane x = t z has unit normal (1, 0, -t) / sqrt(1 + t^2).
+  const double reach = r * std::sqrt(1.0 + t * t);
+  return z < -r || std::fabs(x) - t * z > reach || std::fabs(y) - t * z > reach;
+}
+
+// Keeps the scene's geoms that may show in camera cid (order kept); planes, height fields
+// and anything that is not a model geom always stay.
+void cut_to_view(const mjModel* m, const mjData* d, int cid, mjvScene& scn) {
+  int kept = 0;
+  for (int i = 0; i < scn.ngeom; ++i) {
+    const mjvGeom& g = scn.geoms[i];
+    bool keep = true;
+    if (g.objtype == mjOBJ_GEOM && g.objid >= 0 && g.objid < m->ngeom) {
+      const int type = m->geom_type[g.objid];
+      const double r = m->geom_rbound[g.objid];
+      // 1 % and 1 mm of slack for the scene's single-precision positions.
+      if (type != mjGEOM_PLANE && type != mjGEOM_HFIELD && r > 0)
+        keep = !outside_view(m, d, cid, g.pos, 1.01 * r + 1e-3);
+    }
+    if (keep) scn.geoms[kept++] = g;
+  }
+  scn.ngeom = kept;
+}
+
+}  // namespace
+
+struct CameraView::Impl {
+  ModelShape shape;
   mjvScene scene;
   mjvOption option;
   mjvCamera camera;
+};
+
+CameraView::CameraView(const CogSim& sim) : impl_(new Impl) {
+  impl_->shape = shape_of(sim.model.get());
+  mjv_defaultScene(&impl_->scene);
+  mjv_defaultOption(&impl_->option);
+  mjv_defaultCamera(&impl_->camera);
+  impl_->camera.type = mjCAMERA_FIXED;
+  mjv_makeScene(sim.model.get(), &impl_->scene, 2000);
+}
+
+CameraView::~CameraView() {
+  mjv_freeScene(&impl_->scene);
+  delete impl_;
+}
+
+void CameraView::take(const CogSim& sim, std::string_view camera, bool cut) {
+  camera_index(camera);  // InputError for names outside the vocabulary
+  const int cid = require_id(sim, mjOBJ_CAMERA, camera);
+  COG_REQUIRE(shape_of(sim.model.get()) == impl_->shape, "CameraView::take: a sim of another model");
+  impl_->camera.fixedcamid = cid;
+  mjv_updateScene(sim.model.get(), sim.data.get(), &impl_->option, nullptr, &impl_->camera, mjCAT_ALL, &impl_->scene);
+  geoms_before_cut_ = impl_->scene.ngeom;
+  if (cut) cut_to_view(sim.model.get(), sim.data.get(), cid, impl_->scene);
+}
+
+int CameraView::geoms() const { return impl_->scene.ngeom; }
+
+namespace {
+
+// MuJoCo samples textures with a trilinear mipmap filter. At 128x128 the room's skybox
+// (32 texels a side) is magnified nearly everywhere, where the minifying filter is not
+// used, but llvmpipe still computes a level of detail per pixel for it: a plain linear
+// minifying filter costs about a tenth of a frame less (of 3,638 wide-camera frames of a
+// moving head 4 differ, each in one pixel).
+void linear_skybox(const mjModel* m, const mjrContext& con) {
+  for (int i = 0; i < con.ntexture && i < m->ntex; ++i)
+    if (con.textureType[i] == mjTEXTURE_SKYBOX) {
+      glBindTexture(GL_TEXTURE_CUBE_MAP, con.texture[i]);
+      glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    }
+  glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  EGLDisplay display = EGL_NO_DISPLAY;
+  EGLContext context = EGL_NO_CONTEXT;
+  ModelShape shape;
   mjrContext rcontext;
   std::vector<std::uint8_t> buffer;
-  bool scene_made = false, rcontext_made = false;
+  bool rcontext_made = false;
 
   void make_current() {
     if (eglGetCurrentContext() != context)
@@ -105,7 +202,6 @@ struct Renderer::Impl {
     if (context != EGL_NO_CONTEXT) {
       make_current();
       if (rcontext_made) mjr_freeContext(&rcontext);
-      if (scene_made) mjv_freeScene(&scene);
       eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       eglDestroyContext(display, context);
       context = EGL_NO_CONTEXT;
@@ -117,8 +213,9 @@ struct Renderer::Impl {
   }
 };
 
-Renderer::Renderer(const CogSim& sim) : impl_(new Impl) {
+Renderer::Renderer(const CogSim& sim) : impl_(new Impl), view_(sim) {
   const mjModel* m = sim.model.get();
+  impl_->shape = shape_of(m);
   try {
     COG_REQUIRE(m->vis.global.offwidth == kImageSize && m->vis.global.offheight == kImageSize,
                 "model's offscreen buffer must be " << kImageSize << "x" << kImageSize << ", is "
@@ -139,17 +236,12 @@ Renderer::Renderer(const CogSim& sim) : impl_(new Impl) {
     impl_->make_current();
     const auto* glr = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     gl_renderer_ = glr ? glr : "unknown";
-    mjv_defaultScene(&impl_->scene);
-    mjv_defaultOption(&impl_->option);
-    mjv_defaultCamera(&impl_->camera);
     mjr_defaultContext(&impl_->rcontext);
-    mjv_makeScene(m, &impl_->scene, 2000);
-    impl_->scene_made = true;
     mjr_makeContext(m, &impl_->rcontext, mjFONTSCALE_100);
     impl_->rcontext_made = true;
+    linear_skybox(m, impl_->rcontext);
     mjr_setBuffer(mjFB_OFFSCREEN, &impl_->rcontext);
     if (impl_->rcontext.currentBuffer != mjFB_OFFSCREEN) throw RenderError("MuJoCo could not select the offscreen buffer");
-    impl_->camera.type = mjCAMERA_FIXED;
     impl_->buffer.resize(3 * kImageSize * kImageSize);
   } catch (...) {
     impl_->destroy();
@@ -170,14 +262,17 @@ Image Renderer::render(const CogSim& sim, std::string_view camera) {
 }
 
 void Renderer::render_into(const CogSim& sim, std::string_view camera, Image& out) {
-  camera_index(camera);  // InputError for names outside the vocabulary
-  const int cid = require_id(sim, mjOBJ_CAMERA, camera);
+  view_.take(sim, camera);
+  draw(view_, out);
+}
+
+void Renderer::draw(CameraView& view, Image& out) {
+  COG_REQUIRE(view.impl_->shape == impl_->shape, "Renderer::draw: a view of another model");
   impl_->make_current();
-  impl_->camera.fixedcamid = cid;
-  mjv_updateScene(sim.model.get(), sim.data.get(), &impl_->option, nullptr, &impl_->camera, mjCAT_ALL, &impl_->scene);
   mjr_setBuffer(mjFB_OFFSCREEN, &impl_->rcontext);
   const mjrRect viewport = {0, 0, kImageSize, kImageSize};
-  mjr_render(viewport, &impl_->scene, &impl_->rcontext);
+  // mjr_render writes only the scene's own scratch (the order it draws the geoms in).
+  mjr_render(viewport, &view.impl_->scene, &impl_->rcontext);
   mjr_readPixels(impl_->buffer.data(), nullptr, viewport, &impl_->rcontext);
   // OpenGL's rows run bottom to top; flip them.
   out.width = kImageSize;

@@ -4,7 +4,8 @@
 // Threading: an OpenGL context is bound to one thread. Make one Renderer per thread
 // that renders, and use it only on the thread that built it (it re-binds its own
 // context on each call, so several renderers may share one thread). The CogSim it
-// reads must not be stepped during a render call.
+// reads must not be stepped during a render call. A CameraView needs no context: take
+// it on the sim's thread, draw it on the renderer's (render_thread.hpp does both).
 #include <array>
 #include <cstdint>
 #include <stdexcept>
@@ -42,6 +43,33 @@ struct PixelProjection {
 /// kImageSize square, using the camera's fovy (square pixels). Unknown cameras throw.
 PixelProjection project_point(const CogSim& sim, std::string_view camera, const std::array<double, 3>& world);
 
+/// One camera's view of a sim at one moment: MuJoCo's abstract scene (mjvScene), what a
+/// Renderer draws. Taking a view needs no OpenGL, so the thread that steps the physics can
+/// take it and a renderer on another thread draw it while the physics runs on.
+class CameraView {
+ public:
+  /// An empty view for sim's model (room for 2000 geoms).
+  explicit CameraView(const CogSim& sim);
+  ~CameraView();
+  CameraView(const CameraView&) = delete;
+  CameraView& operator=(const CameraView&) = delete;
+
+  /// Takes camera's view (one of kCameras, else cog::InputError) of the sim as it is now,
+  /// leaving out (cut) the geoms that lie wholly outside the camera's field of view (a
+  /// bounding sphere beyond one of the frustum's four sides or behind the camera): they
+  /// cannot colour a pixel, and llvmpipe would transform and clip all their triangles.
+  void take(const CogSim& sim, std::string_view camera, bool cut = true);
+  /// Geoms in the view (after the cut) and geoms MuJoCo's scene held before it.
+  int geoms() const;
+  int geoms_before_cut() const { return geoms_before_cut_; }
+
+ private:
+  friend class Renderer;
+  struct Impl;
+  Impl* impl_;
+  int geoms_before_cut_ = 0;
+};
+
 /// An offscreen renderer for one CogSim model (see the threading note above).
 class Renderer {
  public:
@@ -57,6 +85,9 @@ class Renderer {
   Image render(const CogSim& sim, std::string_view camera);
   /// As render(), writing into `out` (reusing its storage).
   void render_into(const CogSim& sim, std::string_view camera, Image& out);
+  /// Draws a view taken from a sim of this renderer's model (else cog::InputError) into
+  /// `out`: 128x128 RGB, top row first. Uses only the view (and its scratch), never the sim.
+  void draw(CameraView& view, Image& out);
 
   /// The OpenGL renderer string (e.g. "llvmpipe (LLVM ...)").
   const std::string& gl_renderer() const { return gl_renderer_; }
@@ -65,6 +96,7 @@ class Renderer {
   struct Impl;
   Impl* impl_;
   std::string gl_renderer_;
+  CameraView view_;  // render_into's
 };
 
 }  // namespace cog::devices

@@ -210,6 +210,39 @@ TEST_F(RendererTest, RenderingIsRepeatable) {
   EXPECT_EQ(renderer_->render(*sim_, "left_narrow").rgb, a.rgb);  // first one still works
 }
 
+// Leaving out the geoms outside a camera's field of view changes no pixel: every camera,
+// with the arm raised into view, a toy presented and the person walking by.
+TEST(CameraView, CuttingToTheFieldOfViewDrawsTheSamePixels) {
+  auto sim = make_cog_sim(CogSimParams{});
+  Renderer renderer(*sim);
+  Trainer tr = make_trainer(*sim);
+  walk_person(tr, {{0.0, 1.6, -0.3}, {2.0, 0.5, 0.8}});
+  present_object(tr, *sim, "green_tube", 0.2, -0.2, 0.1, 0.3, 0.4, 1.0);
+  CameraView cut(*sim), whole(*sim);
+  Image a, b;
+  int fewer = 0;
+  for (int k = 0; k < 4; ++k) {
+    set_joint_angle(*sim, "r_sh_a", -0.6 * k / 3.0);
+    for (int i = 0; i < 400; ++i) {
+      for (const char* j : {"hip_a", "hip_b", "yoke"})
+        set_torque(*sim, j, -800.0 * joint_angle(*sim, j) - 80.0 * joint_velocity(*sim, j));
+      trainer_step(tr, *sim, 1);
+    }
+    for (auto cam : kCameras) {
+      cut.take(*sim, cam);
+      whole.take(*sim, cam, false);
+      renderer.draw(cut, a);
+      renderer.draw(whole, b);
+      EXPECT_EQ(a.rgb, b.rgb) << cam << " at " << sim_time(*sim) << " s";
+      EXPECT_EQ(whole.geoms(), whole.geoms_before_cut());
+      EXPECT_LE(cut.geoms(), whole.geoms());
+      fewer += cut.geoms() < whole.geoms();
+    }
+  }
+  EXPECT_GT(fewer, 0) << "no camera ever left a geom out";
+  EXPECT_THROW(cut.take(*sim, "left_medium"), InputError);
+}
+
 TEST_F(RendererTest, UnknownCameraRefused) {
   EXPECT_THROW(renderer_->render(*sim_, "left_medium"), InputError);
   EXPECT_THROW(renderer_->render(*sim_, ""), InputError);

@@ -16,8 +16,11 @@
     <global offwidth="128" offheight="128"/>
     <!-- Spheres, capsules and cylinders drawn with 12 slices and 6 stacks:
          at 128x128 pixels MuJoCo's defaults (28 / 16) only cost llvmpipe time
-         (devices_bench BM_RenderOneFrame against BM_RenderOneFrameFineMeshBaseline). -->
-    <quality offsamples="0" shadowsize="0" numslices="12" numstacks="6"/>
+         (devices_bench BM_RenderOneFrame against BM_RenderOneFrameFineMeshBaseline).
+         Each face of a box drawn as one square (numquads 1, MuJoCo's default 4 x 4): under
+         directional lights without specular a flat face has one colour at every vertex, so
+         the subdivision bought nothing (see the floor below for what changes). -->
+    <quality offsamples="0" shadowsize="0" numslices="12" numstacks="6" numquads="1"/>
     <map znear="0.005" zfar="50"/>
     <headlight ambient="0.35 0.35 0.35" diffuse="0.45 0.45 0.45" specular="0 0 0"/>
   </visual>
@@ -50,7 +53,14 @@
 
   <worldbody>
     <light name="ceiling" directional="true" pos="0 0 4" dir="0.3 0.2 -1" castshadow="false" diffuse="0.6 0.6 0.6" specular="0 0 0"/>
-    <geom name="floor" class="room" type="plane" size="6 6 0.1" rgba="0.15 0.25 0.75 1"/>
+    <!-- A plane's third size is only its rendering grid: MuJoCo draws the floor as squares of
+         twice that side. 0.1 gave 62 x 62 squares (7,688 triangles per frame, about half of a
+         frame's cost on llvmpipe); under directional lights without specular every vertex of
+         the plane has the same colour, so 2 x 2 squares draw the same floor. With the boxes'
+         single squares, over 2,286 wide-camera frames of toys shown to a moving head 701
+         frames differ from the subdivided ones in ~5 pixels each: mostly by 1 of 255 where
+         llvmpipe's interpolation rounds the other way, and 0.35 pixels a frame at edges. -->
+    <geom name="floor" class="room" type="plane" size="6 6 6" rgba="0.15 0.25 0.75 1"/>
 
     <!-- Cog sits on a fixed pedestal; its waist is the 2-dof hip gimbal. -->
     <geom name="pedestal" class="visual" type="cylinder" size="0.12 0.4" pos="0 0 0.4" rgba="0.3 0.3 0.32 1"/>
