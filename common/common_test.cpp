@@ -2,14 +2,28 @@
 
 #include <cmath>
 #include <set>
+#include <thread>
 
 #include "common/check.hpp"
+#include "common/cpu_time.hpp"
 #include "common/hash.hpp"
 #include "common/rng.hpp"
 #include "common/svg_plot.hpp"
 
 namespace cog {
 namespace {
+
+TEST(CpuTime, CountsWorkOnOtherThreads) {
+  const double t0 = process_cpu_s();
+  std::thread busy([] {
+    volatile double x = 0;
+    for (long i = 0; i < 20000000; ++i) x = x + 1e-9 * i;
+  });
+  busy.join();
+  const double t1 = process_cpu_s();
+  EXPECT_GT(t1, t0);
+  EXPECT_GE(process_cpu_s(), t1);
+}
 
 TEST(Hash, Fnv1aKnownValues) {
   // Reference values of the FNV-1a specification.

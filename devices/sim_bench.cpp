@@ -3,11 +3,11 @@
 // all four eye cameras rendered at 30 frames per robot-second through EGL/llvmpipe.
 #include <benchmark/benchmark.h>
 
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <cmath>
 
+#include "common/cpu_time.hpp"
+#include "devices/bench_support.hpp"
 #include "devices/cog_sim.hpp"
 #include "devices/renderer.hpp"
 #include "devices/trainer.hpp"
@@ -15,21 +15,13 @@
 namespace {
 
 using namespace cog::devices;
-
-// A postural PD on every torque joint, as meso would send.
-void hold(CogSim& sim) {
-  for (std::size_t i = 0; i < kTorqueJoints.size(); ++i) {
-    const auto j = kTorqueJoints[i];
-    const double kp = i >= kFirstEncoderJoint ? 800.0 : 30.0, kd = i >= kFirstEncoderJoint ? 80.0 : 2.0;
-    set_torque(sim, j, -kp * joint_angle(sim, j) - kd * joint_velocity(sim, j));
-  }
-}
+using cog::process_cpu_s;  // llvmpipe rasterises on threads of its own
 
 // One robot-second per iteration: torques every 1 ms step (the boards' command rate here).
 void hold_robot_seconds(benchmark::State& state, CogSim& sim) {
   for (auto _ : state) {
     for (int i = 0; i < 1000; ++i) {
-      hold(sim);
+      hold_posture(sim);
       step(sim, 1);
     }
     benchmark::DoNotOptimize(sim.data->qpos[0]);
@@ -61,7 +53,7 @@ void BM_PhysicsWithTrainer(benchmark::State& state) {
   for (auto _ : state) {
     squeeze(tr, *sim, "finger_inner", sim_time(*sim), 2.0, 0.5);
     for (int i = 0; i < 1000; ++i) {
-      hold(*sim);
+      hold_posture(*sim);
       trainer_step(tr, *sim, 1);
     }
   }
@@ -76,7 +68,7 @@ void BM_PhysicsAndFourCameras(benchmark::State& state) {
   Image frame;
   for (auto _ : state) {
     for (int i = 0; i < 1000; ++i) {
-      hold(*sim);
+      hold_posture(*sim);
       step(*sim, 1);
       // A frame is due every 1/30 s of robot time: steps 33, 66, 100, ... of each second.
       if ((i + 1) * 30 / 1000 != i * 30 / 1000)
@@ -90,14 +82,6 @@ void BM_PhysicsAndFourCameras(benchmark::State& state) {
   state.SetLabel(renderer.gl_renderer());
 }
 BENCHMARK(BM_PhysicsAndFourCameras)->Unit(benchmark::kMillisecond)->UseRealTime();
-
-// Process CPU time so far (s), every thread's: llvmpipe rasterises on threads of its own,
-// which the benchmark's CPU column (the calling thread only) leaves out.
-double process_cpu_s() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
 
 void render_frames(benchmark::State& state, CogSim& sim) {
   Renderer renderer(sim);

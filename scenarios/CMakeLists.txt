@@ -17,3 +17,4 @@ cog_library(cog_scenarios SOURCES runner.cpp trainer.cpp scenario_body.cpp exper
        nlohmann_json::nlohmann_json)
 target_compile_definitions(cog_scenarios PRIVATE COG_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 cog_test(scenarios_test SOURCES scenarios_test.cpp scenario_body_test.cpp trainer_test.cpp DEPS cog_scenarios TIMEOUT 900)
+cog_bench(lesson_bench SOURCES lesson_bench.cpp DEPS cog_scenarios cog_devices_bench_support cog_perception_bench_support)

@@ -6,10 +6,13 @@
 // a driver for real boards could stand in for the sim behind the same interfaces.
 //
 // sim/world          1 kHz: steps the sim (and the trainer) so sim time follows robot time;
-//                    renders the cameras at 30 frames per robot-second if render=1
-//   out STATE.frame  cog.msg.Vector[1]  number of the frame just rendered
+//                    renders the cameras at 30 frames per robot-second if render=1, on a
+//                    thread of its own while the physics steps on
+//   out STATE.frame  cog.msg.Vector[1]  number of the frame just delivered
 //   params: render=0|1 fps=30 max_catchup=50 (steps per tick) detached=0|1 (real mode)
-//           cameras=NAME,... (kCameras to render; default all four, ~4–8 ms a frame each)
+//           cameras=NAME,... (kCameras to render; default all four, ~0.4 ms a frame each)
+//           frame_latency=0 (s, < 1/fps): a frame shows the sim at its moment and is
+//           delivered this much robot time later (the time it has to be drawn in)
 // glue/mei           the MEI torque boards (arms, hand, torso)
 //   in  CTL.torque   cog.msg.Vector[17] joint torques (N·m), kTorqueJoints order; NaN/inf or
 //                    wrong size refused and counted; no good command for `timeout` s → zero torque
@@ -29,7 +32,7 @@
 //   params: rate=100
 // glue/framegrabber  one camera (camera=NAME of kCameras)
 //   in  CTL.sync     cog.msg.Vector[1]  (sync=1) grab when the world reports a new frame
-//   out STATE.image  cog.msg.Image      128x128 RGB, 30 Hz
+//   out STATE.image  cog.msg.Image      128x128 RGB, 30 Hz; t = the moment it shows
 //   params: camera=NAME sync=0|1 (0: grab at 30 Hz on its own clock)
 #include "actors/module_kind.hpp"
 

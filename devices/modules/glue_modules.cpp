@@ -300,7 +300,7 @@ class FramegrabberBody : public Body {
     const Image img = world_->camera(camera_).grab();
     if (img.rgb.empty()) return;  // nothing rendered yet
     msg::Image m;
-    m.set_t(ctx.now());
+    m.set_t(img.t >= 0 ? img.t : ctx.now());  // the moment it shows, when the camera says
     m.set_camera(camera_);
     m.set_width(img.width);
     m.set_height(img.height);

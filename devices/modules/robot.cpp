@@ -39,7 +39,7 @@ std::shared_ptr<SimWorld> boot_body(actors::Runtime& rt, const RobotOptions& opt
     // mode: it always catches up (a caller may advance in ticks coarser than 1 ms).
     spawn("sim/world", "sim/world",
           {{"render", opts.render ? "1" : "0"}, {"detached", real ? "1" : "0"}, {"max_catchup", real ? "50" : "10000"},
-           {"cameras", cameras}});
+           {"cameras", cameras}, {"frame_latency", num(opts.frame_latency_s)}});
     spawn("glue/mei", "glue/mei");
     spawn("glue/uei", "glue/uei");
     spawn("glue/head", "glue/head");

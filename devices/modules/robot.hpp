@@ -21,8 +21,9 @@ namespace cog::devices {
 /// What boot_body builds.
 struct RobotOptions {
   std::uint64_t seed = 0;         ///< sim noise seed; 0 = the Runtime's seed
-  bool render = false;            ///< cameras at 30 fps + a glue/framegrabber module each (~4–8 ms per frame)
+  bool render = false;            ///< cameras at 30 fps + a glue/framegrabber module each (~0.4 ms per frame)
   std::vector<std::string> cameras = {"left_wide", "right_wide", "left_narrow", "right_narrow"};  ///< rendered (kCameras names)
+  double frame_latency_s = 0;     ///< a frame's delivery after its moment (s, < 1/30): drawn meanwhile on another core
   bool complex_coupling = false;  ///< msprings on meso's complex skeletal model
   bool hold = true;               ///< msprings hold=1: silent muscles keep their set point (see meso_kinds.hpp)
   double hold_return_s = 0;       ///< msprings hold_return: held set points drift back to rest (s; 0 = stay)

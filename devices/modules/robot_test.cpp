@@ -299,6 +299,31 @@ TEST(Robot, FramegrabbersPublishRenderedFrames) {
   EXPECT_EQ(m->data().size(), 128u * 128u * 3u);
 }
 
+// A frame is drawn on the world's render thread and delivered frame_latency after the
+// moment it shows; its t is that moment. A latency of a frame period or more is refused.
+TEST(Robot, FramesComeFrameLatencyAfterTheirMoment) {
+  for (double latency : {0.0, 0.02}) {
+    RobotOptions o = rendering({"right_wide"});
+    o.frame_latency_s = latency;
+    Robot r(o);
+    auto img = r.sink("glue/framegrabber/right_wide:STATE.image", "cog.msg.Image");
+    r.rt.advance(0.3);
+    ASSERT_GE(img->got.size(), 7u) << latency;
+    for (const auto& [received, p] : img->got) EXPECT_NEAR(received - p.as<msg::Image>()->t(), latency, 1e-6);
+    // The last frame delivered by 0.3 s: frame 9 (t = 0.3 s) at once, frame 8 20 ms late.
+    EXPECT_NEAR(img->got.back().second.as<msg::Image>()->t(), (latency > 0 ? 8 : 9) / 30.0, 1.5e-3) << latency;
+  }
+  RobotOptions bad = rendering({"right_wide"});
+  bad.frame_latency_s = 1.0 / 30.0;
+  actors::Runtime rt(det(), kinds());
+  try {
+    boot_body(rt, bad);
+    FAIL() << "accepted a latency of a whole frame";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("frame_latency"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Robot, RendersOnlyTheCamerasAsked) {
   Robot r(rendering({"right_wide"}));
   auto img = r.sink("glue/framegrabber/right_wide:STATE.image", "cog.msg.Image");

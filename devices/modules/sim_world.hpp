@@ -52,12 +52,12 @@ class SimWorld {
   void slip(double seconds) { robot_t0_ += seconds; }
 
   /// Whether the world module renders its cameras (on by default). A scenario closes the
-  /// eyes while nothing is shown to them: each frame costs ~4 ms. Call under lock().
+  /// eyes while nothing is shown to them: each frame costs ~0.4 ms. Call under lock().
   void set_cameras_on(bool on) { cameras_on_ = on; }
   bool cameras_on() const { return cameras_on_; }
 
-  /// Stores a rendered frame of camera index c (world module). Frames have their own
-  /// lock, so grabbing never waits on physics.
+  /// Stores a rendered frame of camera index c (world module), img.t its exposure time.
+  /// Frames have their own lock, so grabbing never waits on physics.
   void store_frame(std::size_t c, Image img, long frame_number);
   /// Number of the last stored frame of camera c (−1 before the first).
   long frame_number(std::size_t c) const;

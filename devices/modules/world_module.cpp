@@ -1,11 +1,14 @@
-// sim/world: physics at 1 kHz and the cameras at 30 fps, on the SimWorld service.
+// sim/world: physics at 1 kHz and the cameras at 30 fps, on the SimWorld service. The
+// cameras' views are taken on the world's thread at each frame's moment and drawn on a
+// RenderThread of the world's own while the physics steps on; the frames are delivered
+// frame_latency later (robot time), after the thread has drawn them.
 #include <cmath>
 #include <cstdio>
 
 #include "common/check.hpp"
 #include "devices/modules/devices_kinds.hpp"
 #include "devices/modules/sim_world.hpp"
-#include "devices/renderer.hpp"
+#include "devices/render_thread.hpp"
 #include "messages/payloads.pb.h"
 
 namespace cog::devices {
@@ -15,6 +18,7 @@ using namespace cog::actors;
 struct WorldConfig {
   bool render;
   double fps;
+  double latency_s;  // from a frame's moment to its delivery (robot time)
   long max_catchup;
   std::vector<std::size_t> cameras;  // kCameras indices rendered
 };
@@ -26,6 +30,9 @@ WorldConfig config(const msg::ModuleSpec& s) {
   c.render = r == 1;
   c.fps = param_double(s, "fps", kFramesPerSecond);
   COG_REQUIRE(c.fps > 0 && c.fps <= 200, s.name() << ": fps must be in (0, 200]");
+  c.latency_s = param_double(s, "frame_latency", 0.0);
+  COG_REQUIRE(c.latency_s >= 0 && c.latency_s < 1.0 / c.fps,
+              s.name() << ": frame_latency must be in [0, 1/fps) s, got " << c.latency_s);
   for (const auto& cam : param_list(s, "cameras", "left_wide,right_wide,left_narrow,right_narrow"))
     c.cameras.push_back(camera_index(cam));  // throws cog::InputError naming an unknown camera
   COG_REQUIRE(!c.cameras.empty(), s.name() << ": cameras names none of " << kCameras.size() << " cameras");
@@ -55,12 +62,14 @@ class WorldBody : public Body {
     status_ = "stepping";
     if (c_.render) {
       try {
-        mirror_ = make_cog_sim(world_->params());  // rendered from a copy, so physics never waits on GL
-        renderer_ = std::make_unique<Renderer>(*mirror_);
+        std::vector<std::string> names;
+        for (std::size_t c : c_.cameras) names.emplace_back(kCameras[c]);
+        auto lk = world_->lock();  // the thread builds its renderer from the sim's model
+        render_ = std::make_unique<RenderThread>(world_->sim(), names);
         status_ = "stepping, rendering " + std::to_string(c_.cameras.size()) + " cameras at " +
                   std::to_string(static_cast<int>(c_.fps)) + " fps";
       } catch (const std::exception& e) {
-        renderer_.reset();
+        render_.reset();
         status_ = std::string("stepping, rendering off: ") + e.what();
       }
     }
@@ -69,48 +78,23 @@ class WorldBody : public Body {
 
   void on_tick(BodyContext& ctx) override {
     const double now = ctx.now();
-    long f = -1;
+    bool due = false;
     {
       auto lk = world_->lock();
       CogSim& sim = world_->sim();
-      const double dt = sim.params.timestep_s;
-      const long long target = std::llround((now - world_->robot_t0()) / dt);
-      const long long done = std::llround(sim_time(sim) / dt);
-      long long n = target - done;
-      if (n > c_.max_catchup) {  // cannot keep up: let sim time slip
-        world_->slip((n - c_.max_catchup) * dt);
-        slipped_ += (n - c_.max_catchup) * dt;
-        n = c_.max_catchup;
-      }
-      if (n > 0) trainer_step(world_->trainer(), sim, static_cast<int>(n));
-      const int resets = sim.data->warning[mjWARN_BADQACC].number + sim.data->warning[mjWARN_BADQVEL].number +
-                         sim.data->warning[mjWARN_BADQPOS].number;
-      if (resets != resets_) {  // MuJoCo reset the whole sim: say so loudly, it is not physics
-        resets_ = resets;
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "UNSTABLE: MuJoCo reset the sim %d times (last at sim time %.3f s, dof %d)", resets,
-                      sim_time(sim), sim.data->warning[mjWARN_BADQACC].lastinfo);
-        status_ = buf;
-        ctx.set_status(status_);
-      }
-      if (renderer_ && world_->cameras_on()) {
+      step_to(ctx, sim, now);
+      if (render_ && world_->cameras_on()) {
         const long fi = frame_index(sim_time(sim), c_.fps);
         if (fi != last_frame_) {
-          last_frame_ = f = fi;
-          mj_copyData(mirror_->data.get(), sim.model.get(), sim.data.get());
+          if (render_->pending()) deliver(ctx, now);  // real mode, sim time jumped: the last one first
+          last_frame_ = fi;
+          render_->submit(sim);  // the views of this moment; drawn while the physics goes on
+          shown_ = {fi, now, sim_time(sim) + c_.latency_s};
         }
       }
+      due = render_ && render_->pending() && sim_time(sim) >= shown_.deliver_at - 1e-9;
     }
-    if (f >= 0) {
-      for (std::size_t c : c_.cameras) {
-        renderer_->render_into(*mirror_, kCameras[c], img_);
-        world_->store_frame(c, img_, f);
-      }
-      msg::Vector v;
-      v.set_t(now);
-      v.add_v(static_cast<double>(f));
-      ctx.emit(frame_port_, make_payload(std::move(v)));
-    }
+    if (due) deliver(ctx, now);
     if (slipped_ > 0 && ++ticks_ % 1000 == 0) {
       char buf[64];
       std::snprintf(buf, sizeof buf, ", sim time slipped %.3f s", slipped_);
@@ -119,11 +103,54 @@ class WorldBody : public Body {
   }
 
  private:
+  // Steps the sim (under the world's lock) so that sim time = now − robot_t0.
+  void step_to(BodyContext& ctx, CogSim& sim, double now) {
+    const double dt = sim.params.timestep_s;
+    const long long target = std::llround((now - world_->robot_t0()) / dt);
+    const long long done = std::llround(sim_time(sim) / dt);
+    long long n = target - done;
+    if (n > c_.max_catchup) {  // cannot keep up: let sim time slip
+      world_->slip((n - c_.max_catchup) * dt);
+      slipped_ += (n - c_.max_catchup) * dt;
+      n = c_.max_catchup;
+    }
+    if (n > 0) trainer_step(world_->trainer(), sim, static_cast<int>(n));
+    const int resets = sim.data->warning[mjWARN_BADQACC].number + sim.data->warning[mjWARN_BADQVEL].number +
+                       sim.data->warning[mjWARN_BADQPOS].number;
+    if (resets != resets_) {  // MuJoCo reset the whole sim: say so loudly, it is not physics
+      resets_ = resets;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "UNSTABLE: MuJoCo reset the sim %d times (last at sim time %.3f s, dof %d)", resets,
+                    sim_time(sim), sim.data->warning[mjWARN_BADQACC].lastinfo);
+      status_ = buf;
+      ctx.set_status(status_);
+    }
+  }
+
+  // Waits for the frames in flight, stores them stamped with their moment and says so.
+  void deliver(BodyContext& ctx, double now) {
+    const auto& frames = render_->collect();
+    for (std::size_t i = 0; i < c_.cameras.size(); ++i) {
+      Image img = frames[i];
+      img.t = shown_.t;
+      world_->store_frame(c_.cameras[i], std::move(img), shown_.frame);
+    }
+    msg::Vector v;
+    v.set_t(now);
+    v.add_v(static_cast<double>(shown_.frame));
+    ctx.emit(frame_port_, make_payload(std::move(v)));
+  }
+
+  struct Shown {
+    long frame = -1;
+    double t = 0;           // robot time of the frame's moment
+    double deliver_at = 0;  // sim time at which it is delivered
+  };
+
   WorldConfig c_;
   std::shared_ptr<SimWorld> world_;
-  std::unique_ptr<CogSim> mirror_;
-  std::unique_ptr<Renderer> renderer_;
-  Image img_;
+  std::unique_ptr<RenderThread> render_;
+  Shown shown_;
   std::size_t frame_port_ = 0;
   long last_frame_ = -1;
   double slipped_ = 0;
