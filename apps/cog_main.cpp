@@ -2,6 +2,8 @@
 #include <cstring>
 #include <iostream>
 
+#include <opencv2/core.hpp>
+
 #include "apps/commands.hpp"
 #include "common/check.hpp"
 
@@ -25,6 +27,10 @@ void usage() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // OpenCV runs on the calling thread: on 128x128 frames its thread pool's hand-offs cost
+  // more than they save (a visual lesson on Cog: ~13 ms of CPU per robot-second less
+  // without it, the same results bit for bit), and the second core is the render thread's.
+  cv::setNumThreads(0);
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "help")) {
     usage();
     return argc < 2 ? 2 : 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 
 #include <opencv2/imgproc.hpp>
@@ -21,8 +22,7 @@ void validate(const MotionParams& p) {
   COG_REQUIRE(p.max_regions >= 1, "MotionParams.max_regions must be >= 1");
 }
 
-MotionBlob describe_blob(const cv::Mat& component, cv::Point offset, cv::Mat& points, cv::Mat& points_f,
-                         cv::Mat& proj) {
+MotionBlob describe_blob(const cv::Mat& component, cv::Point offset) {
   const cv::Moments m = cv::moments(component, true);
   COG_CHECK(m.m00 > 0, "empty component");
   MotionBlob b;
@@ -30,17 +30,21 @@ MotionBlob describe_blob(const cv::Mat& component, cv::Point offset, cv::Mat& po
   b.centroid = cv::Point2f(static_cast<float>(cx + offset.x), static_cast<float>(cy + offset.y));
   b.angle = 0.5 * std::atan2(2.0 * m.mu11, m.mu20 - m.mu02);
   const double ux = std::cos(b.angle), uy = std::sin(b.angle);
-  // Project every pixel centre on the major (u) and minor (v) axes; extents reach the
-  // pixel edges, hence the +0.5.
-  cv::findNonZero(component, points);
-  points.reshape(1).convertTo(points_f, CV_64F);
-  points_f.col(0) -= cx;
-  points_f.col(1) -= cy;
-  const cv::Matx22d axes(ux, -uy, uy, ux);  // columns: u, v
-  proj = points_f * cv::Mat(axes);
-  double u_min, u_max, v_min, v_max;
-  cv::minMaxLoc(proj.col(0), &u_min, &u_max);
-  cv::minMaxLoc(proj.col(1), &v_min, &v_max);
+  // Project every pixel centre on the major (u) and minor (v) axes in one pass (OpenCV's
+  // findNonZero, column arithmetic and minMaxLoc on strided columns cost ~0.5 M
+  // instructions a blob); extents reach the pixel edges, hence the +0.5.
+  double u_min = HUGE_VAL, u_max = -HUGE_VAL, v_min = HUGE_VAL, v_max = -HUGE_VAL;
+  for (int y = 0; y < component.rows; ++y) {
+    const std::uint8_t* row = component.ptr<std::uint8_t>(y);
+    const double dy = y - cy;
+    for (int x = 0; x < component.cols; ++x) {
+      if (!row[x]) continue;
+      const double dx = x - cx;
+      const double u = dx * ux + dy * uy, v = dx * -uy + dy * ux;
+      u_min = std::min(u_min, u), u_max = std::max(u_max, u);
+      v_min = std::min(v_min, v), v_max = std::max(v_max, v);
+    }
+  }
   u_max += 0.5;
   u_min -= 0.5;
   b.major = std::max(u_max, -u_min);
@@ -91,7 +95,7 @@ const std::vector<Region>& motion_step(const MotionParams& p, MotionState& s, co
         const cv::Rect box(sc.stats.at<int>(i, cv::CC_STAT_LEFT), sc.stats.at<int>(i, cv::CC_STAT_TOP),
                            sc.stats.at<int>(i, cv::CC_STAT_WIDTH), sc.stats.at<int>(i, cv::CC_STAT_HEIGHT));
         cv::compare(sc.labels(box - sc.offset), i, sc.component, cv::CMP_EQ);
-        const MotionBlob b = describe_blob(sc.component, box.tl(), s.points, s.points_f, s.proj);
+        const MotionBlob b = describe_blob(sc.component, box.tl());
         Region r;
         r.shape = Region::Shape::kDisc;
         r.centre = (b.centroid + b.major_end) * 0.5f;

@@ -43,17 +43,16 @@ struct MotionState {
   bool suppressed = false;     ///< last frame had too much motion
   std::vector<Region> regions;    ///< last salient discs, strongest (largest) first
   std::vector<MotionBlob> blobs;  ///< oriented boxes matching `regions`
-  cv::Mat grey, diff, kernel, points, points_f, proj;
+  cv::Mat grey, diff, kernel;
   ComponentScratch scratch;
 };
 
 /// Checks the parameters; throws cog::InputError naming the bad field.
 void validate(const MotionParams& p);
 
-/// Oriented extents of one region given as a CV_8U mask `component` whose top-left is
-/// at `offset` in the frame; `points`, `points_f`, `proj` are scratch.
-MotionBlob describe_blob(const cv::Mat& component, cv::Point offset, cv::Mat& points, cv::Mat& points_f,
-                         cv::Mat& proj);
+/// Oriented extents of one region given as a CV_8U mask `component` (non-zero pixels
+/// belong to it) whose top-left is at `offset` in the frame.
+MotionBlob describe_blob(const cv::Mat& component, cv::Point offset);
 
 /// Runs the filter on one RGB frame; returns up to max_regions salient discs (strength =
 /// region area in pixels). The first frame only primes the state (no regions). Bad

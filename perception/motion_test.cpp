@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include "common/check.hpp"
 #include "perception/test_frames.hpp"
@@ -16,6 +17,55 @@ cv::Mat with_rect(cv::Rect r, cv::Vec3b colour = {200, 200, 200}) {
   cv::Mat f = flat_frame({100, 100, 100});
   cv::rectangle(f, r, cv::Scalar(colour[0], colour[1], colour[2]), cv::FILLED);
   return f;
+}
+
+// describe_blob as it was written first, on OpenCV's matrix operations: the reference the
+// one-pass version must match bit for bit (the lessons' results hang on these extents).
+MotionBlob describe_blob_with_opencv(const cv::Mat& component, cv::Point offset) {
+  const cv::Moments m = cv::moments(component, true);
+  MotionBlob b;
+  const double cx = m.m10 / m.m00, cy = m.m01 / m.m00;
+  b.centroid = cv::Point2f(static_cast<float>(cx + offset.x), static_cast<float>(cy + offset.y));
+  b.angle = 0.5 * std::atan2(2.0 * m.mu11, m.mu20 - m.mu02);
+  const double ux = std::cos(b.angle), uy = std::sin(b.angle);
+  cv::Mat points, points_f;
+  cv::findNonZero(component, points);
+  points.reshape(1).convertTo(points_f, CV_64F);
+  points_f.col(0) -= cx;
+  points_f.col(1) -= cy;
+  const cv::Mat proj = points_f * cv::Mat(cv::Matx22d(ux, -uy, uy, ux));
+  double u_min, u_max, v_min, v_max;
+  cv::minMaxLoc(proj.col(0), &u_min, &u_max);
+  cv::minMaxLoc(proj.col(1), &v_min, &v_max);
+  u_max += 0.5;
+  u_min -= 0.5;
+  b.major = std::max(u_max, -u_min);
+  b.minor = 0.5 * (v_max - v_min + 1.0);
+  const cv::Point2d c(b.centroid.x, b.centroid.y);
+  const cv::Point2d e1 = c + cv::Point2d(ux, uy) * u_max, e2 = c + cv::Point2d(ux, uy) * u_min;
+  b.major_end = (e1.x * e1.x + e1.y * e1.y < e2.x * e2.x + e2.y * e2.y) ? cv::Point2f(e1) : cv::Point2f(e2);
+  return b;
+}
+
+TEST(Motion, BlobExtentsAreTheMatrixVersionsBitForBit) {
+  cv::RNG rng(7);
+  for (int k = 0; k < 3000; ++k) {
+    cv::Mat c = cv::Mat::zeros(rng.uniform(1, 40), rng.uniform(1, 40), CV_8U);
+    const int shapes = rng.uniform(1, 4);
+    for (int i = 0; i < shapes; ++i) {
+      const cv::Point centre(rng.uniform(0, c.cols), rng.uniform(0, c.rows));
+      const cv::Size axes(rng.uniform(0, c.cols), rng.uniform(0, c.rows));
+      cv::ellipse(c, centre, axes, rng.uniform(0.0, 180.0), 0, 360, cv::Scalar(255), cv::FILLED);
+    }
+    if (cv::countNonZero(c) == 0) c.at<std::uint8_t>(0, 0) = 255;
+    const cv::Point offset(rng.uniform(0, 80), rng.uniform(0, 80));
+    const MotionBlob a = describe_blob(c, offset), b = describe_blob_with_opencv(c, offset);
+    ASSERT_EQ(a.centroid, b.centroid) << k;
+    ASSERT_EQ(a.angle, b.angle) << k;
+    ASSERT_EQ(a.major, b.major) << k;
+    ASSERT_EQ(a.minor, b.minor) << k;
+    ASSERT_EQ(a.major_end, b.major_end) << k;
+  }
 }
 
 TEST(Motion, FirstFrameOnlyPrimes) {

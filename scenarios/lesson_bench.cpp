@@ -20,6 +20,7 @@
 #include <cstdlib>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 
 #include "common/cpu_time.hpp"
 #include "devices/bench_support.hpp"
@@ -115,6 +116,7 @@ BENCHMARK(BM_VisualLessonOnCog)->Iterations(1)->Unit(benchmark::kSecond)->UseRea
 }  // namespace
 
 int main(int argc, char** argv) {
+  cv::setNumThreads(0);  // as the cog command runs (apps/cog_main.cpp)
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
