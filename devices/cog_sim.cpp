@@ -36,6 +36,150 @@ void require_finite(double v, const char* what, std::string_view joint) {
   COG_REQUIRE(std::isfinite(v), what << " for '" << std::string(joint) << "' is not finite");
 }
 
+// cog.xml's collision bits: the room's (a sleeping toy stops touching what it lies on)
+// and the toys' own (an awake toy still touches a sleeping one).
+constexpr int kRoomBit = 1, kToyBit = 8;
+
+void set_sleep_bits(mjModel* m, const ToySleep& t) {
+  for (std::size_t i = 0; i < t.geoms.size(); ++i) {
+    m->geom_contype[t.geoms[i]] = t.asleep ? 0 : t.contype[i];
+    m->geom_conaffinity[t.geoms[i]] = t.asleep ? (t.conaffinity[i] & ~kRoomBit) | kToyBit : t.conaffinity[i];
+  }
+}
+
+ToySleep toy_sleep_of(const mjModel* m, std::string_view name) {
+  ToySleep t;
+  t.body = find_id(m, mjOBJ_BODY, name);
+  const int jnt = find_id(m, mjOBJ_JOINT, name);
+  COG_REQUIRE(t.body >= 0 && jnt >= 0 && m->jnt_type[jnt] == mjJNT_FREE && m->jnt_bodyid[jnt] == t.body,
+              "model lacks toy '" << std::string(name) << "' (a body with a free joint of that name)");
+  t.qpos_adr = m->jnt_qposadr[jnt];
+  t.dof_adr = m->jnt_dofadr[jnt];
+  for (int g = m->body_geomadr[t.body]; g < m->body_geomadr[t.body] + m->body_geomnum[t.body]; ++g) {
+    t.geoms.push_back(g);
+    t.contype.push_back(m->geom_contype[g]);
+    t.conaffinity.push_back(m->geom_conaffinity[g]);
+  }
+  for (int e = 0; e < m->neq; ++e)
+    if (m->eq_obj1id[e] == t.body || m->eq_obj2id[e] == t.body) t.holding_eqs.push_back(e);
+  return t;
+}
+
+bool held(const mjModel* m, const ToySleep& t) {
+  for (int e : t.holding_eqs)
+    if (m->eq_active[e]) return true;
+  return false;
+}
+
+bool has_geom(const ToySleep& t, int g) { return std::find(t.geoms.begin(), t.geoms.end(), g) != t.geoms.end(); }
+
+// Whether anything touches sleeping toy t but an awake toy that has itself stayed put for
+// half the sleep time (toys lying on each other settle together, and would otherwise
+// wake each other in turn for ever).
+bool touched(const CogSim& sim, const ToySleep& t) {
+  const mjData* d = sim.data.get();
+  for (int c = 0; c < d->ncon; ++c) {
+    const int g1 = d->contact[c].geom1, g2 = d->contact[c].geom2;
+    if (!has_geom(t, g1) && !has_geom(t, g2)) continue;
+    const int other = has_geom(t, g1) ? g2 : g1;
+    bool settled = false;
+    for (const auto& o : sim.toys)
+      settled = settled || (has_geom(o, other) && !o.asleep && o.still_s >= 0.5 * sim.params.sleep_after_s);
+    if (!settled) return true;
+  }
+  return false;
+}
+
+// Whether awake toy t holds nothing up: each of its contacts is with something fixed to
+// the world (the table, the floor), a sleeping toy, or an awake toy lower than it (which
+// it lies on). Only then may it sleep: asleep, a toy no longer holds up what lies on it
+// (MuJoCo moves it in the step, and only afterwards is it put back).
+bool holds_nothing_up(const CogSim& sim, const ToySleep& t) {
+  const mjModel* m = sim.model.get();
+  const mjData* d = sim.data.get();
+  for (int c = 0; c < d->ncon; ++c) {
+    const int g1 = d->contact[c].geom1, g2 = d->contact[c].geom2;
+    if (!has_geom(t, g1) && !has_geom(t, g2)) continue;
+    const int other = has_geom(t, g1) ? g2 : g1;
+    const int body = m->geom_bodyid[other];
+    if (m->body_weldid[body] == 0) continue;
+    bool below = false;
+    for (const auto& o : sim.toys)
+      below = below || (has_geom(o, other) && (o.asleep || d->xpos[3 * body + 2] < d->xpos[3 * t.body + 2]));
+    if (!below) return false;
+  }
+  return true;
+}
+
+bool moved_from_outside(const mjData* d, const ToySleep& t) {
+  for (int k = 0; k < 7; ++k)
+    if (d->qpos[t.qpos_adr + k] != t.pose[k]) return true;
+  for (int k = 0; k < 6; ++k)
+    if (d->qvel[t.dof_adr + k] != 0) return true;
+  return false;
+}
+
+// Whether a toy at qpos q is still near where its stay began (t.pose).
+bool stayed(const CogSimParams& p, const ToySleep& t, const double* q) {
+  const double dx = q[0] - t.pose[0], dy = q[1] - t.pose[1], dz = q[2] - t.pose[2];
+  const double dot = std::fabs(q[3] * t.pose[3] + q[4] * t.pose[4] + q[5] * t.pose[5] + q[6] * t.pose[6]);
+  return dx * dx + dy * dy + dz * dz < p.sleep_drift_m * p.sleep_drift_m &&
+         2.0 * std::acos(std::min(1.0, dot)) < p.sleep_turn_rad;
+}
+
+void fall_asleep(mjModel* m, mjData* d, ToySleep& t) {
+  t.asleep = true;
+  std::copy(d->qpos + t.qpos_adr, d->qpos + t.qpos_adr + 7, t.pose.begin());
+  std::fill(d->qvel + t.dof_adr, d->qvel + t.dof_adr + 6, 0.0);
+  set_sleep_bits(m, t);
+}
+
+void wake(mjModel* m, ToySleep& t) {
+  t.asleep = false;
+  t.still_s = 0;
+  set_sleep_bits(m, t);
+}
+
+// Before a step: a sleeping toy moved from outside wakes.
+void wake_moved_toys(CogSim& sim) {
+  for (auto& t : sim.toys)
+    if (t.asleep && (moved_from_outside(sim.data.get(), t) || held(sim.model.get(), t))) wake(sim.model.get(), t);
+}
+
+// After a step: a sleeping toy that was touched wakes (keeping the step's motion), one
+// that was not keeps its pose; an awake toy that stayed put long enough, free, sleeps.
+void sleep_or_wake_toys(CogSim& sim) {
+  mjModel* m = sim.model.get();
+  mjData* d = sim.data.get();
+  const CogSimParams& p = sim.params;
+  for (auto& t : sim.toys) {
+    if (t.asleep) {
+      if (touched(sim, t) || held(m, t)) {
+        wake(m, t);
+      } else {
+        std::copy(t.pose.begin(), t.pose.end(), d->qpos + t.qpos_adr);
+        std::fill(d->qvel + t.dof_adr, d->qvel + t.dof_adr + 6, 0.0);
+      }
+      continue;
+    }
+    const double* q = d->qpos + t.qpos_adr;
+    if (held(m, t) || !stayed(p, t, q)) {  // a new stay begins here
+      std::copy(q, q + 7, t.pose.begin());
+      t.still_s = 0;
+    } else {
+      t.still_s += m->opt.timestep;
+    }
+    if (p.toys_sleep && t.still_s >= p.sleep_after_s - 1e-9 && holds_nothing_up(sim, t)) fall_asleep(m, d, t);
+  }
+}
+
+const ToySleep& toy_of(const CogSim& sim, std::string_view toy) {
+  for (std::size_t i = 0; i < kToys.size(); ++i)
+    if (kToys[i] == toy) return sim.toys[i];
+  COG_REQUIRE(false, "unknown toy '" << std::string(toy) << "'");
+  return sim.toys[0];
+}
+
 }  // namespace
 
 std::string default_model_path() {
@@ -108,6 +252,10 @@ std::unique_ptr<CogSim> make_cog_sim(const CogSimParams& params) {
   sim->head_center_site_id = find_id(m, mjOBJ_SITE, "head_center");
   COG_REQUIRE(sim->head_center_site_id >= 0, "model lacks site 'head_center'");
 
+  for (std::size_t i = 0; i < kToys.size(); ++i) sim->toys[i] = toy_sleep_of(m, kToys[i]);
+  COG_REQUIRE(params.sleep_after_s > 0 && params.sleep_drift_m > 0 && params.sleep_turn_rad > 0,
+              "CogSim sleep_after_s, sleep_drift_m and sleep_turn_rad must be > 0");
+
   sim->data.reset(mj_makeData(m));
   COG_CHECK(sim->data != nullptr, "mj_makeData failed");
   for (std::size_t i = 0; i < kHeadJoints.size(); ++i)
@@ -129,14 +277,23 @@ void step(CogSim& sim, int n_steps) {
     }
     for (std::size_t i = 0; i < kTorqueJoints.size(); ++i)
       sim.delivered_nm[i] += a * (sim.commanded_nm[i] - sim.delivered_nm[i]);
+    wake_moved_toys(sim);
     mj_step1(m, d);
     for (std::size_t i = 0; i < kTorqueJoints.size(); ++i) d->ctrl[sim.torque_actuator_id[i]] = sim.delivered_nm[i];
     for (std::size_t i = 0; i < kHeadJoints.size(); ++i) d->ctrl[sim.head_actuator_id[i]] = sim.head_target_rad[i];
     mj_step2(m, d);
+    sleep_or_wake_toys(sim);
   }
 }
 
 double sim_time(const CogSim& sim) { return sim.data->time; }
+
+bool toy_asleep(const CogSim& sim, std::string_view toy) { return toy_of(sim, toy).asleep; }
+
+void wake_toy(CogSim& sim, std::string_view toy) {
+  auto& t = const_cast<ToySleep&>(toy_of(sim, toy));
+  if (t.asleep) wake(sim.model.get(), t);
+}
 
 void set_torque(CogSim& sim, std::string_view joint, double torque_nm) {
   const std::size_t i = torque_joint_index(joint);
@@ -263,6 +420,7 @@ CogSimSnapshot snapshot(const CogSim& sim) {
   s.head_target_rad = sim.head_target_rad;
   s.head_velocity_rad_s = sim.head_velocity_rad_s;
   s.rng = sim.rng;
+  s.toys = sim.toys;
   return s;
 }
 
@@ -277,6 +435,8 @@ void restore(CogSim& sim, const CogSimSnapshot& s) {
   sim.head_target_rad = s.head_target_rad;
   sim.head_velocity_rad_s = s.head_velocity_rad_s;
   sim.rng = s.rng;
+  sim.toys = s.toys;
+  for (const auto& t : sim.toys) set_sleep_bits(m, t);
 }
 
 int require_id(const CogSim& sim, int mjobj_type, std::string_view name) {

@@ -38,6 +38,31 @@ struct CogSimParams {
   double gyro_incl_noise_rad = 0.001;  ///< s.d. of gyro inclination noise (rad)
   SeaParams sea;                       ///< series-elastic actuator lag
   FsrParams fsr;                       ///< tactile transfer curve
+  bool toys_sleep = true;              ///< a toy lying still sleeps (see ToySleep)
+  double sleep_after_s = 0.5;          ///< still this long (s) before it sleeps
+  double sleep_drift_m = 1e-3;         ///< "still": its centre stays this close to where it was (m)
+  double sleep_turn_rad = 0.02;        ///< and it turns less than this (rad)
+};
+
+/// A toy's sleep (kToys). Resting on the table, the four toys cost MuJoCo about a third of
+/// each step (~9 contacts, ~45 of its ~53 constraint rows), and the standing tube never
+/// comes to rest (its contact chatters at ~3 mm/s; it walks 0.25 mm a minute). Once a toy
+/// has stayed within sleep_drift_m and sleep_turn_rad of where it was for sleep_after_s,
+/// nothing holds it (no active equality names its body) and it holds nothing up (nothing
+/// awake lies on it), it sleeps: its pose is kept
+/// exactly and its velocity zero, and its geoms touch only the robot and the awake toys
+/// (cog.xml's collision bits), not what it lies on. It wakes, and moves by the physics
+/// again, as soon as anything touches it (but an awake toy that has itself stayed put for
+/// half the sleep time: toys on each other settle together), an equality holds it (the
+/// trainer picks it up), or its pose or velocity is set from outside (move_table, a
+/// MuJoCo reset).
+struct ToySleep {
+  int body = -1, qpos_adr = -1, dof_adr = -1;
+  std::vector<int> geoms, holding_eqs;  ///< its geoms; the equalities that name its body
+  std::vector<int> contype, conaffinity;  ///< its geoms' bits awake (the model's)
+  bool asleep = false;
+  double still_s = 0;                  ///< how long it has stayed near `pose` (s)
+  std::array<double, 7> pose{};        ///< where it has stayed (qpos: position, quaternion); kept while asleep
 };
 
 /// Deleters so the sim owns MuJoCo's C objects.
@@ -63,6 +88,7 @@ struct CogSim {
   int gyro_sensor_adr = -1;
   int gyro_site_id = -1;
   int head_center_site_id = -1;
+  std::array<ToySleep, kToys.size()> toys;  ///< kToys order
 };
 
 /// Load the model and build a sim at the model's initial posture, time 0. Throws
@@ -72,11 +98,17 @@ std::unique_ptr<CogSim> make_cog_sim(const CogSimParams& params);
 
 /// Advance n_steps physics steps (n_steps >= 0) with the current commands: per step the
 /// head targets move at their commanded rates, the SEA lags move delivered toward
-/// commanded torque, then mj_step1, ctrl, mj_step2.
+/// commanded torque, then mj_step1, ctrl, mj_step2, then the toys sleep or wake.
 void step(CogSim& sim, int n_steps);
 
 /// Robot time (s) since the sim was built.
 double sim_time(const CogSim& sim);
+
+/// Whether a toy (kToys name, else cog::InputError) sleeps now.
+bool toy_asleep(const CogSim& sim, std::string_view toy);
+/// Wakes a toy (kToys name, else cog::InputError): its geoms take their awake bits again
+/// and it moves by the physics from the next step. Nothing happens to an awake toy.
+void wake_toy(CogSim& sim, std::string_view toy);
 
 // ---- Torque boards (arms, hand, torso) ----
 
@@ -126,13 +158,14 @@ void set_head_velocity(CogSim& sim, std::string_view joint, double velocity_rad_
 // ---- In-memory snapshots (for experiments that branch from one moment) ----
 
 /// Everything that determines a sim's future: a full copy of its mjData, eq_active, the
-/// SEA and head-servo states and the noise generator. In memory only.
+/// SEA and head-servo states, the toys' sleep and the noise generator. In memory only.
 struct CogSimSnapshot {
   std::unique_ptr<mjData, MjDataDeleter> data;
   std::vector<mjtByte> eq_active;
   std::array<double, kTorqueJoints.size()> commanded_nm{}, delivered_nm{};
   std::array<double, kHeadJoints.size()> head_target_rad{}, head_velocity_rad_s{};
   Rng rng{1};
+  std::array<ToySleep, kToys.size()> toys;
 };
 
 /// Take a snapshot of the sim.

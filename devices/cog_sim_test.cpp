@@ -282,6 +282,76 @@ TEST(CogSim, SameSeedIsBitForBitIdentical) {
   EXPECT_NE(pa, pc);
 }
 
+// The toys settle on the table and sleep: exactly still, no contacts with the table; the
+// robot, which never reaches the table here, moves as with the toys awake.
+TEST(CogSim, ToysLyingStillSleepWithoutChangingTheRobot) {
+  auto sim = make_sim(5);
+  CogSimParams awake_params;
+  awake_params.seed = 5;
+  awake_params.toys_sleep = false;
+  auto awake = make_cog_sim(awake_params);
+  auto drive = [](CogSim& s) {
+    hold_torso(s);
+    set_torque(s, "r_sh_a", 3.0 * std::sin(4.0 * s.data->time));
+  };
+  for (auto t : kToys) EXPECT_FALSE(toy_asleep(*sim, t)) << t;
+  run(*sim, 1.0, drive);
+  run(*awake, 1.0, drive);
+  for (auto t : kToys) {
+    EXPECT_TRUE(toy_asleep(*sim, t)) << t;
+    EXPECT_FALSE(toy_asleep(*awake, t)) << t;
+  }
+  EXPECT_EQ(sim->data->ncon, 0);
+  EXPECT_GT(awake->data->ncon, 4);
+  const std::vector<double> q(sim->data->qpos, sim->data->qpos + sim->model->nq);
+  run(*sim, 0.5, drive);
+  run(*awake, 0.5, drive);
+  for (auto t : kToys) {  // exactly where they fell asleep, and about where the awake ones lie
+    const int adr = sim->model->jnt_qposadr[require_id(*sim, mjOBJ_JOINT, t)];
+    for (int k = 0; k < 7; ++k) EXPECT_EQ(sim->data->qpos[adr + k], q[adr + k]) << t;
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(sim->data->qpos[adr + k], awake->data->qpos[adr + k], 1e-3) << t;
+  }
+  // Not bit for bit: MuJoCo solves all constraints at once, and the toys' contacts shift
+  // the solver's iterates (tolerance 1e-8) under the robot's joint limits too.
+  for (auto j : kTorqueJoints) EXPECT_NEAR(joint_angle(*sim, j), joint_angle(*awake, j), 1e-6) << j;
+}
+
+// A sleeping toy wakes when something touches it, when it is moved from outside and when
+// an equality holds it; awake it moves by the physics (the block dropped on the cube
+// comes to lie on it) and sleeps again once still.
+TEST(CogSim, ASleepingToyWakesWhenTouchedMovedOrHeld) {
+  auto sim = make_sim();
+  run(*sim, 1.0, hold_torso);
+  ASSERT_TRUE(toy_asleep(*sim, "purple_cube"));
+  mjModel* m = sim->model.get();
+  const int cube = m->jnt_qposadr[require_id(*sim, mjOBJ_JOINT, "purple_cube")];
+  const int block = m->jnt_qposadr[require_id(*sim, mjOBJ_JOINT, "yellow_block")];
+  const double cube_x = sim->data->qpos[cube];
+  sim->data->qpos[block] = cube_x;  // 4.5 cm above the cube, upright
+  sim->data->qpos[block + 1] = sim->data->qpos[cube + 1];
+  sim->data->qpos[block + 2] = sim->data->qpos[cube + 2] + 0.1;
+  for (int k = 0; k < 4; ++k) sim->data->qpos[block + 3 + k] = k == 0;
+  run(*sim, 0.002, hold_torso);
+  EXPECT_FALSE(toy_asleep(*sim, "yellow_block"));  // moved from outside
+  EXPECT_TRUE(toy_asleep(*sim, "purple_cube"));
+  bool cube_woke = false;
+  for (int i = 0; i < 400 && !cube_woke; ++i) run(*sim, 0.001, hold_torso), cube_woke = !toy_asleep(*sim, "purple_cube");
+  EXPECT_TRUE(cube_woke) << "the falling block never touched the cube";
+  run(*sim, 3.0, hold_torso);
+  EXPECT_TRUE(toy_asleep(*sim, "purple_cube"));
+  EXPECT_TRUE(toy_asleep(*sim, "yellow_block"));
+  // The block lies on the cube (half-sizes 0.03 and 0.025), which took its weight.
+  EXPECT_NEAR(sim->data->qpos[block + 2] - sim->data->qpos[cube + 2], 0.055, 2e-3);
+  EXPECT_NEAR(sim->data->qpos[block], cube_x, 2e-3);
+  m->eq_active[require_id(*sim, mjOBJ_EQUALITY, "present_red_ball")] = 1;
+  run(*sim, 0.002, hold_torso);
+  EXPECT_FALSE(toy_asleep(*sim, "red_ball"));
+  run(*sim, 1.0, hold_torso);
+  EXPECT_FALSE(toy_asleep(*sim, "red_ball")) << "held, it must not sleep";
+  EXPECT_THROW(toy_asleep(*sim, "blue_whale"), InputError);
+  EXPECT_THROW(wake_toy(*sim, "blue_whale"), InputError);
+}
+
 TEST(CogSim, RestoringASnapshotRepeatsTheFutureBitForBit) {
   auto sim = make_sim(5);
   auto drive = [](CogSim& s) {
@@ -292,13 +362,16 @@ TEST(CogSim, RestoringASnapshotRepeatsTheFutureBitForBit) {
   run(*sim, 0.2, drive);
   const CogSimSnapshot snap = snapshot(*sim);
   run(*sim, 0.3, drive);
+  const bool slept = toy_asleep(*sim, "red_ball");
   const std::vector<double> q1(sim->data->qpos, sim->data->qpos + sim->model->nq);
   const double pot1 = pot_angle(*sim, "r_sh_a");
   restore(*sim, snap);
   EXPECT_DOUBLE_EQ(sim_time(*sim), snap.data->time);
+  EXPECT_FALSE(toy_asleep(*sim, "red_ball"));  // the toys' sleep was restored too
   run(*sim, 0.3, drive);
   const std::vector<double> q2(sim->data->qpos, sim->data->qpos + sim->model->nq);
   EXPECT_EQ(q1, q2);
+  EXPECT_EQ(slept, toy_asleep(*sim, "red_ball"));
   EXPECT_EQ(pot1, pot_angle(*sim, "r_sh_a"));  // the noise stream was restored too
   CogSimSnapshot empty;
   EXPECT_THROW(restore(*sim, empty), InputError);

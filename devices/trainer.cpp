@@ -205,6 +205,7 @@ void apply_present(Trainer& tr, CogSim& sim, double t) {
       const double local[3] = {a.distance * std::cos(a.tilt) * std::cos(a.pan),
                                a.distance * std::cos(a.tilt) * std::sin(a.pan), a.distance * std::sin(a.tilt)};
       for (int r = 0; r < 3; ++r) a.to[r] = c[r] + R[3 * r] * local[0] + R[3 * r + 1] * local[1] + R[3 * r + 2] * local[2];
+      wake_toy(sim, a.object);  // before carry keeps its bits: a sleeping toy's are not its own
       m->eq_active[present_eq(sim, a.object)] = 1;
       carry(sim, a, true);
       a.started = true;

@@ -88,9 +88,6 @@ struct Trainer {
   std::unique_ptr<mjData, MjDataDeleter> scratch;  ///< for forward kinematics of postures
 };
 
-/// The toys a trainer can present: red_ball, green_tube, yellow_block, purple_cube.
-inline constexpr std::array<std::string_view, 4> kToys = {"red_ball", "green_tube", "yellow_block", "purple_cube"};
-
 /// Build a trainer for a sim (its model must have the trainer bodies of cog.xml).
 /// Throws cog::InputError if they are missing or params are not positive.
 Trainer make_trainer(const CogSim& sim, const TrainerParams& params = {});

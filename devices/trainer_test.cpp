@@ -178,7 +178,8 @@ TEST(Trainer, PresentsAToyAtAPlaceInViewAndWithdrawsIt) {
   Trainer tr = make_trainer(*sim);
   const std::array<double, 3> rest = {body_pos(*sim, "red_ball")[0], body_pos(*sim, "red_ball")[1],
                                       body_pos(*sim, "red_ball")[2]};
-  run(tr, *sim, 0.1);
+  run(tr, *sim, 1.0);
+  ASSERT_TRUE(toy_asleep(*sim, "red_ball"));  // lying still on the table
   // Where the toy should go: 0.6 m out, 0.25 rad left, 0.1 rad down, in the head frame.
   const double* c = sim->data->site_xpos + 3 * sim->head_center_site_id;
   const double* R = sim->data->site_xmat + 9 * sim->head_center_site_id;
@@ -186,15 +187,16 @@ TEST(Trainer, PresentsAToyAtAPlaceInViewAndWithdrawsIt) {
   const double local[3] = {d * std::cos(tilt) * std::cos(pan), d * std::cos(tilt) * std::sin(pan), d * std::sin(tilt)};
   double goal[3];
   for (int r = 0; r < 3; ++r) goal[r] = c[r] + R[3 * r] * local[0] + R[3 * r + 1] * local[1] + R[3 * r + 2] * local[2];
-  present_object(tr, *sim, "red_ball", 0.1, pan, tilt, d, 1.0, 1.0);
+  present_object(tr, *sim, "red_ball", 1.0, pan, tilt, d, 1.0, 1.0);
   const int ball = require_id(*sim, mjOBJ_GEOM, "red_ball");
   const int robot = require_id(*sim, mjOBJ_GEOM, "r_forearm"), table = require_id(*sim, mjOBJ_GEOM, "table_top");
   const mjModel* m = sim->model.get();
   auto collides = [&](int other) {
     return (m->geom_conaffinity[ball] & m->geom_contype[other]) || (m->geom_contype[ball] & m->geom_conaffinity[other]);
   };
-  EXPECT_TRUE(collides(robot) && collides(table));
+  EXPECT_TRUE(collides(robot) && !collides(table));  // asleep
   run(tr, *sim, 1.5);  // mid-hold
+  EXPECT_FALSE(toy_asleep(*sim, "red_ball"));
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(body_pos(*sim, "red_ball")[k], goal[k], 0.02) << k;
   EXPECT_FALSE(collides(robot) || collides(table));  // carried: it passes through everything
   run(tr, *sim, 2.0);  // withdrawn and put down
@@ -203,6 +205,9 @@ TEST(Trainer, PresentsAToyAtAPlaceInViewAndWithdrawsIt) {
   // Back on the table where it was (it may roll a little once put down).
   for (int k = 0; k < 2; ++k) EXPECT_NEAR(body_pos(*sim, "red_ball")[k], rest[k], 0.03) << k;
   EXPECT_NEAR(body_pos(*sim, "red_ball")[2], rest[2], 0.005);
+  run(tr, *sim, 1.0);  // lying still again, it sleeps again
+  EXPECT_TRUE(toy_asleep(*sim, "red_ball"));
+  EXPECT_TRUE(collides(robot) && !collides(table));
 }
 
 TEST(Trainer, MovingTheTableTakesItsToysAlong) {

@@ -34,6 +34,10 @@ inline constexpr std::array<std::string_view, 6> kTactileChannels = {
 inline constexpr std::array<std::string_view, 4> kCameras = {
     "left_wide", "right_wide", "left_narrow", "right_narrow"};
 
+/// The toys of the room (free bodies of the model): red_ball, green_tube, yellow_block,
+/// purple_cube. The trainer can present each; a toy lying still sleeps (cog_sim.hpp).
+inline constexpr std::array<std::string_view, 4> kToys = {"red_ball", "green_tube", "yellow_block", "purple_cube"};
+
 /// Camera image size in pixels.
 inline constexpr int kImageSize = 128;
 

@@ -6,7 +6,9 @@
      Head: position servos (ctrl = target angle, rad), stiff, as on the real MEI boards.
      Mechanical stops: every robot joint is limited="true".
      Collision bits: robot contype 2; hand digits also accept the trainer's finger and thumb (4);
-     the room (floor, table, toys) contype 1 / conaffinity 3; the person is visual only.
+     the room (floor, table) contype 1 / conaffinity 3; the toys contype 1 + 8 / conaffinity 3;
+     the person is visual only. A sleeping toy (devices/cog_sim.hpp) is contype 0 /
+     conaffinity 2 + 8: only the robot and the awake toys touch it, not the table it lies on.
      22 FSR pads (touch sensors on sites) are grouped into the six tactile channels in code. -->
 <mujoco model="cog">
   <compiler angle="radian" inertiafromgeom="true"/>
@@ -36,7 +38,7 @@
     <motor ctrllimited="true"/>
     <site group="4"/>
     <default class="room"><geom contype="1" conaffinity="3"/></default>
-    <default class="toy"><geom contype="1" conaffinity="3" condim="6" friction="0.8 0.01 0.002"/></default>
+    <default class="toy"><geom contype="9" conaffinity="3" condim="6" friction="0.8 0.01 0.002"/></default>
     <default class="digit">
       <geom contype="2" conaffinity="4" rgba="0.22 0.22 0.24 1"/>
       <joint damping="0.01" armature="0.0005"/>
