@@ -74,6 +74,9 @@ ScenarioBody boot_cog(actors::Runtime& rt, bool visual, const std::map<std::stri
   devices::RobotOptions ro;
   ro.render = visual;
   ro.cameras = {"left_wide", "right_wide"};  // eye/vision's two; the narrow cameras would double the render time
+  // A frame reaches eye/vision a video field (1/60 s) after the moment it shows, as a
+  // framegrabber's would; the world's render thread draws it meanwhile on the second core.
+  ro.frame_latency_s = 1.0 / 60.0;
   ro.complex_coupling = number(params, "complex", 0) != 0;
   ro.torso_k = number(params, "torso_k", ro.torso_k);
   ro.hold_return_s = number(params, "hold_return", 5.0);  // like the stand-in's relax 0.2/s
