@@ -6,6 +6,7 @@
 
 #include "apps/commands.hpp"
 #include "common/check.hpp"
+#include "devices/renderer.hpp"
 
 namespace {
 void usage() {
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
   // more than they save (a visual lesson on Cog: ~13 ms of CPU per robot-second less
   // without it, the same results bit for bit), and the second core is the render thread's.
   cv::setNumThreads(0);
+  cog::devices::rasterise_on_the_drawing_thread();  // llvmpipe too: the render thread draws alone
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "help")) {
     usage();
     return argc < 2 ? 2 : 0;

@@ -2,12 +2,14 @@
 
 #include <cmath>
 #include <set>
+#include <chrono>
 #include <thread>
 
 #include "common/check.hpp"
 #include "common/cpu_time.hpp"
 #include "common/hash.hpp"
 #include "common/rng.hpp"
+#include "common/worker.hpp"
 #include "common/svg_plot.hpp"
 
 namespace cog {
@@ -23,6 +25,30 @@ TEST(CpuTime, CountsWorkOnOtherThreads) {
   const double t1 = process_cpu_s();
   EXPECT_GT(t1, t0);
   EXPECT_GE(process_cpu_s(), t1);
+}
+
+TEST(Worker, RunsEachJobOnItsThreadAndWaitsForIt) {
+  Worker w("cog-test");
+  EXPECT_FALSE(w.busy());
+  w.wait();  // nothing posted: returns at once
+  std::thread::id ran_on;
+  int n = 0;
+  w.post([&] { ran_on = std::this_thread::get_id(), ++n; });
+  EXPECT_TRUE(w.busy());
+  w.wait();
+  EXPECT_FALSE(w.busy());
+  EXPECT_EQ(n, 1);
+  EXPECT_NE(ran_on, std::this_thread::get_id());
+  for (int i = 0; i < 100; ++i) w.post([&] { ++n; });  // each post waits for the last
+  w.wait();
+  EXPECT_EQ(n, 101);
+  w.post([] { throw InputError("bad frame"); });
+  EXPECT_THROW(w.wait(), InputError);
+  w.post([] { throw InputError("again"); });
+  EXPECT_THROW(w.post([&] { ++n; }), InputError);  // the error comes first, the job is dropped
+  w.wait();
+  EXPECT_EQ(n, 101);
+  w.post([&] { std::this_thread::sleep_for(std::chrono::milliseconds(20)), ++n; });  // left in flight
 }
 
 TEST(Hash, Fnv1aKnownValues) {

@@ -10,14 +10,11 @@
 //   rt.submit(sim);                        // at the frame's moment (physics thread)
 //   ... step the physics on ...
 //   const auto& frames = rt.collect();     // before delivering them; waits if need be
-#include <condition_variable>
-#include <exception>
 #include <memory>
-#include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "common/worker.hpp"
 #include "devices/renderer.hpp"
 
 namespace cog::devices {
@@ -28,7 +25,7 @@ class RenderThread {
   /// built; cameras are kCameras names (at least one, else cog::InputError). Throws
   /// RenderError (or InputError) when the Renderer cannot be built, as Renderer would.
   RenderThread(const CogSim& sim, std::vector<std::string> cameras);
-  /// Waits for a job in flight, then stops and joins the thread.
+  /// Waits for a job in flight, destroys the Renderer on its thread and joins it.
   ~RenderThread();
   RenderThread(const RenderThread&) = delete;
   RenderThread& operator=(const RenderThread&) = delete;
@@ -48,19 +45,13 @@ class RenderThread {
   const std::string& gl_renderer() const { return gl_renderer_; }
 
  private:
-  void run(const CogSim& sim);  // the thread's body
-
   std::vector<std::string> cameras_;
   std::vector<std::unique_ptr<CameraView>> views_;
   std::vector<Image> frames_;
   std::string gl_renderer_;
-  bool pending_ = false;  // the caller's side: submitted, not collected
-
-  std::mutex m_;
-  std::condition_variable cv_;
-  enum class Phase { kStarting, kIdle, kJob, kDone, kStop } phase_ = Phase::kStarting;
-  std::exception_ptr error_;
-  std::thread thread_;
+  bool pending_ = false;  // submitted, not collected
+  Worker worker_{"cog-render"};
+  std::unique_ptr<Renderer> renderer_;  // built, used and destroyed on worker_'s thread
 };
 
 }  // namespace cog::devices

@@ -5,6 +5,7 @@
 #include <GL/gl.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <sstream>
@@ -57,6 +58,8 @@ void release_display() {
 }
 
 }  // namespace
+
+void rasterise_on_the_drawing_thread() { setenv("LP_NUM_THREADS", "0", 0); }
 
 long frame_index(double t, double fps) {
   COG_REQUIRE(std::isfinite(t) && t >= 0, "frame_index: time must be >= 0 s, got " << t);

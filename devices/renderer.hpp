@@ -26,6 +26,14 @@ class RenderError : public std::runtime_error {
 /// Camera frame rate of the simulated framegrabbers (frames per robot-second).
 inline constexpr double kFramesPerSecond = 30.0;
 
+/// Has Mesa's llvmpipe rasterise on the thread that draws rather than on a pool of
+/// threads of its own (LP_NUM_THREADS=0), unless the environment already sets
+/// LP_NUM_THREADS. It sets an environment variable: call it at the start of main, before
+/// any other thread or Renderer exists. A 128x128 frame gains nothing from llvmpipe's
+/// pool, and without it the world's RenderThread keeps all of the drawing on one core
+/// and leaves the other to the physics.
+void rasterise_on_the_drawing_thread();
+
 /// Number of the camera frame due at robot time t (s) at fps frames per robot-second:
 /// floor(t * fps) (with 1e-9 slack for summed timesteps). The caller renders each camera
 /// when this number changes. t must be >= 0 and fps > 0 (else cog::InputError).

@@ -1,6 +1,8 @@
 #include "devices/renderer.hpp"
 
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -75,6 +77,19 @@ TEST(FrameIndex, ThirtyFramesPerRobotSecond) {
   EXPECT_THROW(frame_index(-1.0), InputError);
   EXPECT_THROW(frame_index(1.0, 0.0), InputError);
   EXPECT_THROW(frame_index(std::nan("")), InputError);
+}
+
+TEST(Rasterise, OnTheDrawingThreadUnlessTheEnvironmentSaysOtherwise) {
+  const char* was = std::getenv("LP_NUM_THREADS");
+  const std::string saved = was ? was : "";
+  setenv("LP_NUM_THREADS", "3", 1);
+  rasterise_on_the_drawing_thread();
+  EXPECT_STREQ(std::getenv("LP_NUM_THREADS"), "3");
+  unsetenv("LP_NUM_THREADS");
+  rasterise_on_the_drawing_thread();
+  EXPECT_STREQ(std::getenv("LP_NUM_THREADS"), "0");
+  if (was) setenv("LP_NUM_THREADS", saved.c_str(), 1);
+  else unsetenv("LP_NUM_THREADS");
 }
 
 TEST_F(RendererTest, ProjectionByHand) {

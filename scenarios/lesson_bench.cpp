@@ -24,6 +24,7 @@
 
 #include "common/cpu_time.hpp"
 #include "devices/bench_support.hpp"
+#include "devices/renderer.hpp"
 #include "perception/bench_frames.hpp"
 #include "scenarios/runner.hpp"
 
@@ -117,6 +118,7 @@ BENCHMARK(BM_VisualLessonOnCog)->Iterations(1)->Unit(benchmark::kSecond)->UseRea
 
 int main(int argc, char** argv) {
   cv::setNumThreads(0);  // as the cog command runs (apps/cog_main.cpp)
+  devices::rasterise_on_the_drawing_thread();
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
