@@ -25,6 +25,7 @@ TEST(CpuTime, CountsWorkOnOtherThreads) {
   const double t1 = process_cpu_s();
   EXPECT_GT(t1, t0);
   EXPECT_GE(process_cpu_s(), t1);
+  EXPECT_LT(thread_cpu_s(), process_cpu_s());  // the busy thread's time is not this one's
 }
 
 TEST(Worker, RunsEachJobOnItsThreadAndWaitsForIt) {

@@ -6,5 +6,7 @@ namespace cog {
 
 /// User + system CPU time (s) of every thread of this process so far.
 double process_cpu_s();
+/// User + system CPU time (s) of the calling thread so far.
+double thread_cpu_s();
 
 }  // namespace cog

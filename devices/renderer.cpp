@@ -12,6 +12,7 @@
 #include <string>
 
 #include "common/check.hpp"
+#include "devices/skybox.hpp"
 
 namespace cog::devices {
 namespace {
@@ -186,6 +187,15 @@ void linear_skybox(const mjModel* m, const mjrContext& con) {
   glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
 }
 
+// Whether the scene holds a transparent geom (alpha below 1; mjvGeom::transparent is
+// only MuJoCo's scratch): drawn after the skybox and blended, it leaves a pixel's alpha
+// below 1, so the skybox cannot be painted where alpha is 0.
+bool any_transparent(const mjvScene& scn) {
+  for (int i = 0; i < scn.ngeom; ++i)
+    if (scn.geoms[i].rgba[3] < 1) return true;
+  return false;
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -194,6 +204,9 @@ struct Renderer::Impl {
   ModelShape shape;
   mjrContext rcontext;
   std::vector<std::uint8_t> buffer;
+  std::vector<std::uint8_t> rgba;
+  SkyboxTexture skybox;
+  bool paint_skybox = true;
   bool rcontext_made = false;
 
   void make_current() {
@@ -246,6 +259,8 @@ Renderer::Renderer(const CogSim& sim) : impl_(new Impl), view_(sim) {
     mjr_setBuffer(mjFB_OFFSCREEN, &impl_->rcontext);
     if (impl_->rcontext.currentBuffer != mjFB_OFFSCREEN) throw RenderError("MuJoCo could not select the offscreen buffer");
     impl_->buffer.resize(3 * kImageSize * kImageSize);
+    impl_->rgba.resize(4 * kImageSize * kImageSize);
+    impl_->skybox = skybox_of(m);
   } catch (...) {
     impl_->destroy();
     delete impl_;
@@ -269,20 +284,37 @@ void Renderer::render_into(const CogSim& sim, std::string_view camera, Image& ou
   draw(view_, out);
 }
 
+void Renderer::set_paint_skybox(bool on) { impl_->paint_skybox = on; }
+
 void Renderer::draw(CameraView& view, Image& out) {
   COG_REQUIRE(view.impl_->shape == impl_->shape, "Renderer::draw: a view of another model");
   impl_->make_current();
   mjr_setBuffer(mjFB_OFFSCREEN, &impl_->rcontext);
   const mjrRect viewport = {0, 0, kImageSize, kImageSize};
+  mjvScene& scn = view.impl_->scene;
+  const bool paint = impl_->paint_skybox && impl_->skybox.width > 0 && scn.flags[mjRND_SKYBOX] && !any_transparent(scn);
+  if (paint) scn.flags[mjRND_SKYBOX] = 0;
   // mjr_render writes only the scene's own scratch (the order it draws the geoms in).
-  mjr_render(viewport, &view.impl_->scene, &impl_->rcontext);
-  mjr_readPixels(impl_->buffer.data(), nullptr, viewport, &impl_->rcontext);
-  // OpenGL's rows run bottom to top; flip them.
+  mjr_render(viewport, &scn, &impl_->rcontext);
   out.width = kImageSize;
   out.height = kImageSize;
-  out.rgb.resize(impl_->buffer.size());
+  out.rgb.resize(3 * kImageSize * kImageSize);
   const std::size_t row = 3 * kImageSize;
-  for (int y = 0; y < kImageSize; ++y)
+  if (paint) {
+    scn.flags[mjRND_SKYBOX] = 1;
+    // RGBA from MuJoCo's offscreen buffer (still bound for reading): alpha 0 where nothing was drawn.
+    glReadPixels(0, 0, kImageSize, kImageSize, GL_RGBA, GL_UNSIGNED_BYTE, impl_->rgba.data());
+    paint_skybox(impl_->skybox, mjv_averageCamera(scn.camera, scn.camera + 1), kImageSize, kImageSize,
+                 impl_->rgba.data());
+    for (int y = 0; y < kImageSize; ++y) {  // OpenGL's rows run bottom to top; flip them
+      const std::uint8_t* src = impl_->rgba.data() + 4 * kImageSize * (kImageSize - 1 - y);
+      std::uint8_t* dst = out.rgb.data() + y * row;
+      for (int x = 0; x < kImageSize; ++x) dst[3 * x] = src[4 * x], dst[3 * x + 1] = src[4 * x + 1], dst[3 * x + 2] = src[4 * x + 2];
+    }
+    return;
+  }
+  mjr_readPixels(impl_->buffer.data(), nullptr, viewport, &impl_->rcontext);
+  for (int y = 0; y < kImageSize; ++y)  // OpenGL's rows run bottom to top; flip them
     std::memcpy(out.rgb.data() + y * row, impl_->buffer.data() + (kImageSize - 1 - y) * row, row);
 }
 

@@ -97,6 +97,11 @@ class Renderer {
   /// `out`: 128x128 RGB, top row first. Uses only the view (and its scratch), never the sim.
   void draw(CameraView& view, Image& out);
 
+  /// Whether the skybox is painted by the CPU along each background pixel's ray (on by
+  /// default; skybox.hpp) or drawn by MuJoCo (off: its cube-map lookup costs llvmpipe half
+  /// a frame). Frames with a transparent geom in view always get MuJoCo's.
+  void set_paint_skybox(bool on);
+
   /// The OpenGL renderer string (e.g. "llvmpipe (LLVM ...)").
   const std::string& gl_renderer() const { return gl_renderer_; }
 

@@ -258,6 +258,34 @@ TEST(CameraView, CuttingToTheFieldOfViewDrawsTheSamePixels) {
   EXPECT_THROW(cut.take(*sim, "left_medium"), InputError);
 }
 
+// The skybox painted along each background pixel's ray is MuJoCo's own within 2 (in the
+// few bytes where they differ at all), for every camera as the head looks about.
+TEST(Renderer, ThePaintedSkyboxIsMuJoCosWithinTwo) {
+  auto sim = make_cog_sim(CogSimParams{});
+  Renderer painted(*sim), mujoco(*sim);
+  mujoco.set_paint_skybox(false);
+  CameraView view(*sim);
+  Image a, b;
+  long bytes = 0, differ = 0;
+  for (int k = 0; k < 6; ++k) {
+    set_joint_angle(*sim, "neck_tilt", -0.4 + 0.2 * k);
+    set_joint_angle(*sim, "neck_pan", -0.5 + 0.2 * k);
+    for (auto cam : kCameras) {
+      view.take(*sim, cam);
+      painted.draw(view, a);
+      mujoco.draw(view, b);
+      ASSERT_EQ(a.rgb.size(), b.rgb.size());
+      for (std::size_t i = 0; i < a.rgb.size(); ++i) {
+        const int d = std::abs(static_cast<int>(a.rgb[i]) - static_cast<int>(b.rgb[i]));
+        EXPECT_LE(d, 2) << cam << " byte " << i;
+        differ += d > 0;
+      }
+      bytes += a.rgb.size();
+    }
+  }
+  EXPECT_LT(differ, bytes / 5) << differ << " of " << bytes << " bytes differ";
+}
+
 TEST_F(RendererTest, UnknownCameraRefused) {
   EXPECT_THROW(renderer_->render(*sim_, "left_medium"), InputError);
   EXPECT_THROW(renderer_->render(*sim_, ""), InputError);

@@ -81,4 +81,17 @@ cv::Point2f expected_pixel_shift(const CameraModel& c, const HeadPose& before, c
   return cv::Point2f(static_cast<float>(now.x - pixel.x), static_cast<float>(now.y - pixel.y));
 }
 
+void remember_pose(PoseHistory& h, double t, const HeadPose& pose, double keep_s) {
+  COG_REQUIRE(std::isfinite(t) && (h.empty() || t >= h.back().first),
+              "remember_pose: time " << t << " is before the last pose's " << (h.empty() ? 0.0 : h.back().first));
+  h.emplace_back(t, pose);
+  while (h.size() > 1 && h.front().first < t - keep_s) h.pop_front();
+}
+
+HeadPose pose_at(const PoseHistory& h, double t) {
+  HeadPose pose{};
+  for (std::size_t i = 0; i < h.size() && (i == 0 || h[i].first <= t + 1e-9); ++i) pose = h[i].second;
+  return pose;
+}
+
 }  // namespace cog::perception

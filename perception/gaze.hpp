@@ -14,6 +14,8 @@
 // targets and, as in the thesis, increasingly approximate off-centre for near ones.
 #include <array>
 #include <cstddef>
+#include <deque>
+#include <utility>
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
@@ -73,5 +75,14 @@ bool gaze_to_pixel(const CameraModel& c, const HeadPose& pose, Eye eye, GazeAngl
 /// from `before` to `after`: the tracker's anticipation. (0,0) if it leaves the half-space ahead.
 cv::Point2f expected_pixel_shift(const CameraModel& c, const HeadPose& before, const HeadPose& after, Eye eye,
                                  cv::Point2d pixel);
+
+/// Head poses as they were reported, (robot time s, pose), oldest first.
+using PoseHistory = std::deque<std::pair<double, HeadPose>>;
+/// Adds a reported pose (times must not decrease, else cog::InputError) and forgets those
+/// older than keep_s before it, always keeping at least one.
+void remember_pose(PoseHistory& h, double t, const HeadPose& pose, double keep_s);
+/// The head pose at robot time t (a frame's moment, which may be before the latest
+/// report): the last reported at or before t, else the earliest kept, else all zero.
+HeadPose pose_at(const PoseHistory& h, double t);
 
 }  // namespace cog::perception

@@ -91,6 +91,25 @@ TEST(Gaze, ExpectedShiftOfAnEyePan) {
   EXPECT_NEAR(none.y, 0.0, 1e-9);
 }
 
+TEST(Gaze, ThePoseAtAFramesMomentIsTheLastReportedBeforeIt) {
+  PoseHistory h;
+  EXPECT_EQ(pose_at(h, 1.0), HeadPose{});  // nothing reported: all zero
+  auto pose = [](double pan) {
+    HeadPose p{};
+    p[0] = pan;
+    return p;
+  };
+  for (int i = 0; i <= 30; ++i) remember_pose(h, 0.01 * i, pose(0.1 * i), 0.1);
+  EXPECT_EQ(h.size(), 11u);  // 0.2 .. 0.3 s kept
+  EXPECT_DOUBLE_EQ(pose_at(h, 0.3)[0], 3.0);
+  EXPECT_DOUBLE_EQ(pose_at(h, 0.255)[0], 2.5);  // a frame 45 ms old: the pose at 0.25 s
+  EXPECT_DOUBLE_EQ(pose_at(h, 0.25)[0], 2.5);
+  EXPECT_DOUBLE_EQ(pose_at(h, 5.0)[0], 3.0);
+  EXPECT_DOUBLE_EQ(pose_at(h, 0.05)[0], 2.0);  // older than kept: the earliest kept
+  EXPECT_THROW(remember_pose(h, 0.2, pose(0), 0.1), InputError);
+  EXPECT_EQ(h.size(), 11u);
+}
+
 TEST(Gaze, BadInputIsRefused) {
   CameraModel c;
   HeadPose q = zero_pose();

@@ -11,10 +11,14 @@
 // one's), so booting (MuJoCo, the GL context, llvmpipe compiling its shaders, spawning
 // the network) is left out. CPU time is the whole process's (the render thread's too).
 // Counters: lesson_robot_s_per_wall_s, lesson_robot_s_per_cpu_s, physics_robot_s_per_wall_s,
-// physics_robot_s_per_cpu_s, lesson_cpu_over_physics_cpu; also written to
-// $COG_BINARY_DIR/bench/lesson.json, with the machine's load average at the time.
+// physics_robot_s_per_cpu_s, lesson_cpu_over_physics_cpu, and the CPU split between the
+// main thread and the others (main_thread_cpu_ms_per_robot_s, other_threads_...); also
+// written to $COG_BINARY_DIR/bench/lesson.json, with the machine's load average at the time
+// and two_core_bound_robot_s_per_wall_s = 1000 / the busier side's ms (what two idle
+// cores would allow).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -35,6 +39,7 @@ constexpr double kShort = 15.0, kLong = 75.0;  // robot-seconds of the test phas
 
 struct Timed {
   double robot_s = 0, wall_s = 0, cpu_s = 0;
+  double main_cpu_s = 0;  // of it, the thread that steps the physics and runs the modules
 };
 
 // visual-triggers on Cog (fast), cut to its test phase lasting `seconds`.
@@ -57,12 +62,13 @@ Timed run_lesson(double seconds) {
   o.fast = true;
   o.body = "cog";
   const auto s = lesson(seconds);
-  const double cpu0 = process_cpu_s();
+  const double cpu0 = process_cpu_s(), main0 = thread_cpu_s();
   const auto wall0 = std::chrono::steady_clock::now();
   const auto j = pamet::run_scenario(s, o);
   Timed t;
   t.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   t.cpu_s = process_cpu_s() - cpu0;
+  t.main_cpu_s = thread_cpu_s() - main0;
   t.robot_s = j.at("robot_time_s").get<double>();
   return t;
 }
@@ -102,6 +108,17 @@ void BM_VisualLessonOnCog(benchmark::State& state) {
   state.counters["lesson_robot_s_per_cpu_s"] = per_cpu;
   g_results["lesson_robot_s_per_wall_s"] = per_wall;
   g_results["lesson_robot_s_per_cpu_s"] = per_cpu;
+  // Where the CPU went, per robot-second: the main thread (physics, the modules) and the
+  // others (the world's render thread, eye/vision's pipeline). With a core each and
+  // nothing else running, the loop can go no faster than the busier one allows.
+  const double robot = b.robot_s - a.robot_s;
+  const double main_ms = 1e3 * (b.main_cpu_s - a.main_cpu_s) / robot;
+  const double others_ms = 1e3 * ((b.cpu_s - b.main_cpu_s) - (a.cpu_s - a.main_cpu_s)) / robot;
+  state.counters["main_thread_cpu_ms_per_robot_s"] = main_ms;
+  state.counters["other_threads_cpu_ms_per_robot_s"] = others_ms;
+  g_results["main_thread_cpu_ms_per_robot_s"] = main_ms;
+  g_results["other_threads_cpu_ms_per_robot_s"] = others_ms;
+  g_results["two_core_bound_robot_s_per_wall_s"] = 1e3 / std::max(main_ms, others_ms);
   g_results["lesson_whole_run_robot_s_per_cpu_s"] = b.robot_s / b.cpu_s;  // boot included
   g_results["lesson_whole_run_robot_s_per_wall_s"] = b.robot_s / b.wall_s;
   g_results["lesson_robot_s"] = {a.robot_s, b.robot_s};

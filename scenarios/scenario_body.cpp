@@ -44,9 +44,12 @@ void boot_vision(actors::Runtime& rt, double w_skin) {
   COG_REQUIRE(w_skin >= 0, "scenario body: w_skin must be >= 0");
   // perception's closed-loop settings for the rendered room (rendered_experiments.cpp):
   // the floor and table are large uniform areas the tracker would otherwise sit on.
+  // latency: the pipeline runs on eye/vision's own thread, its results 10 ms after the
+  // frame arrives (the second core draws and sees while the first steps the physics).
   must(rt.spawn("eye/vision", "eye/vision",
                 {{"switch_ratio", "0.8"}, {"min_patch_std", "6"}, {"max_relative_error", "0.8"},
-                 {"acquire_still_frames", "2"}, {"w_vividness", "2"}, {"w_skin", std::to_string(w_skin)}}),
+                 {"acquire_still_frames", "2"}, {"w_vividness", "2"}, {"w_skin", std::to_string(w_skin)},
+                 {"latency", "0.01"}}),
        "eye/vision");
   must(rt.spawn("head/control", "head/control"), "head/control");
   for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{

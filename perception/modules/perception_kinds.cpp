@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/check.hpp"
+#include "common/worker.hpp"
 #include "messages/payloads.pb.h"
 #include "perception/head_controller.hpp"
 #include "perception/touch.hpp"
@@ -101,6 +102,7 @@ struct VisionSettings {
   VisionParams p;
   std::array<double, kFilterCount> weights{};
   double left_max_age_s = 0.02;
+  double latency_s = 0;  // results this long after their frame, computed meanwhile on a thread
 };
 
 VisionSettings vision_settings(const msg::ModuleSpec& s) {
@@ -122,6 +124,8 @@ VisionSettings vision_settings(const msg::ModuleSpec& s) {
   v.p.tracker.max_relative_error = actors::param_double(s, "max_relative_error", v.p.tracker.max_relative_error);
   v.p.acquire_still_frames = static_cast<int>(actors::param_int(s, "acquire_still_frames", v.p.acquire_still_frames));
   COG_REQUIRE(v.left_max_age_s >= 0, s.name() << ": left_max_age_s must be >= 0, got " << v.left_max_age_s);
+  v.latency_s = actors::param_double(s, "latency", v.latency_s);
+  COG_REQUIRE(v.latency_s >= 0 && v.latency_s <= 1, s.name() << ": latency must be in [0, 1] s, got " << v.latency_s);
   validate(v.p);  // names the bad field (weights, decay, camera)
   return v;
 }
@@ -155,7 +159,9 @@ cv::Mat image_view(const Payload& p, const VisionParams& vp, const char* port, d
 
 class VisionBody : public Body {
  public:
-  explicit VisionBody(const msg::ModuleSpec& s) : v_(vision_settings(s)) {}
+  explicit VisionBody(const msg::ModuleSpec& s) : v_(vision_settings(s)) {
+    if (v_.latency_s > 0) worker_ = std::make_unique<Worker>("cog-vision");
+  }
   void start(BodyContext& ctx) override {
     right_ = ctx.port("STATE.right_wide");
     left_ = ctx.port("STATE.left_wide");
@@ -168,7 +174,6 @@ class VisionBody : public Body {
       saliency_[f] = ctx.port(std::string("STATE.saliency.") + kFilterNames[f]);
     read_weights(ctx.params(), v_.weights);  // a restarted body keeps the weights set at run time
     apply_weights();
-    pose_.fill(0.0);
     status(ctx);
   }
 
@@ -177,12 +182,15 @@ class VisionBody : public Body {
       if (port == head_) {
         double t;
         const auto q = require_vector(ctx.take(port), kHeadJoints, "eye/vision STATE.head", t);
-        std::copy(q.begin(), q.end(), pose_.begin());
+        HeadPose pose;
+        std::copy(q.begin(), q.end(), pose.begin());
+        remember_pose(poses_, t, pose, kPoseHistoryS);
       } else if (port == weights_in_) {
         double t;
         const auto w = require_vector(ctx.take(port), kFilterCount, "eye/vision CTL.weights", t);
         for (std::size_t f = 0; f < kFilterCount; ++f)
           COG_REQUIRE(w[f] >= 0, "eye/vision CTL.weights: weight " << kFilterNames[f] << " must be >= 0, got " << w[f]);
+        deliver(ctx);  // the pipeline's state changes: the frame in flight goes out first
         std::copy(w.begin(), w.end(), v_.weights.begin());
         apply_weights();
         ctx.save_params(write_weights(v_.weights));
@@ -195,7 +203,28 @@ class VisionBody : public Body {
     }
   }
 
+  void on_timer(BodyContext& ctx, int tag) override {
+    if (tag != job_.tag) return;  // a frame delivered early already
+    try {
+      deliver(ctx);
+    } catch (const InputError& e) {
+      refuse(ctx, refused_, e);
+    }
+  }
+
  private:
+  // A frame in the pipeline: its images (the payloads keep their bytes alive), the head
+  // pose it was taken with, and the pipeline's output once computed.
+  struct Job {
+    Payload right, left;
+    cv::Mat right_img, left_img;
+    HeadPose pose{};
+    double t = 0;
+    VisionOutput out;
+    bool pending = false;
+    int tag = 0;
+  };
+
   void apply_weights() {
     for (std::size_t f = 0; f < kFilterCount; ++f) {
       // Before the first frame the state takes its weights from the params.
@@ -204,6 +233,8 @@ class VisionBody : public Body {
     }
   }
 
+  // Takes a frame into the pipeline: at once (latency 0), or on the worker, its results
+  // going out `latency` later (a frame still in flight goes out first).
   void frame(BodyContext& ctx, const Payload& p) {
     double t = 0;
     const cv::Mat right = image_view(p, v_.p, "eye/vision STATE.right_wide", t);
@@ -214,7 +245,35 @@ class VisionBody : public Body {
       cv::Mat l = image_view(lp, v_.p, "eye/vision STATE.left_wide", tl);
       if (std::abs(tl - t) <= v_.left_max_age_s) left = l;
     }
-    const VisionOutput out = vision_step(v_.p, s_, right, pose_, left);
+    deliver(ctx);
+    job_.right = p;
+    job_.left = left.empty() ? Payload() : lp;
+    job_.right_img = right;
+    job_.left_img = left;
+    job_.pose = pose_at(poses_, t);  // the head as it was at the frame's moment
+    job_.t = t;
+    ++job_.tag;
+    if (!worker_) {
+      job_.out = vision_step(v_.p, s_, job_.right_img, job_.pose, job_.left_img);  // a bad frame throws here
+      job_.pending = true;
+      deliver(ctx);
+      return;
+    }
+    worker_->post([this] { job_.out = vision_step(v_.p, s_, job_.right_img, job_.pose, job_.left_img); });
+    job_.pending = true;
+    ctx.after(v_.latency_s, job_.tag);
+  }
+
+  // Emits the outputs of the frame in flight, if any (waiting for the worker).
+  void deliver(BodyContext& ctx) {
+    if (!job_.pending) return;
+    job_.pending = false;
+    if (worker_) worker_->wait();  // rethrows what the pipeline threw
+    emit(ctx, job_.out, job_.t, !job_.left_img.empty());
+    job_.right = job_.left = Payload();
+  }
+
+  void emit(BodyContext& ctx, const VisionOutput& out, double t, bool with_left) {
     for (std::size_t f = 0; f < kFilterCount; ++f) {
       msg::Regions r;
       r.set_t(t);
@@ -233,7 +292,7 @@ class VisionBody : public Body {
       const double tr[3] = {out.target_gaze.pan, out.target_gaze.tilt, d};
       ctx.emit(tracker_, actors::make_payload(make_vector(t, tr, 3)));
       ctx.emit(features_, actors::make_payload(make_vector(t, out.features.data(), out.features.size())));
-      if (!left.empty()) {
+      if (with_left) {
         const double vv = out.left_eye_vergence_velocity;
         ctx.emit(vergence_, actors::make_payload(make_vector(t, &vv, 1)));
       }
@@ -252,11 +311,14 @@ class VisionBody : public Body {
   }
 
   VisionSettings v_;
-  VisionState s_;
-  HeadPose pose_{};
+  static constexpr double kPoseHistoryS = 1.0;  // how far back head poses are kept (s)
+  VisionState s_;  // the worker's while a job is in flight
+  PoseHistory poses_;  // as STATE.head reported them
+  Job job_;
   std::size_t right_ = 0, left_ = 0, head_ = 0, weights_in_ = 0, tracker_ = 0, features_ = 0, vergence_ = 0;
   std::array<std::size_t, kFilterCount> saliency_{};
   long frames_ = 0, frames_on_target_ = 0, refused_ = 0;
+  std::unique_ptr<Worker> worker_;  // with a latency; last, so it stops before what it uses goes
 };
 
 ModuleDecl declare_vision(const msg::ModuleSpec& s) {

@@ -17,7 +17,11 @@
 //                                  — sent only while a target is held
 //                  STATE.vergence  Vector[1] left-eye vergence velocity (rad/s), with a left frame
 //                Spawn parameters: w_vividness, w_skin, w_motion (initial weights, >= 0),
-//                decay (attention delta), fov_deg (wide camera), left_max_age_s.
+//                decay (attention delta), fov_deg (wide camera), left_max_age_s, latency
+//                (s, default 0): a frame's outputs go out this much robot time after it
+//                arrived, the pipeline running meanwhile on a thread of the module's own
+//                (the same outputs, stamped with the frame's time; a frame that arrives
+//                sooner sends the last one's out first). 0: at once, on the module's thread.
 //   head/control the head's reflexes (head_controller_step) at 50 Hz: STATE.target
 //                (Vector[3] from eye/tracker), STATE.head (Vector[7]), STATE.gyro (Vector,
 //                its last three values = head angular velocity rad/s about x fwd, y left,

@@ -30,6 +30,8 @@ using actors::Payload;
 
 /// Everything the sinks received, by sink name.
 using Recordings = std::map<std::string, std::vector<Payload>>;
+/// When it arrived (robot time, s), by sink name.
+using Arrivals = std::map<std::string, std::vector<double>>;
 
 /// Where the disc is at time t (pixels): x = cx + ax sin(2 pi f t), y = cy + ay cos(2 pi f t).
 cv::Point2d disc_centre(const msg::ModuleSpec& s, double t) {
@@ -90,16 +92,22 @@ class VectorSourceBody : public Body {
 
 class SinkBody : public Body {
  public:
-  SinkBody(std::shared_ptr<Recordings> rec, std::string name) : rec_(std::move(rec)), name_(std::move(name)) {}
-  void on_input(BodyContext& ctx, std::size_t port) override { (*rec_)[name_].push_back(ctx.take(port)); }
+  SinkBody(std::shared_ptr<Recordings> rec, std::shared_ptr<Arrivals> at, std::string name)
+      : rec_(std::move(rec)), at_(std::move(at)), name_(std::move(name)) {}
+  void on_input(BodyContext& ctx, std::size_t port) override {
+    (*rec_)[name_].push_back(ctx.take(port));
+    (*at_)[name_].push_back(ctx.now());
+  }
 
  private:
   std::shared_ptr<Recordings> rec_;
+  std::shared_ptr<Arrivals> at_;
   std::string name_;
 };
 
 struct Fixture {
   std::shared_ptr<Recordings> rec = std::make_shared<Recordings>();
+  std::shared_ptr<Arrivals> at = std::make_shared<Arrivals>();
   actors::KindRegistry reg;
   Fixture() {
     actors::register_generic_kinds(reg);
@@ -121,6 +129,7 @@ struct Fixture {
                                },
                                [](const msg::ModuleSpec& s) { return std::make_unique<VectorSourceBody>(s); }});
     auto r = rec;
+    auto a = at;
     reg.add(actors::ModuleKind{"test/sink", "records what arrives",
                                [](const msg::ModuleSpec& s) {
                                  ModuleDecl d;
@@ -128,7 +137,7 @@ struct Fixture {
                                      "STATE.in", actors::type_of(actors::param_string(s, "type", "cog.msg.Vector"))));
                                  return d;
                                },
-                               [r](const msg::ModuleSpec& s) { return std::make_unique<SinkBody>(r, s.name()); }});
+                               [r, a](const msg::ModuleSpec& s) { return std::make_unique<SinkBody>(r, a, s.name()); }});
   }
   std::unique_ptr<actors::Runtime> runtime() {
     actors::RuntimeOptions o;
@@ -223,6 +232,30 @@ TEST(VisionModule, TracksAMovingRedDiscInGazeAngles) {
   EXPECT_NEAR(reg->regions(0).tilt(), truth.tilt, 0.03);
   EXPECT_GT(reg->regions(0).size(), 0.15);  // 17 px of a 120-degree, 128-px view
   EXPECT_LT(reg->regions(0).size(), 0.4);
+}
+
+// With a latency the pipeline runs on the module's own thread: the same outputs, stamped
+// with their frame's time, each arriving `latency` after its frame.
+TEST(VisionModule, ALatencyDelaysTheSameOutputs) {
+  const std::map<std::string, std::string> disc = {{"freq", "0.3"}, {"ax", "30"}, {"ay", "10"}};
+  Fixture now_fx, late_fx;
+  auto now = now_fx.runtime();
+  wire_vision(*now, disc, {});
+  now->advance(2.0, 0.001);
+  auto late = late_fx.runtime();
+  wire_vision(*late, disc, {{"latency", "0.012"}});
+  late->advance(2.0, 0.001);
+  for (const char* sink : {"tracker", "features", "vivid"}) {
+    const auto& a = now_fx.got(sink);
+    const auto& b = late_fx.got(sink);
+    ASSERT_GT(a.size(), 40u) << sink;
+    ASSERT_GE(b.size(), a.size() - 1) << sink;  // the last frame's may still be in flight
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      EXPECT_EQ(a[i].msg->SerializeAsString(), b[i].msg->SerializeAsString()) << sink << " " << i;
+      EXPECT_NEAR((*late_fx.at)[sink][i] - (*now_fx.at)[sink][i], 0.012, 1e-6) << sink << " " << i;
+    }
+  }
+  EXPECT_FALSE(late->spawn("eye/vision", "v2", {{"latency", "-0.1"}}).ok());
 }
 
 TEST(VisionModule, ZeroVividnessWeightLesionsTheColourFilter) {
