@@ -101,17 +101,16 @@ struct ModelShape {
 };
 ModelShape shape_of(const mjModel* m) { return {m->ngeom, m->nmesh, m->ntex, m->nskin}; }
 
-// Whether a sphere (centre c, radius r; world frame, m) lies wholly outside camera cid's
-// square frustum (half-angle fovy/2 both ways): beyond one of its four side planes, which
-// pass through the camera, or behind the camera.
-bool outside_view(const mjModel* m, const mjData* d, int cid, const float* c, double r) {
+// Whether a sphere (centre c, radius r; world frame) lies wholly outside camera cid's
+// square frustum (half-angle fovy/2 both ways, t = tan(fovy/2)): beyond one of its four
+// side planes, which pass through the camera, or behind the camera.
+bool outside_view(const mjData* d, int cid, double t, const float* c, double r) {
   const double* p = d->cam_xpos + 3 * cid;
   const double* R = d->cam_xmat + 9 * cid;  // columns: camera x (right), y (up), z (back)
   const double dx = c[0] - p[0], dy = c[1] - p[1], dz = c[2] - p[2];
   const double x = R[0] * dx + R[3] * dy + R[6] * dz;
   const double y = R[1] * dx + R[4] * dy + R[7] * dz;
   const double z = -(R[2] * dx + R[5] * dy + R[8] * dz);  // along the view
-  const double t = std::tan(m->cam_fovy[cid] * M_PI / 360.0);
   // A side plane x = t z has unit normal (1, 0, -t) / sqrt(1 + t^2).
   const double reach = r * std::sqrt(1.0 + t * t);
   return z < -r || std::fabs(x) - t * z > reach || std::fabs(y) - t * z > reach;
@@ -120,6 +119,7 @@ bool outside_view(const mjModel* m, const mjData* d, int cid, const float* c, do
 // Keeps the scene's geoms that may show in camera cid (order kept); planes, height fields
 // and anything that is not a model geom always stay.
 void cut_to_view(const mjModel* m, const mjData* d, int cid, mjvScene& scn) {
+  const double t = std::tan(m->cam_fovy[cid] * M_PI / 360.0);
   int kept = 0;
   for (int i = 0; i < scn.ngeom; ++i) {
     const mjvGeom& g = scn.geoms[i];
@@ -129,7 +129,7 @@ void cut_to_view(const mjModel* m, const mjData* d, int cid, mjvScene& scn) {
       const double r = m->geom_rbound[g.objid];
       // 1 % and 1 mm of slack for the scene's single-precision positions.
       if (type != mjGEOM_PLANE && type != mjGEOM_HFIELD && r > 0)
-        keep = !outside_view(m, d, cid, g.pos, 1.01 * r + 1e-3);
+        keep = !outside_view(d, cid, t, g.pos, 1.01 * r + 1e-3);
     }
     if (keep) scn.geoms[kept++] = g;
   }
