@@ -4,7 +4,8 @@
 // Threading: an OpenGL context is bound to one thread. Make one Renderer per thread
 // that renders, and use it only on the thread that built it (it re-binds its own
 // context on each call, so several renderers may share one thread). The CogSim it
-// reads must not be stepped during a render call.
+// reads must not be stepped during a render call. A CameraView needs no context: take
+// it on the sim's thread, draw it on the renderer's (render_thread.hpp does both).
 #include <array>
 #include <cstdint>
 #include <stdexcept>
@@ -25,6 +26,14 @@ class RenderError : public std::runtime_error {
 /// Camera frame rate of the simulated framegrabbers (frames per robot-second).
 inline constexpr double kFramesPerSecond = 30.0;
 
+/// Has Mesa's llvmpipe rasterise on the thread that draws rather than on a pool of
+/// threads of its own (LP_NUM_THREADS=0), unless the environment already sets
+/// LP_NUM_THREADS. It sets an environment variable: call it at the start of main, before
+/// any other thread or Renderer exists. A 128x128 frame gains nothing from llvmpipe's
+/// pool, and without it the world's RenderThread keeps all of the drawing on one core
+/// and leaves the other to the physics.
+void rasterise_on_the_drawing_thread();
+
 /// Number of the camera frame due at robot time t (s) at fps frames per robot-second:
 /// floor(t * fps) (with 1e-9 slack for summed timesteps). The caller renders each camera
 /// when this number changes. t must be >= 0 and fps > 0 (else cog::InputError).
@@ -42,6 +51,33 @@ struct PixelProjection {
 /// kImageSize square, using the camera's fovy (square pixels). Unknown cameras throw.
 PixelProjection project_point(const CogSim& sim, std::string_view camera, const std::array<double, 3>& world);
 
+/// One camera's view of a sim at one moment: MuJoCo's abstract scene (mjvScene), what a
+/// Renderer draws. Taking a view needs no OpenGL, so the thread that steps the physics can
+/// take it and a renderer on another thread draw it while the physics runs on.
+class CameraView {
+ public:
+  /// An empty view for sim's model (room for 2000 geoms).
+  explicit CameraView(const CogSim& sim);
+  ~CameraView();
+  CameraView(const CameraView&) = delete;
+  CameraView& operator=(const CameraView&) = delete;
+
+  /// Takes camera's view (one of kCameras, else cog::InputError) of the sim as it is now,
+  /// leaving out (cut) the geoms that lie wholly outside the camera's field of view (a
+  /// bounding sphere beyond one of the frustum's four sides or behind the camera): they
+  /// cannot colour a pixel, and llvmpipe would transform and clip all their triangles.
+  void take(const CogSim& sim, std::string_view camera, bool cut = true);
+  /// Geoms in the view (after the cut) and geoms MuJoCo's scene held before it.
+  int geoms() const;
+  int geoms_before_cut() const { return geoms_before_cut_; }
+
+ private:
+  friend class Renderer;
+  struct Impl;
+  Impl* impl_;
+  int geoms_before_cut_ = 0;
+};
+
 /// An offscreen renderer for one CogSim model (see the threading note above).
 class Renderer {
  public:
@@ -57,6 +93,14 @@ class Renderer {
   Image render(const CogSim& sim, std::string_view camera);
   /// As render(), writing into `out` (reusing its storage).
   void render_into(const CogSim& sim, std::string_view camera, Image& out);
+  /// Draws a view taken from a sim of this renderer's model (else cog::InputError) into
+  /// `out`: 128x128 RGB, top row first. Uses only the view (and its scratch), never the sim.
+  void draw(CameraView& view, Image& out);
+
+  /// Whether the skybox is painted by the CPU along each background pixel's ray (on by
+  /// default; skybox.hpp) or drawn by MuJoCo (off: its cube-map lookup costs llvmpipe half
+  /// a frame). Frames with a transparent geom in view always get MuJoCo's.
+  void set_paint_skybox(bool on);
 
   /// The OpenGL renderer string (e.g. "llvmpipe (LLVM ...)").
   const std::string& gl_renderer() const { return gl_renderer_; }
@@ -65,6 +109,7 @@ class Renderer {
   struct Impl;
   Impl* impl_;
   std::string gl_renderer_;
+  CameraView view_;  // render_into's
 };
 
 }  // namespace cog::devices

@@ -1,6 +1,8 @@
 #include "devices/renderer.hpp"
 
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -75,6 +77,19 @@ TEST(FrameIndex, ThirtyFramesPerRobotSecond) {
   EXPECT_THROW(frame_index(-1.0), InputError);
   EXPECT_THROW(frame_index(1.0, 0.0), InputError);
   EXPECT_THROW(frame_index(std::nan("")), InputError);
+}
+
+TEST(Rasterise, OnTheDrawingThreadUnlessTheEnvironmentSaysOtherwise) {
+  const char* was = std::getenv("LP_NUM_THREADS");
+  const std::string saved = was ? was : "";
+  setenv("LP_NUM_THREADS", "3", 1);
+  rasterise_on_the_drawing_thread();
+  EXPECT_STREQ(std::getenv("LP_NUM_THREADS"), "3");
+  unsetenv("LP_NUM_THREADS");
+  rasterise_on_the_drawing_thread();
+  EXPECT_STREQ(std::getenv("LP_NUM_THREADS"), "0");
+  if (was) setenv("LP_NUM_THREADS", saved.c_str(), 1);
+  else unsetenv("LP_NUM_THREADS");
 }
 
 TEST_F(RendererTest, ProjectionByHand) {
@@ -208,6 +223,67 @@ TEST_F(RendererTest, RenderingIsRepeatable) {
   Renderer second(*sim_);
   EXPECT_EQ(second.render(*sim_, "left_narrow").rgb, a.rgb);
   EXPECT_EQ(renderer_->render(*sim_, "left_narrow").rgb, a.rgb);  // first one still works
+}
+
+// Leaving out the geoms outside a camera's field of view changes no pixel: every camera,
+// with the arm raised into view, a toy presented and the person walking by.
+TEST(CameraView, CuttingToTheFieldOfViewDrawsTheSamePixels) {
+  auto sim = make_cog_sim(CogSimParams{});
+  Renderer renderer(*sim);
+  Trainer tr = make_trainer(*sim);
+  walk_person(tr, {{0.0, 1.6, -0.3}, {2.0, 0.5, 0.8}});
+  present_object(tr, *sim, "green_tube", 0.2, -0.2, 0.1, 0.3, 0.4, 1.0);
+  CameraView cut(*sim), whole(*sim);
+  Image a, b;
+  int fewer = 0;
+  for (int k = 0; k < 4; ++k) {
+    set_joint_angle(*sim, "r_sh_a", -0.6 * k / 3.0);
+    for (int i = 0; i < 400; ++i) {
+      for (const char* j : {"hip_a", "hip_b", "yoke"})
+        set_torque(*sim, j, -800.0 * joint_angle(*sim, j) - 80.0 * joint_velocity(*sim, j));
+      trainer_step(tr, *sim, 1);
+    }
+    for (auto cam : kCameras) {
+      cut.take(*sim, cam);
+      whole.take(*sim, cam, false);
+      renderer.draw(cut, a);
+      renderer.draw(whole, b);
+      EXPECT_EQ(a.rgb, b.rgb) << cam << " at " << sim_time(*sim) << " s";
+      EXPECT_EQ(whole.geoms(), whole.geoms_before_cut());
+      EXPECT_LE(cut.geoms(), whole.geoms());
+      fewer += cut.geoms() < whole.geoms();
+    }
+  }
+  EXPECT_GT(fewer, 0) << "no camera ever left a geom out";
+  EXPECT_THROW(cut.take(*sim, "left_medium"), InputError);
+}
+
+// The skybox painted along each background pixel's ray is MuJoCo's own within 2 (in the
+// few bytes where they differ at all), for every camera as the head looks about.
+TEST(Renderer, ThePaintedSkyboxIsMuJoCosWithinTwo) {
+  auto sim = make_cog_sim(CogSimParams{});
+  Renderer painted(*sim), mujoco(*sim);
+  mujoco.set_paint_skybox(false);
+  CameraView view(*sim);
+  Image a, b;
+  long bytes = 0, differ = 0;
+  for (int k = 0; k < 6; ++k) {
+    set_joint_angle(*sim, "neck_tilt", -0.4 + 0.2 * k);
+    set_joint_angle(*sim, "neck_pan", -0.5 + 0.2 * k);
+    for (auto cam : kCameras) {
+      view.take(*sim, cam);
+      painted.draw(view, a);
+      mujoco.draw(view, b);
+      ASSERT_EQ(a.rgb.size(), b.rgb.size());
+      for (std::size_t i = 0; i < a.rgb.size(); ++i) {
+        const int d = std::abs(static_cast<int>(a.rgb[i]) - static_cast<int>(b.rgb[i]));
+        EXPECT_LE(d, 2) << cam << " byte " << i;
+        differ += d > 0;
+      }
+      bytes += a.rgb.size();
+    }
+  }
+  EXPECT_LT(differ, bytes / 5) << differ << " of " << bytes << " bytes differ";
 }
 
 TEST_F(RendererTest, UnknownCameraRefused) {

@@ -56,9 +56,12 @@ void plan_vision(actors::Plan& p, double w_skin) {
   COG_REQUIRE(w_skin >= 0, "robot body: w_skin must be >= 0");
   // perception's closed-loop settings for the rendered room (rendered_experiments.cpp):
   // the floor and table are large uniform areas the tracker would otherwise sit on.
+  // latency: the pipeline runs on eye/vision's own thread, its results 10 ms after the
+  // frame arrives (the second core draws and sees while the first steps the physics).
   p.spawn("eye/vision", "eye/vision",
           {{"switch_ratio", "0.8"}, {"min_patch_std", "6"}, {"max_relative_error", "0.8"},
-           {"acquire_still_frames", "2"}, {"w_vividness", "2"}, {"w_skin", num(w_skin)}});
+           {"acquire_still_frames", "2"}, {"w_vividness", "2"}, {"w_skin", num(w_skin)},
+           {"latency", "0.01"}});
   p.spawn("head/control", "head/control");
   for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{
            {"glue/framegrabber/right_wide:STATE.image", "eye/vision:STATE.right_wide"},
@@ -89,6 +92,9 @@ BodyPorts plan_cog(actors::Plan& p, const RobotConfig& c, const Params& params) 
   devices::RobotOptions ro;
   ro.render = c.vision;
   ro.cameras = {"left_wide", "right_wide"};  // eye/vision's two; the narrow cameras would double the render time
+  // A frame reaches eye/vision a video field (1/60 s) after the moment it shows, as a
+  // framegrabber's would; the world's render thread draws it meanwhile on the second core.
+  ro.frame_latency_s = 1.0 / 60.0;
   ro.complex_coupling = number(params, "complex", 0) != 0;
   ro.torso_k = number(params, "torso_k", ro.torso_k);
   ro.hold_return_s = number(params, "hold_return", 5.0);  // like the stand-in's relax 0.2/s

@@ -6,13 +6,16 @@
 // a driver for real boards could stand in for the sim behind the same interfaces.
 //
 // sim/world          1 kHz: steps the sim (and the trainer) so sim time follows robot time;
-//                    renders the cameras at 30 frames per robot-second if render=1. The
-//                    first sim/world of a node makes the SimWorld service ("cog.sim": the
-//                    MuJoCo instance, at rest) from its params; a restarted one steps it on.
+//                    renders the cameras at 30 frames per robot-second if render=1, on a
+//                    thread of its own while the physics steps on. The first sim/world of
+//                    a node makes the SimWorld service ("cog.sim": the MuJoCo instance, at
+//                    rest) from its params; a restarted one steps it on.
 //   in  CTL.cameras  cog.msg.Vector[1]  0: render nothing (a lesson that shows nothing yet)
-//   out STATE.frame  cog.msg.Vector[1]  number of the frame just rendered
+//   out STATE.frame  cog.msg.Vector[1]  number of the frame just delivered
 //   params: render=0|1 fps=30 max_catchup=50 (steps per tick) detached=0|1 (real mode)
-//           cameras=NAME,... (kCameras to render; default all four, ~4–8 ms a frame each)
+//           cameras=NAME,... (kCameras to render; default all four, ~0.4 ms a frame each)
+//           frame_latency=0 (s, < 1/fps): a frame shows the sim at its moment and is
+//           delivered this much robot time later (the time it has to be drawn in)
 //           seed=1 (sensor noise) model=MJCF path table_x=M (m; default the model's)
 //           person=walking|aside
 // Placement rule: the glue modules (and the trainer on the Cog body) share the SimWorld of
@@ -37,7 +40,7 @@
 //   params: rate=100
 // glue/framegrabber  one camera (camera=NAME of kCameras)
 //   in  CTL.sync     cog.msg.Vector[1]  (sync=1) grab when the world reports a new frame
-//   out STATE.image  cog.msg.Image      128x128 RGB, 30 Hz
+//   out STATE.image  cog.msg.Image      128x128 RGB, 30 Hz; t = the moment it shows
 //   params: camera=NAME sync=0|1 (0: grab at 30 Hz on its own clock)
 #include "actors/module_kind.hpp"
 

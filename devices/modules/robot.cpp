@@ -31,7 +31,8 @@ actors::Plan body_plan(const RobotOptions& opts, std::uint64_t run_seed) {
                                            {"max_catchup", opts.real_time ? "50" : "10000"},
                                            {"cameras", cameras},
                                            {"seed", std::to_string(opts.seed ? opts.seed : run_seed)},
-                                           {"person", opts.person_aside ? "aside" : "walking"}};
+                                           {"person", opts.person_aside ? "aside" : "walking"},
+                                           {"frame_latency", num(opts.frame_latency_s)}};
   if (!opts.model_path.empty()) world["model"] = opts.model_path;
   if (std::isfinite(opts.table_x_m)) world["table_x"] = num(opts.table_x_m);
   p.spawn("sim/world", "sim/world", world);
