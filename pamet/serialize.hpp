@@ -10,8 +10,9 @@
 #include "pamet/actor.hpp"
 #include "pamet/mover.hpp"
 #include "pamet/mover_modeller.hpp"
+#include "pamet/approximator.hpp"
 #include "pamet/transform.hpp"
-#include "pamet/transform_model.hpp"
+#include "pamet/transform_em.hpp"
 #include "pamet/trigger_model.hpp"
 
 namespace cog::pamet {
@@ -22,13 +23,15 @@ enum class ModelTag : std::uint8_t {
   kActionModel = 2,
   kTriggerModel = 3,
   kLooseTransform = 4,
-  kMemoryTransform = 5,
+  // 5 (the memory transform before the k-d tree) is retired
   kActionModellerState = 6,
   kTriggerModellerState = 7,
   kMoverGroupState = 8,
-  kTransformModel = 9,
+  // 9 (the transform model before the transform EM) is retired
   kActorState = 10,
   kTriggerState = 11,
+  kApproximator = 12,
+  kTransformEmState = 13,
 };
 
 /// The tag of an encoding (validates header and checksum; throws InputError otherwise).
@@ -38,25 +41,27 @@ std::string to_bytes(const MoverModel& m);
 std::string to_bytes(const ActionModel& m);
 std::string to_bytes(const TriggerModel& m);
 std::string to_bytes(const LooseTransform& t);
-std::string to_bytes(const MemoryTransform& t);
 std::string to_bytes(const ActionModellerState& s);
 std::string to_bytes(const TriggerModellerState& s);
 std::string to_bytes(const MoverGroupState& s);
-std::string to_bytes(const TransformModel& m);
 std::string to_bytes(const ActorState& s);
 std::string to_bytes(const TriggerState& s);
+/// Any approximator: its kind, params and what it learned (a memory approximator its samples).
+std::string to_bytes(const Approximator& a);
+/// A transform model with its approximator and where its EM stands.
+std::string to_bytes(const TransformEmState& s);
 
 MoverModel mover_model_from_bytes(std::string_view bytes);
 ActionModel action_model_from_bytes(std::string_view bytes);
 TriggerModel trigger_model_from_bytes(std::string_view bytes);
 LooseTransform loose_transform_from_bytes(std::string_view bytes);
-MemoryTransform memory_transform_from_bytes(std::string_view bytes);
 ActionModellerState action_modeller_state_from_bytes(std::string_view bytes);
 TriggerModellerState trigger_modeller_state_from_bytes(std::string_view bytes);
 MoverGroupState mover_group_state_from_bytes(std::string_view bytes);
-TransformModel transform_model_from_bytes(std::string_view bytes);
 ActorState actor_state_from_bytes(std::string_view bytes);
 TriggerState trigger_state_from_bytes(std::string_view bytes);
+Approximator approximator_from_bytes(std::string_view bytes);
+TransformEmState transform_em_state_from_bytes(std::string_view bytes);
 
 /// Decodes bytes into `out` only if they are valid; on error `out` is untouched.
 template <typename T, typename Decode>

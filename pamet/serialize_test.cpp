@@ -57,15 +57,6 @@ TEST(Serialize, RoundTrips) {
   auto lt = make_loose_transform(2, 3);
   for (std::size_t i = 0; i < lt.w.size(); ++i) lt.w[i] = 0.1 * static_cast<double>(i);
   EXPECT_EQ(loose_transform_from_bytes(to_bytes(lt)).w, lt.w);
-  MemoryTransform mt;
-  mt.sigma = 0.3;
-  add_sample(mt, {1, 2}, {3});
-  add_sample(mt, {4, 5}, {6});
-  const auto mt2 = memory_transform_from_bytes(to_bytes(mt));
-  EXPECT_EQ(mt2.xs, mt.xs);
-  EXPECT_EQ(mt2.ys, mt.ys);
-  EXPECT_DOUBLE_EQ(mt2.sigma, 0.3);
-
   ActionModellerState as;
   as.models = {an_action(), an_action()};
   as.ids = {4, 7};
@@ -92,18 +83,6 @@ TEST(Serialize, RoundTrips) {
   EXPECT_TRUE(ms2.spontaneous);
   EXPECT_DOUBLE_EQ(ms2.rate_scale, 0.25);
   EXPECT_EQ(peek_tag(to_bytes(a_trigger())), ModelTag::kTriggerModel);
-  TransformModel tm;
-  tm.f = lt;
-  tm.noise_var = 0.01;
-  tm.x_t = tm.x_f = {{0.1, 0.2}, {1.0, 2.0}};
-  tm.y_f = {{0, 0, 0}, {1, 1, 1}};
-  tm.p_t = 0.65;
-  const auto tm2 = transform_model_from_bytes(to_bytes(tm));
-  EXPECT_EQ(tm2.f.w, tm.f.w);
-  EXPECT_DOUBLE_EQ(tm2.p_t, 0.65);
-  EXPECT_EQ(tm2.x_f.var, tm.x_f.var);
-  tm.p_t = 0;
-  EXPECT_THROW(to_bytes(tm), InputError);
   ActorState ac_s = init_actor(12.5);
   ac_s.proven = true;
   ac_s.pursuit_start_t = 20.0;

@@ -9,53 +9,6 @@
 
 namespace cog::pamet {
 
-void validate(const MemoryTransform& t) {
-  COG_REQUIRE(std::isfinite(t.sigma) && t.sigma > 0, "memory transform: sigma must be > 0");
-  COG_REQUIRE(!t.xs.empty() && t.xs.size() == t.ys.size(), "memory transform: needs equal, non-zero sample counts");
-  const std::size_t dx = t.xs.front().size(), dy = t.ys.front().size();
-  COG_REQUIRE(dx > 0 && dy > 0, "memory transform: zero-dimensional samples");
-  for (std::size_t i = 0; i < t.xs.size(); ++i) {
-    COG_REQUIRE(t.xs[i].size() == dx && t.ys[i].size() == dy, "memory transform: ragged samples");
-    require_finite(t.xs[i], "memory transform x");
-    require_finite(t.ys[i], "memory transform y");
-  }
-}
-
-void add_sample(MemoryTransform& t, const std::vector<double>& x, const std::vector<double>& y) {
-  COG_REQUIRE(!x.empty() && !y.empty(), "memory transform: empty sample");
-  require_finite(x, "memory transform x");
-  require_finite(y, "memory transform y");
-  if (!t.xs.empty())
-    COG_REQUIRE(x.size() == t.xs.front().size() && y.size() == t.ys.front().size(),
-                "memory transform: sample dimensions differ from earlier samples");
-  t.xs.push_back(x);
-  t.ys.push_back(y);
-}
-
-std::vector<double> estimate(const MemoryTransform& t, const std::vector<double>& x) {
-  validate(t);
-  COG_REQUIRE(x.size() == t.xs.front().size(), "memory transform: query has wrong dimension");
-  require_finite(x, "memory transform query");
-  std::vector<double> d2(t.xs.size());
-  double dmin = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < t.xs.size(); ++i) {
-    double s = 0;
-    for (std::size_t k = 0; k < x.size(); ++k) s += (x[k] - t.xs[i][k]) * (x[k] - t.xs[i][k]);
-    d2[i] = s;
-    dmin = std::min(dmin, s);
-  }
-  const double inv = 1.0 / (2 * t.sigma * t.sigma);
-  std::vector<double> y(t.ys.front().size(), 0.0);
-  double wsum = 0;
-  for (std::size_t i = 0; i < t.xs.size(); ++i) {
-    const double w = std::exp(-(d2[i] - dmin) * inv);  // the shift cancels in the ratio
-    wsum += w;
-    for (std::size_t k = 0; k < y.size(); ++k) y[k] += w * t.ys[i][k];
-  }
-  for (double& v : y) v /= wsum;
-  return y;
-}
-
 namespace {
 std::size_t pow3(std::size_t n) {
   std::size_t r = 1;

@@ -1,26 +1,12 @@
 #pragma once
-// Transform models (thesis §5.3.5, §6.4, Appendix B): y = f(x) between two views of one
-// process. Two approximators: the memory-based locally weighted average and the "loose"
-// coordinate transform x = Σ_{i<3ⁿ} w_i Π_j z_{digit_j(i)}(θ_j), z₀=1, z₁=cos, z₂=sin,
-// trained by Δw_i = −λ(x̂ − x)Z_i(θ). The Jacobian and an SVD min-norm solve make a
-// transform usable as a controller.
+// The loose coordinate transform of thesis Appendix B.2 (the basis under
+// `loose_approximator.hpp`): x = Σ_{i<3ⁿ} w_i Π_j z_{digit_j(i)}(θ_j), z₀=1, z₁=cos,
+// z₂=sin, trained by Δw_i = −λ(x̂ − x)Z_i(θ). Its Jacobian and an SVD min-norm solve make
+// a transform usable as a controller (`transform_controller.hpp`).
 #include <cstddef>
 #include <vector>
 
 namespace cog::pamet {
-
-/// Memory-based transform: stored samples and the neighbourhood width.
-struct MemoryTransform {
-  double sigma = 0.1;                       // neighbourhood width (units of x)
-  std::vector<std::vector<double>> xs;      // inputs
-  std::vector<std::vector<double>> ys;      // outputs
-};
-/// Adds a training sample (dimensions fixed by the first; throws InputError on NaN/mismatch).
-void add_sample(MemoryTransform& t, const std::vector<double>& x, const std::vector<double>& y);
-/// f(x) = Σ y_i exp(−|x − x_i|²/2σ²) / Σ exp(−|x − x_i|²/2σ²) (shifted for stability).
-std::vector<double> estimate(const MemoryTransform& t, const std::vector<double>& x);
-/// Throws InputError unless t is consistent (σ > 0, ≥ 1 sample, equal dimensions, finite).
-void validate(const MemoryTransform& t);
 
 /// Loose coordinate transform: 3ⁿ basis weights per output.
 struct LooseTransform {

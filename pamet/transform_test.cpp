@@ -10,23 +10,6 @@
 namespace cog::pamet {
 namespace {
 
-TEST(Transform, MemoryBasedByHand) {
-  MemoryTransform t;
-  t.sigma = 1.0;
-  add_sample(t, {0.0}, {0.0});
-  add_sample(t, {1.0}, {10.0});
-  EXPECT_NEAR(estimate(t, {0.5})[0], 5.0, 1e-12);
-  // At 0: weights 1 and exp(−½): 10·e^{−½}/(1 + e^{−½}).
-  EXPECT_NEAR(estimate(t, {0.0})[0], 3.7754066879814543, 1e-12);
-  EXPECT_NEAR(estimate(t, {1000.0})[0], 10.0, 1e-12);  // far away: nearest dominates, no NaN
-  EXPECT_THROW(add_sample(t, {0.0, 1.0}, {0.0}), InputError);
-  EXPECT_THROW(add_sample(t, {NAN}, {0.0}), InputError);
-  EXPECT_EQ(t.xs.size(), 2u);
-  EXPECT_THROW(estimate(t, {0.0, 0.0}), InputError);
-  MemoryTransform empty;
-  EXPECT_THROW(estimate(empty, {0.0}), InputError);
-}
-
 TEST(Transform, LooseBasisDigits) {
   const double a = 0.3, b = -1.1;
   const auto z = loose_basis({a, b});
