@@ -42,7 +42,30 @@ struct Chain {
   std::vector<Vector3d> link;
   std::vector<double> offset;
   double focal = 0;
+  std::vector<double> offset_cs;  // cos φ_k, sin φ_k (kept by prepare())
+  void prepare() {
+    offset_cs.resize(2 * offset.size());
+    for (std::size_t k = 0; k < offset.size(); ++k) {
+      offset_cs[2 * k] = std::cos(offset[k]);
+      offset_cs[2 * k + 1] = std::sin(offset[k]);
+    }
+  }
 };
+
+// cos x_k, sin x_k of each sample's joint angles (2n per sample), computed once per fit.
+std::vector<double> trig_table(const SampleSet& s) {
+  std::vector<double> cs(2 * s.x.size());
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    cs[2 * i] = std::cos(s.x[i]);
+    cs[2 * i + 1] = std::sin(s.x[i]);
+  }
+  return cs;
+}
+
+// Rodrigues: the rotation by the angle of cosine c and sine s about the unit axis u.
+Matrix3d rodrigues(const Vector3d& u, double c, double s) {
+  return c * Matrix3d::Identity() + s * skew(u) + (1 - c) * u * u.transpose();
+}
 
 Chain chain_of(const KinematicApprox& a) {
   Chain c;
@@ -51,6 +74,7 @@ Chain chain_of(const KinematicApprox& a) {
   for (const auto& t : a.link) c.link.push_back(vec(t));
   c.offset = a.offset;
   c.focal = a.focal;
+  c.prepare();
   return c;
 }
 
@@ -63,19 +87,33 @@ void store(KinematicApprox& a, const Chain& c) {
   a.focal = c.focal;
 }
 
-// Forward kinematics; if omega/origin are given, also each joint's world axis and position.
-Vector3d forward(const KinematicParams& p, const Chain& c, const double* x, std::vector<Vector3d>* omega = nullptr,
-                 std::vector<Vector3d>* origin = nullptr) {
+// Forward kinematics at joint angles given by their cosines and sines (cs: 2n values);
+// if given, also each joint's world axis ω_k, position o_k and the frame G_k it turns.
+Vector3d forward(const KinematicParams& p, const Chain& c, const double* cs, std::vector<Vector3d>* omega = nullptr,
+                 std::vector<Vector3d>* origin = nullptr, std::vector<Matrix3d>* frame = nullptr) {
   Matrix3d g = c.r_base;
   Vector3d pos = c.base;
   for (std::size_t k = 0; k < p.axes.size(); ++k) {
     const Vector3d u = vec(p.axes[k]);
     if (omega) (*omega)[k] = g * u;
     if (origin) (*origin)[k] = pos;
-    g = g * rot(u, x[k] + c.offset[k]);
+    // cos and sin of x_k + φ_k by the angle-sum rules.
+    const double cx = cs[2 * k], sx = cs[2 * k + 1], cp = c.offset_cs[2 * k], sp = c.offset_cs[2 * k + 1];
+    g = g * rodrigues(u, cx * cp - sx * sp, sx * cp + cx * sp);
+    if (frame) (*frame)[k] = g;
     pos += g * c.link[k];
   }
   return pos;
+}
+
+// The same at joint angles x.
+Vector3d forward_at(const KinematicParams& p, const Chain& c, const std::vector<double>& x,
+                    std::vector<Vector3d>* omega = nullptr, std::vector<Vector3d>* origin = nullptr) {
+  SampleSet one;
+  one.dx = x.size();
+  one.x = x;
+  const auto cs = trig_table(one);
+  return forward(p, c, cs.data(), omega, origin);
 }
 
 // Whether the observation of p is defined (in front of the camera, off the gaze pole).
@@ -132,14 +170,19 @@ std::size_t n_params(const KinematicParams& p) {
   return 6 + 4 * p.axes.size() + (p.output == KinematicOutput::kPixels ? 1 : 0);
 }
 
-// Weighted squared error over the listed samples; +inf where an observation is undefined
-// (also for samples of weight 0, so that no accepted step hides one behind the camera).
-double cost(const KinematicParams& p, const Chain& c, const SampleSet& s, const std::vector<double>& w,
-            const std::vector<std::size_t>& idx) {
+// Weighted squared error over the samples idx; +inf where an observation is undefined,
+// there or at any sample of `visible` (so that no accepted step, fitted on a subsample or
+// weighting a sample 0, hides a sample behind the camera).
+double cost(const KinematicParams& p, const Chain& c, const SampleSet& s, const std::vector<double>& cs,
+            const std::vector<double>& w, const std::vector<std::size_t>& idx, const std::vector<std::size_t>& visible) {
+  const auto point = [&](std::size_t i) { return forward(p, c, cs.data() + 2 * i * s.dx); };
+  if (&visible != &idx)
+    for (std::size_t i : visible)
+      if (!observable(p.output, point(i))) return std::numeric_limits<double>::infinity();
   double e = 0;
   double y[3];
   for (std::size_t i : idx) {
-    const Vector3d pt = forward(p, c, s.x_row(i));
+    const Vector3d pt = point(i);
     if (!observable(p.output, pt)) return std::numeric_limits<double>::infinity();
     if (w[i] <= 0) continue;
     observe(p, c.focal, pt, y, nullptr, nullptr);
@@ -148,37 +191,45 @@ double cost(const KinematicParams& p, const Chain& c, const SampleSet& s, const 
   return e;
 }
 
-// Gauss-Newton normal equations H = Σ w JᵀJ, g = Σ w Jᵀr at c (J = ∂ŷ/∂params, r = y − ŷ).
-void normal_equations(const KinematicParams& p, const Chain& c, const SampleSet& s, const std::vector<double>& w,
-                      const std::vector<std::size_t>& idx, Eigen::MatrixXd& h, Eigen::VectorXd& g) {
-  const std::size_t n = p.axes.size(), np = n_params(p), dy = s.dy;
-  h.setZero(static_cast<Eigen::Index>(np), static_cast<Eigen::Index>(np));
-  g.setZero(static_cast<Eigen::Index>(np));
+// Gauss-Newton normal equations H = Σ w JᵀJ, g = Σ w Jᵀr at c (J = ∂ŷ/∂params, r = y − ŷ),
+// from all rows √w·J stacked into one matrix (one matrix product instead of N small ones).
+void normal_equations(const KinematicParams& p, const Chain& c, const SampleSet& s, const std::vector<double>& cs,
+                      const std::vector<double>& w, const std::vector<std::size_t>& idx, Eigen::MatrixXd& h,
+                      Eigen::VectorXd& g) {
+  const auto n = p.axes.size();
+  const auto np = static_cast<Eigen::Index>(n_params(p)), dy = static_cast<Eigen::Index>(s.dy);
+  std::size_t rows = 0;
+  for (std::size_t i : idx) rows += w[i] > 0 ? s.dy : 0;
+  Eigen::MatrixXd jall(static_cast<Eigen::Index>(rows), np);
+  Eigen::VectorXd rall(static_cast<Eigen::Index>(rows));
   std::vector<Vector3d> omega(n), origin(n);
-  Eigen::MatrixXd j(static_cast<Eigen::Index>(dy), static_cast<Eigen::Index>(np));
+  std::vector<Matrix3d> frame(n);
   Eigen::Matrix<double, 3, 3> dp;
   double y[3], df[3] = {0, 0, 0};
+  Eigen::Index row = 0;
   for (std::size_t i : idx) {
     if (w[i] <= 0) continue;
-    const double* x = s.x_row(i);
-    const Vector3d pt = forward(p, c, x, &omega, &origin);
+    const double sw = std::sqrt(w[i]);
+    const Vector3d pt = forward(p, c, cs.data() + 2 * i * s.dx, &omega, &origin, &frame);
     observe(p, c.focal, pt, y, &dp, df);
-    const auto dpy = dp.topRows(static_cast<Eigen::Index>(dy));
+    auto j = jall.middleRows(row, dy);
+    const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 3, 3> dpy = sw * dp.topRows(dy);
     j.leftCols<3>() = dpy * (-skew(pt - c.base));
     j.middleCols<3>(3) = dpy;
-    Matrix3d g_k = c.r_base;
     for (std::size_t k = 0; k < n; ++k) {
-      g_k = g_k * rot(vec(p.axes[k]), x[k] + c.offset[k]);
-      j.middleCols<3>(static_cast<Eigen::Index>(6 + 3 * k)) = dpy * g_k;
+      j.middleCols<3>(static_cast<Eigen::Index>(6 + 3 * k)) = dpy * frame[k];
       j.col(static_cast<Eigen::Index>(6 + 3 * n + k)) = dpy * omega[k].cross(pt - origin[k]);
     }
-    if (p.output == KinematicOutput::kPixels)
-      for (std::size_t r = 0; r < dy; ++r) j(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(np - 1)) = df[r];
-    Eigen::VectorXd r(static_cast<Eigen::Index>(dy));
-    for (std::size_t k = 0; k < dy; ++k) r(static_cast<Eigen::Index>(k)) = s.y_row(i)[k] - y[k];
-    h.noalias() += w[i] * j.transpose() * j;
-    g.noalias() += w[i] * j.transpose() * r;
+    for (Eigen::Index q = 0; q < dy; ++q) {
+      if (p.output == KinematicOutput::kPixels) j(q, np - 1) = sw * df[q];
+      rall(row + q) = sw * (s.y_row(i)[q] - y[q]);
+    }
+    row += dy;
   }
+  h.setZero(np, np);
+  h.selfadjointView<Eigen::Lower>().rankUpdate(jall.transpose());
+  h = h.selfadjointView<Eigen::Lower>();
+  g = jall.transpose() * rall;
 }
 
 Chain apply(const KinematicParams& p, const Chain& c, const Eigen::VectorXd& d) {
@@ -193,17 +244,19 @@ Chain apply(const KinematicParams& p, const Chain& c, const Eigen::VectorXd& d) 
     out.offset[k] += d(static_cast<Eigen::Index>(6 + 3 * n + k));
   }
   if (p.output == KinematicOutput::kPixels) out.focal += d(d.size() - 1);
+  out.prepare();
   return out;
 }
 
 // Levenberg-Marquardt (Marquardt's diagonal scaling) from c; returns the final cost.
-double levenberg_marquardt(const KinematicParams& p, Chain& c, const SampleSet& s, const std::vector<double>& w,
-                           const std::vector<std::size_t>& idx, int iterations) {
-  double e = cost(p, c, s, w, idx), mu = 1e-3;
+double levenberg_marquardt(const KinematicParams& p, Chain& c, const SampleSet& s, const std::vector<double>& cs,
+                           const std::vector<double>& w, const std::vector<std::size_t>& idx,
+                           const std::vector<std::size_t>& visible, int iterations) {
+  double e = cost(p, c, s, cs, w, idx, visible), mu = 1e-3;
   Eigen::MatrixXd h;
   Eigen::VectorXd g;
   for (int it = 0; it < iterations && std::isfinite(e) && e > 0; ++it) {
-    normal_equations(p, c, s, w, idx, h, g);
+    normal_equations(p, c, s, cs, w, idx, h, g);
     Eigen::VectorXd dgn = h.diagonal();
     const double floor = std::max(1e-12, 1e-9 * dgn.maxCoeff());
     for (Eigen::Index k = 0; k < dgn.size(); ++k) dgn(k) = std::max(dgn(k), floor);
@@ -216,7 +269,7 @@ double levenberg_marquardt(const KinematicParams& p, Chain& c, const SampleSet& 
       if (!d.allFinite()) { mu *= 4; continue; }
       Chain cand = apply(p, c, d);
       if (p.output == KinematicOutput::kPixels && !(cand.focal > 0)) { mu *= 4; continue; }
-      e_new = cost(p, cand, s, w, idx);
+      e_new = cost(p, cand, s, cs, w, idx, visible);
       if (e_new < e) {
         c = std::move(cand);
         accepted = true;
@@ -254,6 +307,7 @@ Chain random_start(const KinematicParams& p, Rng& rng) {
     for (auto& t : c.link) t *= 0.9 * d / reach;
   c.offset.assign(p.axes.size(), 0.0);
   c.focal = p.focal_start_px;
+  c.prepare();
   return c;
 }
 
@@ -317,6 +371,7 @@ void fit(KinematicApprox& a, const SampleSet& s, const std::vector<double>& w) {
   COG_REQUIRE(s.dx == p.axes.size() && s.dy == output_dim(p.output),
               "kinematic approximator: samples are " << s.dx << "→" << s.dy << ", the chain is " << p.axes.size() << "→"
                                                      << output_dim(p.output));
+  const auto cs = trig_table(s);
   std::vector<std::size_t> all(s.size()), weighted;
   for (std::size_t i = 0; i < s.size(); ++i) {
     all[i] = i;
@@ -326,26 +381,33 @@ void fit(KinematicApprox& a, const SampleSet& s, const std::vector<double>& w) {
   // A warm start must see every sample (a round trip through the stored rotation vector
   // can move a point that sat at the edge of the view); if it cannot, start afresh.
   if (a.fitted) best = chain_of(a);
-  const bool warm = a.fitted && std::isfinite(cost(p, best, s, w, all));
+  const bool warm = a.fitted && std::isfinite(cost(p, best, s, cs, w, all, all));
   if (!warm) {
     // Each start is fitted on evenly spread weighted samples; the best on all samples wins.
+    // Fitted seeing only the subsample, a start may hide other samples behind the camera;
+    // if every start does, they are fitted again seeing all samples (slower, rarely needed).
     std::vector<std::size_t> sub;
     const std::size_t m = std::min(p.start_samples, weighted.size());
     for (std::size_t k = 0; k < m; ++k) sub.push_back(weighted[k * weighted.size() / m]);
     Rng rng(p.seed);
+    std::vector<Chain> starts;
+    for (int st = 0; st < p.starts; ++st) starts.push_back(random_start(p, rng));
     double best_e = std::numeric_limits<double>::infinity();
-    for (int st = 0; st < p.starts; ++st) {
-      Chain c = random_start(p, rng);
-      levenberg_marquardt(p, c, s, w, sub, p.start_iterations);
-      const double e = cost(p, c, s, w, all);
-      if (e < best_e) {
-        best_e = e;
-        best = std::move(c);
+    for (const auto* visible : {&sub, &all}) {
+      for (const Chain& start : starts) {
+        Chain c = start;
+        levenberg_marquardt(p, c, s, cs, w, sub, *visible, p.start_iterations);
+        const double e = cost(p, c, s, cs, w, all, all);
+        if (e < best_e) {
+          best_e = e;
+          best = std::move(c);
+        }
       }
+      if (std::isfinite(best_e)) break;
     }
     COG_REQUIRE(std::isfinite(best_e), "kinematic approximator: no start could see all the samples");
   }
-  const double e = levenberg_marquardt(p, best, s, w, all, warm ? p.refit_iterations : p.iterations);
+  const double e = levenberg_marquardt(p, best, s, cs, w, all, all, warm ? p.refit_iterations : p.iterations);
   COG_REQUIRE(std::isfinite(e), "kinematic approximator: fit left the observable region");
   double sw = 0;
   for (double v : w) sw += v;
@@ -359,13 +421,13 @@ void fit(KinematicApprox& a, const SampleSet& s, const std::vector<double>& w) {
 
 std::array<double, 3> chain_point(const KinematicApprox& a, const std::vector<double>& x) {
   require_query(a, x);
-  const Vector3d p = forward(a.params, chain_of(a), x.data());
+  const Vector3d p = forward_at(a.params, chain_of(a), x);
   return {p.x(), p.y(), p.z()};
 }
 
 std::vector<double> predict(const KinematicApprox& a, const std::vector<double>& x) {
   require_query(a, x);
-  const Vector3d pt = forward(a.params, chain_of(a), x.data());
+  const Vector3d pt = forward_at(a.params, chain_of(a), x);
   std::vector<double> y(output_dim(a.params.output));
   observe(a.params, a.focal, pt, y.data(), nullptr, nullptr);
   return y;
@@ -376,7 +438,7 @@ std::vector<double> jacobian(const KinematicApprox& a, const std::vector<double>
   const std::size_t n = a.params.axes.size(), dy = output_dim(a.params.output);
   const Chain c = chain_of(a);
   std::vector<Vector3d> omega(n), origin(n);
-  const Vector3d pt = forward(a.params, c, x.data(), &omega, &origin);
+  const Vector3d pt = forward_at(a.params, c, x, &omega, &origin);
   double y[3];
   Eigen::Matrix<double, 3, 3> dp;
   observe(a.params, a.focal, pt, y, &dp, nullptr);

@@ -30,9 +30,9 @@ struct KinematicParams {
   KinematicOutput output = KinematicOutput::kPixels;
   double cx = 63.5, cy = 63.5;         // principal point (px), pixels only
   double focal_start_px = 64;          // focal length at a start (px), > 0
-  int starts = 16;                     // random starts of a first fit, ≥ 1
-  std::size_t start_samples = 300;     // heaviest-spread samples each start is fitted on, ≥ 10
-  int start_iterations = 40;           // LM iterations per start, ≥ 1
+  int starts = 8;                      // random starts of a first fit, ≥ 1
+  std::size_t start_samples = 200;     // evenly spread samples each start is fitted on, ≥ 10
+  int start_iterations = 25;           // LM iterations per start, ≥ 1
   int iterations = 20;                 // LM iterations on all samples after the starts, ≥ 1
   int refit_iterations = 5;            // LM iterations of a refit from the fitted chain (EM's M-steps), ≥ 1
   double link_min = 0.05, link_max = 0.4;      // link-length range at a start (m), 0 < min ≤ max

@@ -1,12 +1,15 @@
 // Benchmarks of pamet's batch analyses: the mover modeller on a 200 s episode batch
 // (the §7.1 dataset size) and the trigger modeller with its lag search. A copy of the
-// same batch is the baseline for ratios.
+// same batch is the baseline for ratios. The memory-based transform's estimate through
+// its k-d tree against the linear scan it replaces (1k and 10k stored samples, the same
+// estimator, 256 queries).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
 #include "common/rng.hpp"
 #include "pamet/action_model.hpp"
+#include "pamet/memory_approximator.hpp"
 #include "pamet/mover_modeller.hpp"
 #include "pamet/trigger_model.hpp"
 
@@ -109,6 +112,46 @@ void BM_ActionModeller120s(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_ActionModeller120s)->Unit(benchmark::kMillisecond);
+
+// Stored samples of a 4-joint arm's image position (joint angles in a box of about 1.5 rad,
+// as the eye-arm recordings), and 256 query points in the same box.
+struct MemoryCase {
+  MemoryApprox m;
+  std::vector<std::vector<double>> queries;
+};
+MemoryCase memory_case(std::size_t n) {
+  cog::Rng rng(7);
+  SampleSet s;
+  auto draw = [&rng] {
+    return std::vector<double>{rng.uniform(-0.6, 2.2), rng.uniform(-0.1, 1.5), rng.uniform(-1.2, 1.2), rng.uniform(0, 2.1)};
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto x = draw();
+    add_sample(s, x, {64 + 30 * std::sin(x[0]) * std::cos(x[3]), 64 + 30 * std::cos(x[1] + x[2])});
+  }
+  MemoryParams p;
+  p.sigma = 0.1;
+  MemoryCase c{make_memory_approx(p), {}};
+  fit(c.m, s, std::vector<double>(n, 1.0));
+  for (int q = 0; q < 256; ++q) c.queries.push_back(draw());
+  return c;
+}
+
+void BM_MemoryKdTree(benchmark::State& st) {
+  const auto c = memory_case(static_cast<std::size_t>(st.range(0)));
+  for (auto _ : st)
+    for (const auto& q : c.queries) benchmark::DoNotOptimize(predict(c.m, q));
+  st.SetItemsProcessed(st.iterations() * static_cast<std::int64_t>(c.queries.size()));
+}
+BENCHMARK(BM_MemoryKdTree)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
+void BM_MemoryLinearScan(benchmark::State& st) {
+  const auto c = memory_case(static_cast<std::size_t>(st.range(0)));
+  for (auto _ : st)
+    for (const auto& q : c.queries) benchmark::DoNotOptimize(predict_linear(c.m, q));
+  st.SetItemsProcessed(st.iterations() * static_cast<std::int64_t>(c.queries.size()));
+}
+BENCHMARK(BM_MemoryLinearScan)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

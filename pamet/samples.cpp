@@ -39,6 +39,13 @@ void validate_weights(const SampleSet& s, const std::vector<double>& w, const ch
   COG_REQUIRE(sum > 0, what << ": weights sum to 0");
 }
 
+std::vector<double> y_column(const SampleSet& s, std::size_t j) {
+  COG_REQUIRE(j < s.dy, "samples: no output axis " << j);
+  std::vector<double> c(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) c[i] = s.y_row(i)[j];
+  return c;
+}
+
 SampleSet subset(const SampleSet& s, const std::vector<std::size_t>& indices) {
   SampleSet out;
   out.dx = s.dx;

@@ -27,6 +27,8 @@ void add_sample(SampleSet& s, const std::vector<double>& x, const std::vector<do
 void validate(const SampleSet& s, const char* what);
 /// Throws cog::InputError unless w has one finite weight ≥ 0 per sample and Σw > 0.
 void validate_weights(const SampleSet& s, const std::vector<double>& w, const char* what);
+/// The values of output axis j (< dy) over all samples.
+std::vector<double> y_column(const SampleSet& s, std::size_t j);
 /// The samples whose indices are listed, in that order (indices must be < s.size()).
 SampleSet subset(const SampleSet& s, const std::vector<std::size_t>& indices);
 

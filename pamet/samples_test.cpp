@@ -22,6 +22,8 @@ TEST(Samples, AddSubsetAndRefusals) {
   EXPECT_EQ(t.x, (std::vector<double>{7, 8, 1, 2}));
   EXPECT_EQ(t.y, (std::vector<double>{9, 3}));
   EXPECT_THROW(subset(s, {3}), InputError);
+  EXPECT_EQ(y_column(s, 0), (std::vector<double>{3, 6, 9}));
+  EXPECT_THROW(y_column(s, 1), InputError);
   // Mismatched dimensions, NaN and empty pairs change nothing.
   EXPECT_THROW(add_sample(s, {1}, {3}), InputError);
   EXPECT_THROW(add_sample(s, {1, 2}, {3, 4}), InputError);

@@ -30,6 +30,18 @@ double variance(const std::vector<double>& x) {
   return s / static_cast<double>(x.size());
 }
 
+double correlation(const std::vector<double>& a, const std::vector<double>& b) {
+  COG_REQUIRE(a.size() == b.size() && a.size() >= 2, "correlation: needs two series of equal length >= 2");
+  const double ma = mean(a), mb = mean(b);  // checks finiteness
+  double sab = 0, saa = 0, sbb = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    sab += (a[i] - ma) * (b[i] - mb);
+    saa += (a[i] - ma) * (a[i] - ma);
+    sbb += (b[i] - mb) * (b[i] - mb);
+  }
+  return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : 0.0;
+}
+
 void validate(const DiagGaussian& g, const char* what) {
   COG_REQUIRE(!g.mean.empty(), what << ": empty Gaussian");
   COG_REQUIRE(g.mean.size() == g.var.size(), what << ": mean and variance sizes differ");

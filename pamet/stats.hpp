@@ -15,6 +15,10 @@ double mean(const std::vector<double>& x);
 /// Population variance (divide by n) of x (non-empty, finite).
 double variance(const std::vector<double>& x);
 
+/// Pearson correlation of two equally long, finite series (≥ 2 values); 0 when either is
+/// constant (no linear relation to measure).
+double correlation(const std::vector<double>& a, const std::vector<double>& b);
+
 /// An axis-aligned (diagonal) Gaussian: per-axis mean and variance (units of the data²).
 struct DiagGaussian {
   std::vector<double> mean;

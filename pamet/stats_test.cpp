@@ -20,6 +20,17 @@ TEST(Stats, MomentsRefuseBadInput) {
   EXPECT_THROW(variance({INFINITY}), InputError);
 }
 
+TEST(Stats, CorrelationByHand) {
+  // a = (1, 2, 3), b = (2, 4, 7): centred (−1, 0, 1) and (−7/3, −1/3, 8/3);
+  // Σab = 5, Σa² = 2, Σb² = 114/9 → r = 5/√(228/9) = 15/√228.
+  EXPECT_NEAR(correlation({1, 2, 3}, {2, 4, 7}), 15 / std::sqrt(228.0), 1e-12);
+  EXPECT_NEAR(correlation({1, 2, 3}, {3, 2, 1}), -1.0, 1e-12);
+  EXPECT_EQ(correlation({1, 2, 3}, {5, 5, 5}), 0.0);
+  EXPECT_THROW(correlation({1, 2}, {1, 2, 3}), InputError);
+  EXPECT_THROW(correlation({1}, {1}), InputError);
+  EXPECT_THROW(correlation({1, NAN}, {1, 2}), InputError);
+}
+
 TEST(Stats, GaussianLogPdfByHand) {
   const DiagGaussian g1{{0.0}, {1.0}};
   EXPECT_NEAR(log_pdf(g1, {0.0}), -0.9189385332046727, 1e-12);  // −½ln(2π)

@@ -33,18 +33,29 @@ void validate(const LooseTransform& t) {
   require_finite(t.w, "loose transform weights");
 }
 
+namespace {
+// z_d(θ_j) for each joint j and digit d (1, cos θ_j, sin θ_j), 3 per joint.
+std::vector<double> digit_values(const std::vector<double>& theta) {
+  std::vector<double> z(3 * theta.size());
+  for (std::size_t j = 0; j < theta.size(); ++j) {
+    z[3 * j] = 1.0;
+    z[3 * j + 1] = std::cos(theta[j]);
+    z[3 * j + 2] = std::sin(theta[j]);
+  }
+  return z;
+}
+}  // namespace
+
 std::vector<double> loose_basis(const std::vector<double>& theta) {
   COG_REQUIRE(!theta.empty() && theta.size() <= 10, "loose transform: 1..10 joint angles");
   require_finite(theta, "loose transform angles");
+  const auto zd = digit_values(theta);
   const std::size_t n = pow3(theta.size());
   std::vector<double> z(n);
   for (std::size_t i = 0; i < n; ++i) {
     double p = 1;
     std::size_t code = i;
-    for (std::size_t j = 0; j < theta.size(); ++j, code /= 3) {
-      const std::size_t digit = code % 3;
-      p *= digit == 0 ? 1.0 : digit == 1 ? std::cos(theta[j]) : std::sin(theta[j]);
-    }
+    for (std::size_t j = 0; j < theta.size(); ++j, code /= 3) p *= zd[3 * j + code % 3];
     z[i] = p;
   }
   return z;
@@ -77,17 +88,15 @@ std::vector<double> jacobian(const LooseTransform& t, const std::vector<double>&
   COG_REQUIRE(theta.size() == t.joints, "loose transform: expected " << t.joints << " angles");
   require_finite(theta, "loose transform angles");
   const std::size_t n = pow3(t.joints);
+  const auto zd = digit_values(theta);
   std::vector<double> jac(t.outputs * t.joints, 0.0);
   for (std::size_t q = 0; q < t.joints; ++q) {
+    // d z_d(θ_q)/dθ_q: 0, −sin, cos.
+    const double dz[3] = {0.0, -zd[3 * q + 2], zd[3 * q + 1]};
     for (std::size_t i = 0; i < n; ++i) {
       double p = 1;
       std::size_t code = i;
-      for (std::size_t j = 0; j < t.joints; ++j, code /= 3) {
-        const std::size_t digit = code % 3;
-        const double c = std::cos(theta[j]), s = std::sin(theta[j]);
-        if (j == q) p *= digit == 0 ? 0.0 : digit == 1 ? -s : c;
-        else p *= digit == 0 ? 1.0 : digit == 1 ? c : s;
-      }
+      for (std::size_t j = 0; j < t.joints; ++j, code /= 3) p *= j == q ? dz[code % 3] : zd[3 * j + code % 3];
       if (p == 0.0) continue;
       for (std::size_t o = 0; o < t.outputs; ++o) jac[o * t.joints + q] += t.w[i * t.outputs + o] * p;
     }

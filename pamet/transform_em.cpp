@@ -85,7 +85,11 @@ bool lifting(const TransformEmParams& p, const TransformEmState& s) { return s.a
 void refit_from_scratch(Approximator& f, const SampleSet& d, const std::vector<double>& gamma,
                         std::vector<double>& pred) {
   Approximator fresh = blank(f);
-  fit(fresh, d, gamma);
+  try {
+    fit(fresh, d, gamma);
+  } catch (const InputError&) {
+    return;  // no fresh start could see every sample: keep the warm one
+  }
   auto fresh_pred = predict_all(fresh, d);
   if (weighted_sse(d, fresh_pred, gamma) < weighted_sse(d, pred, gamma)) {
     f = std::move(fresh);
@@ -109,7 +113,16 @@ std::vector<double> iterate(const TransformEmParams& p, TransformEmState& s, con
   }
   next.noise_var = noise_from(p, next, d, pred, gamma);
   next.share = std::clamp(sg / static_cast<double>(d.size()), p.min_share, kMaxShare);
-  next.converged = !annealed && !s.lik_annealed && s.iterations > 0 && std::abs(ll - s.log_lik) < p.tolerance;
+  if (!annealed) {
+    if (ll > s.best_log_lik + p.tolerance) {
+      next.best_log_lik = ll;
+      next.stalled = 0;
+    } else {
+      next.stalled = s.stalled + 1;
+    }
+  }
+  next.converged = !annealed && !s.lik_annealed && s.iterations > 0 &&
+                   (std::abs(ll - s.log_lik) < p.tolerance || next.stalled >= p.patience);
   next.log_lik = ll;
   next.lik_annealed = annealed;
   next.iterations = s.iterations + 1;
@@ -133,7 +146,8 @@ void reseed(Approximator& f, std::uint64_t seed) {
 }  // namespace
 
 void validate(const TransformEmParams& p) {
-  COG_REQUIRE(p.max_iterations >= 1 && p.restarts >= 1, "transform EM: max_iterations and restarts must be >= 1");
+  COG_REQUIRE(p.max_iterations >= 1 && p.restarts >= 1 && p.patience >= 1,
+              "transform EM: max_iterations, restarts and patience must be >= 1");
   COG_REQUIRE(std::isfinite(p.tolerance) && p.tolerance > 0, "transform EM: tolerance must be > 0");
   COG_REQUIRE(std::isfinite(p.anneal_start) && p.anneal_start >= 0, "transform EM: anneal_start must be >= 0");
   COG_REQUIRE(p.anneal_start == 0 || (std::isfinite(p.anneal_end) && p.anneal_end > 0 && p.anneal_end <= p.anneal_start),
@@ -144,7 +158,7 @@ void validate(const TransformEmParams& p) {
   COG_REQUIRE(std::isfinite(p.box_margin) && p.box_margin >= 0, "transform EM: box_margin must be >= 0");
   COG_REQUIRE(std::isfinite(p.min_share) && p.min_share > 0 && p.min_share < 0.5, "transform EM: min_share must be in (0, 0.5)");
   COG_REQUIRE(std::isfinite(p.good_share) && std::isfinite(p.good_noise) && std::isfinite(p.good_gain) &&
-                  std::isfinite(p.good_samples),
+                  std::isfinite(p.good_samples) && std::isfinite(p.good_share_ratio),
               "transform EM: good-enough thresholds must be finite");
 }
 
@@ -160,7 +174,9 @@ void validate(const TransformEmState& s) {
   }
   COG_REQUIRE(std::isfinite(s.share) && s.share > 0 && s.share < 1, "transform model: share must be in (0, 1)");
   COG_REQUIRE(std::isfinite(s.anneal_sd) && s.anneal_sd >= 0, "transform model: bad annealing ceiling");
-  COG_REQUIRE(std::isfinite(s.log_lik) && std::isfinite(s.gain) && s.iterations >= 0, "transform model: bad EM record");
+  COG_REQUIRE(std::isfinite(s.log_lik) && std::isfinite(s.gain) && s.iterations >= 0 && s.stalled >= 0 &&
+                  !std::isnan(s.best_log_lik),
+              "transform model: bad EM record");
 }
 
 double background_density(const TransformEmState& s) {
@@ -227,25 +243,40 @@ std::vector<double> em_step(const TransformEmParams& p, TransformEmState& s, con
 TransformEmState run_em(const TransformEmParams& p, const Approximator& f, const SampleSet& d) {
   validate(p);
   validate(d, "transform EM samples");
+  const bool sub = p.bootstrap_samples > 0 && d.size() > p.bootstrap_samples;
+  std::vector<std::size_t> spread;
+  if (sub)
+    for (std::size_t k = 0; k < p.bootstrap_samples; ++k) spread.push_back(k * d.size() / p.bootstrap_samples);
+  const SampleSet boot = sub ? subset(d, spread) : d;
   Rng rng(p.seed);
   TransformEmState best;
   double best_ll = -std::numeric_limits<double>::infinity();
   for (int r = 0; r < p.restarts; ++r) {
-    std::vector<double> w0(d.size(), 1.0);
+    std::vector<double> w0(boot.size(), 1.0);
     if (r > 0)
       for (auto& w : w0) w = rng.uniform(0.05, 1.0);
     Approximator g = f;
     reseed(g, p.seed + static_cast<std::uint64_t>(r) * 7919);
-    TransformEmState s = start_em(p, std::move(g), d, w0);
-    require_matching(s, d);
-    auto pred = predict_all(s.f, d);
-    while (!s.converged && s.iterations < p.max_iterations) iterate(p, s, d, pred);
-    score(s, d, pred);
+    TransformEmState s = start_em(p, std::move(g), boot, w0);
+    require_matching(s, boot);
+    auto pred = predict_all(s.f, boot);
+    while (!s.converged && s.iterations < p.max_iterations) iterate(p, s, boot, pred);
+    score(s, boot, pred);
     if (s.log_lik > best_ll) {
       best_ll = s.log_lik;
       best = std::move(s);
     }
   }
+  if (!sub) return best;
+  // The best bootstrap goes on over every sample, its annealing done.
+  best.anneal_sd = 0;
+  best.lik_annealed = true;
+  best.converged = false;
+  best.best_log_lik = -1e300;  // a likelihood over other samples
+  best.stalled = 0;
+  auto pred = predict_all(best.f, d);
+  for (int it = 0; !best.converged && it < p.max_iterations; ++it) iterate(p, best, d, pred);
+  score(best, d, pred);
   return best;
 }
 
@@ -265,7 +296,8 @@ bool good_enough(const TransformEmParams& p, const TransformEmState& s, const Sa
     if (std::sqrt(s.noise_var[j]) > p.good_noise * width(s, j)) return false;
   double sg = 0;
   for (double g : responsibilities(s, held_out)) sg += g;
-  return sg >= p.good_samples && log_lik_gain(s, held_out) >= p.good_gain;
+  return sg >= p.good_samples && sg >= p.good_share_ratio * s.share * static_cast<double>(held_out.size()) &&
+         log_lik_gain(s, held_out) >= p.good_gain;
 }
 
 }  // namespace cog::pamet

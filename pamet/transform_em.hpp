@@ -25,7 +25,9 @@ namespace cog::pamet {
 /// Constants of the transform EM.
 struct TransformEmParams {
   int max_iterations = 80;        // EM iterations per run, ≥ 1
-  double tolerance = 1e-5;        // converged: mean log-likelihood change < this (nats/sample), annealing over
+  double tolerance = 1e-5;        // converged: mean log-likelihood change < this (nats/sample), annealing over,
+  int patience = 8;               // or no gain of more than tolerance on its best for this many iterations
+                                  // (a memory model's leave-one-out E-steps can cycle), ≥ 1
   double anneal_start = 0.15;     // σ ceiling at the first E-step, share of the box width per axis; 0: none
   double anneal_end = 0.01;       // the last ceiling (share of the box width), in (0, anneal_start]
   double anneal_factor = 0.85;    // the ceiling's factor per iteration, in (0, 1)
@@ -33,10 +35,13 @@ struct TransformEmParams {
   double box_margin = 0.05;       // background box = y range widened by this share each side, ≥ 0
   double min_share = 1e-3;        // π is kept in [min_share, 1 − 1e-9], min_share in (0, 0.5)
   int restarts = 3;               // runs from different starts (the first from equal weights), ≥ 1
+  std::size_t bootstrap_samples = 1500;  // restarts run on this many evenly spread samples, the best
+                                         // then goes on (no annealing) on all; 0: all samples
   std::uint64_t seed = 1;         // the restarts' generator
   // The modeller's "good enough" to spawn a transformer, judged on samples held out of the fit:
   double good_share = 0.05;       // π ≥ this
   double good_samples = 20;       // Σγ over the held-out samples ≥ this
+  double good_share_ratio = 0.5;  // and their mean γ ≥ this × π (an f fitted to junk explains less of new data)
   double good_noise = 0.06;       // σ ≤ this share of the box width, each axis
   double good_gain = 0.1;         // held-out mean log-likelihood above the background alone ≥ this (nats/sample)
 };
@@ -54,6 +59,8 @@ struct TransformEmState {
   bool converged = false;
   double log_lik = 0;              // mean log p(y|x) per sample at the last E-step (nats)
   bool lik_annealed = true;        // whether that E-step used the σ ceiling
+  double best_log_lik = -1e300;    // the best un-annealed log_lik so far
+  int stalled = 0;                 // un-annealed iterations since log_lik last beat it by > tolerance
   double gain = 0;                 // log_lik minus the background alone's (nats/sample)
 };
 /// Throws InputError unless consistent (a fitted f, matching sizes, π in (0, 1), σ² > 0, a box).
@@ -74,8 +81,9 @@ TransformEmState start_em(const TransformEmParams& p, Approximator f, const Samp
 /// γ_i it used. Also the refinement step for a model that exists (§6.4). Bad input
 /// throws InputError and leaves s unchanged.
 std::vector<double> em_step(const TransformEmParams& p, TransformEmState& s, const SampleSet& samples);
-/// Bootstraps a model from unlabelled samples: params.restarts runs of EM to convergence
-/// (or max_iterations), the one of highest likelihood. `f` is an unfitted prototype.
+/// Bootstraps a model from unlabelled samples: params.restarts annealed runs of EM to
+/// convergence (or max_iterations) on at most bootstrap_samples of them, the one of highest
+/// likelihood, then EM on all samples to convergence. `f` is an unfitted prototype.
 TransformEmState run_em(const TransformEmParams& p, const Approximator& f, const SampleSet& samples);
 /// Mean log-likelihood of samples under the model minus the background alone's (nats per
 /// sample): how much better than "unrelated" the model explains them.

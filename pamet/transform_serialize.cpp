@@ -133,7 +133,7 @@ std::string to_bytes(const TransformEmState& s) {
   put(w, s.f);
   w.f64(s.share); w.vec(s.noise_var); w.vec(s.box_lo); w.vec(s.box_hi); w.f64(s.anneal_sd);
   w.u32(static_cast<std::uint32_t>(s.iterations)); w.u8(s.converged ? 1 : 0); w.f64(s.log_lik);
-  w.u8(s.lik_annealed ? 1 : 0); w.f64(s.gain);
+  w.u8(s.lik_annealed ? 1 : 0); w.f64(s.gain); w.f64(s.best_log_lik); w.u32(static_cast<std::uint32_t>(s.stalled));
   return w.finish(ModelTag::kTransformEmState);
 }
 
@@ -149,7 +149,10 @@ TransformEmState transform_em_state_from_bytes(std::string_view bytes) {
     const std::uint32_t it = r.u32();
     COG_REQUIRE(it <= 0x7fffffffu, "model bytes: iteration count out of range");
     s.iterations = static_cast<int>(it);
-    s.converged = flag(r); s.log_lik = r.f64(); s.lik_annealed = flag(r); s.gain = r.f64();
+    s.converged = flag(r); s.log_lik = r.f64(); s.lik_annealed = flag(r); s.gain = r.f64(); s.best_log_lik = r.f64();
+    const std::uint32_t stalled = r.u32();
+    COG_REQUIRE(stalled <= 0x7fffffffu, "model bytes: stall count out of range");
+    s.stalled = static_cast<int>(stalled);
     validate(s);
     return s;
   });
