@@ -6,6 +6,7 @@
 
 #include "common/check.hpp"
 #include "common/rng.hpp"
+#include "pamet/transform_fixtures.hpp"
 
 namespace cog::pamet {
 namespace {
@@ -54,24 +55,8 @@ TEST(KinematicApproximator, GazeAndPointByHand) {
   EXPECT_NEAR(y[2], 2.0, 1e-12);
 }
 
-// A Cog-like right arm: three shoulder axes at one point, the elbow, the hand.
-KinematicApprox cog_arm(KinematicOutput out) {
-  KinematicParams p;
-  p.axes = {{0, -1, 0}, {-1, 0, 0}, {0, 0, 1}, {0, -1, 0}};
-  p.output = out;
-  auto a = make_kinematic_approx(p);
-  a.offset = {0.05, -0.02, 0.1, 0.0};
-  a.link = {{0, 0, 0}, {0, 0, 0}, {0, 0, -0.28}, {0, 0.01, -0.30}};
-  a.base_rot = {1.9, 0.4, -0.3};
-  a.base_pos = {-0.34, -0.2, 0.75};  // the hand in view
-  a.focal = 70;
-  a.fitted = true;
-  return a;
-}
-
-std::vector<double> random_pose(Rng& rng) {
-  return {rng.uniform(0.2, 1.4), rng.uniform(0.0, 0.7), rng.uniform(-0.6, 0.6), rng.uniform(0.3, 1.6)};
-}
+using fixtures::cog_arm;
+using fixtures::random_pose;
 
 TEST(KinematicApproximator, JacobianMatchesFiniteDifferences) {
   Rng rng(2);

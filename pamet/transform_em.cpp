@@ -78,10 +78,10 @@ double weighted_sse(const SampleSet& d, const std::vector<double>& pred, const s
 // Whether this iteration's E-step is the last under the ceiling.
 bool lifting(const TransformEmParams& p, const TransformEmState& s) { return s.anneal_sd <= p.anneal_end * (1 + 1e-9); }
 
-// When the ceiling lifts, the responsibilities have found the tracking samples: f fitted
-// afresh on them (the kinematic model's random starts) replaces the warm-started f if it
-// fits them better. The warm start was dragged through the junk and can sit in a nearby
-// local optimum (a mirrored elbow, 4 px off in a test where the fresh fit is 0.2 px off).
+// Once annealed, the responsibilities have found the tracking samples: f fitted afresh on
+// them (the kinematic model's random starts) replaces the warm-started f if it fits them
+// better. The warm start was dragged through the junk and can sit in a nearby local
+// optimum (4 px off in a test where the fresh fit is 0.2 px off).
 void refit_from_scratch(Approximator& f, const SampleSet& d, const std::vector<double>& gamma,
                         std::vector<double>& pred) {
   Approximator fresh = blank(f);
@@ -109,7 +109,6 @@ std::vector<double> iterate(const TransformEmParams& p, TransformEmState& s, con
   if (sg > 0) {
     fit(next.f, d, gamma);
     pred = predict_all(next.f, d);
-    if (annealed && lifting(p, s)) refit_from_scratch(next.f, d, gamma, pred);
   }
   next.noise_var = noise_from(p, next, d, pred, gamma);
   next.share = std::clamp(sg / static_cast<double>(d.size()), p.min_share, kMaxShare);
@@ -248,8 +247,10 @@ TransformEmState run_em(const TransformEmParams& p, const Approximator& f, const
   if (sub)
     for (std::size_t k = 0; k < p.bootstrap_samples; ++k) spread.push_back(k * d.size() / p.bootstrap_samples);
   const SampleSet boot = sub ? subset(d, spread) : d;
+  // Restarts: each annealed to the last ceiling; the one of highest likelihood goes on.
   Rng rng(p.seed);
   TransformEmState best;
+  std::vector<double> best_pred;
   double best_ll = -std::numeric_limits<double>::infinity();
   for (int r = 0; r < p.restarts; ++r) {
     std::vector<double> w0(boot.size(), 1.0);
@@ -260,13 +261,21 @@ TransformEmState run_em(const TransformEmParams& p, const Approximator& f, const
     TransformEmState s = start_em(p, std::move(g), boot, w0);
     require_matching(s, boot);
     auto pred = predict_all(s.f, boot);
-    while (!s.converged && s.iterations < p.max_iterations) iterate(p, s, boot, pred);
+    while (s.anneal_sd > 0 && s.iterations < p.max_iterations) iterate(p, s, boot, pred);
     score(s, boot, pred);
     if (s.log_lik > best_ll) {
       best_ll = s.log_lik;
       best = std::move(s);
+      best_pred = std::move(pred);
     }
   }
+  // Its f afresh on its responsibilities, then EM to convergence.
+  std::vector<double> gamma;
+  expect(best, boot, best_pred, best.noise_var, gamma);
+  refit_from_scratch(best.f, boot, gamma, best_pred);
+  best.lik_annealed = true;
+  while (!best.converged && best.iterations < p.max_iterations) iterate(p, best, boot, best_pred);
+  score(best, boot, best_pred);
   if (!sub) return best;
   // The best bootstrap goes on over every sample, its annealing done.
   best.anneal_sd = 0;

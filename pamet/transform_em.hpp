@@ -10,9 +10,10 @@
 // about as well as the box does, and π → 1). So the E-steps of a bootstrap use σ no larger
 // than a ceiling that starts at a share of the box and shrinks each iteration to an end
 // share: samples far from f are background from the start, f is refitted to the ones near
-// it and, as the ceiling closes, locks on to the samples that share one function. Then
-// the ceiling is lifted and EM runs to convergence; restarts keep the run of highest
-// likelihood.
+// it and, as the ceiling closes, locks on to the samples that share one function. Of
+// several such annealed restarts the one of highest likelihood goes on: f is fitted afresh
+// on its responsibilities (a warm start dragged through the junk can sit in a nearby local
+// optimum), the ceiling is lifted and EM runs to convergence.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -34,7 +35,7 @@ struct TransformEmParams {
   double noise_floor = 1e-6;      // least σ per axis, share of the box width, > 0
   double box_margin = 0.05;       // background box = y range widened by this share each side, ≥ 0
   double min_share = 1e-3;        // π is kept in [min_share, 1 − 1e-9], min_share in (0, 0.5)
-  int restarts = 3;               // runs from different starts (the first from equal weights), ≥ 1
+  int restarts = 6;               // annealed runs from different starts (the first from equal weights), ≥ 1
   std::size_t bootstrap_samples = 1500;  // restarts run on this many evenly spread samples, the best
                                          // then goes on (no annealing) on all; 0: all samples
   std::uint64_t seed = 1;         // the restarts' generator
@@ -78,12 +79,13 @@ std::vector<double> responsibilities(const TransformEmState& s, const SampleSet&
 TransformEmState start_em(const TransformEmParams& p, Approximator f, const SampleSet& samples,
                           const std::vector<double>& w0);
 /// One EM iteration (E-step under the current σ ceiling, M-step, ceiling shrinks); returns the
-/// γ_i it used. Also the refinement step for a model that exists (§6.4). Bad input
-/// throws InputError and leaves s unchanged.
+/// γ_i it used. The refinement step for a model that exists (§6.4); a bootstrap is run_em.
+/// Bad input throws InputError and leaves s unchanged.
 std::vector<double> em_step(const TransformEmParams& p, TransformEmState& s, const SampleSet& samples);
-/// Bootstraps a model from unlabelled samples: params.restarts annealed runs of EM to
-/// convergence (or max_iterations) on at most bootstrap_samples of them, the one of highest
-/// likelihood, then EM on all samples to convergence. `f` is an unfitted prototype.
+/// Bootstraps a model from unlabelled samples: params.restarts annealed runs on at most
+/// bootstrap_samples of them; the one of highest likelihood is refitted afresh on its
+/// responsibilities and goes on to convergence, then over all samples. `f` is an unfitted
+/// prototype.
 TransformEmState run_em(const TransformEmParams& p, const Approximator& f, const SampleSet& samples);
 /// Mean log-likelihood of samples under the model minus the background alone's (nats per
 /// sample): how much better than "unrelated" the model explains them.

@@ -6,6 +6,8 @@
 
 #include "common/check.hpp"
 #include "common/rng.hpp"
+#include "pamet/serialize.hpp"
+#include "pamet/transform_fixtures.hpp"
 
 namespace cog::pamet {
 namespace {
@@ -60,18 +62,7 @@ TEST(TransformEm, OneStepByHand) {
 
 // The eye-arm problem in miniature: a Cog-like arm seen by a camera (pixels), and a share
 // of the samples replaced by a tracker locked on other things anywhere in the image.
-KinematicApprox cog_arm() {
-  KinematicParams p;
-  p.axes = {{0, -1, 0}, {-1, 0, 0}, {0, 0, 1}, {0, -1, 0}};
-  auto a = make_kinematic_approx(p);
-  a.offset = {0.05, -0.02, 0.1, 0.0};
-  a.link = {{0, 0, 0}, {0, 0, 0}, {0, 0, -0.28}, {0, 0.01, -0.30}};
-  a.base_rot = {1.9, 0.4, -0.3};
-  a.base_pos = {-0.34, -0.2, 0.75};  // the hand in view
-  a.focal = 70;
-  a.fitted = true;
-  return a;
-}
+using fixtures::cog_arm;
 
 struct Data {
   SampleSet s;
@@ -82,8 +73,7 @@ Data eye_arm(std::uint64_t seed, int n, double junk, double noise_px = 1.0) {
   Rng rng(seed);
   Data d;
   for (int i = 0; i < n; ++i) {
-    const std::vector<double> x{rng.uniform(0.2, 1.4), rng.uniform(0.0, 0.7), rng.uniform(-0.6, 0.6),
-                                rng.uniform(0.3, 1.6)};
+    const auto x = fixtures::random_pose(rng);
     auto y = predict(truth, x);
     const bool tr = rng.uniform() >= junk;
     if (tr) for (double& v : y) v += noise_px * rng.normal();
@@ -123,6 +113,32 @@ TEST(TransformEm, ConvergesThroughEightyPercentJunkWithTheKinematicModel) {
     EXPECT_GT(right / 1500.0, 0.97) << seed;
     EXPECT_TRUE(good_enough(p, s, eye_arm(seed + 50, 300, 0.8).s)) << seed;
   }
+}
+
+TEST(TransformEm, AnnealingIsWhatMakesItLockOn) {
+  // The thesis' EM "could not be made to converge properly". Plain EM from a fit to all
+  // samples (no σ ceiling, hence no fresh refit either) gets near the arm and stops a few
+  // pixels off in most of these seeds; annealed, every one finds it. One run each.
+  double plain = 0, annealed = 0;
+  for (std::uint64_t seed : {1, 2, 3, 4}) {
+    const auto d = eye_arm(seed, 1500, 0.8);
+    TransformEmParams p;
+    p.restarts = 1;
+    const double a = clean_rms(run_em(p, make_kinematic_approx(cog_arm().params), d.s).f, seed + 100);
+    EXPECT_LT(a, 0.5) << seed;
+    annealed += a / 4;
+    p.anneal_start = 0;
+    plain += clean_rms(run_em(p, make_kinematic_approx(cog_arm().params), d.s).f, seed + 100) / 4;
+  }
+  EXPECT_GT(plain, 4 * annealed);
+}
+
+TEST(TransformEm, SameSamplesSameModelBitForBit) {
+  const auto d = eye_arm(5, 600, 0.5);
+  const TransformEmParams p;
+  for (const Approximator& f : std::vector<Approximator>{make_memory_approx(MemoryParams{}), make_loose_approx(LooseParams{}),
+                                                          make_kinematic_approx(cog_arm().params)})
+    EXPECT_EQ(to_bytes(run_em(p, f, d.s)), to_bytes(run_em(p, f, d.s))) << kind_name(f);
 }
 
 TEST(TransformEm, NoRelationIsNotGoodEnough) {

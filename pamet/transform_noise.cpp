@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <ostream>
 
 #include "common/check.hpp"
 #include "common/svg_plot.hpp"
@@ -121,12 +122,13 @@ TransformNoiseParams transform_noise_params(bool fast, std::uint64_t seed) {
   return p;
 }
 
-nlohmann::json run_transform_noise(const TransformNoiseParams& p, const std::string& out_dir) {
+nlohmann::json run_transform_noise(const TransformNoiseParams& p, const std::string& out_dir, std::ostream* progress) {
   index_of(p.junk_shares, 0.0);
   const std::size_t at80 = index_of(p.junk_shares, 0.8);
   COG_REQUIRE(p.recording.recordings >= 2, kName << ": cross-validation needs >= 2 recordings");
   const EyeArmRecording rec = record_eye_arm(p.recording);
   const SampleSet& clean = rec.pairs;
+  if (progress) *progress << kName << ": " << clean.size() << " pairs in " << rec.robot_s << " robot-s" << std::endl;
   const std::size_t folds = p.recording.recordings;
   const std::size_t tested = p.folds_evaluated == 0 ? folds : std::min(p.folds_evaluated, folds);
   // Per fold: the clean split, the memory model's σ.
@@ -177,6 +179,13 @@ nlohmann::json run_transform_noise(const TransformNoiseParams& p, const std::str
         plain_cells[names[m]][si].rms.push_back(pq.rms);
         plain_cells[names[m]][si].corr.push_back(pq.corr);
       }
+    }
+    if (progress) {
+      *progress << kName << ": junk " << 100 * p.junk_shares[si] << " %";
+      for (const auto& n : names)
+        *progress << "; " << n << " rms " << mean_sd(em_cells[n][si].rms).mean << " px, corr "
+                  << mean_sd(em_cells[n][si].corr).mean;
+      *progress << std::endl;
     }
   }
   nlohmann::json j;
@@ -231,7 +240,7 @@ nlohmann::json run_transform_noise(const TransformNoiseParams& p, const std::str
 }
 
 nlohmann::json transform_noise_experiment(const ExperimentContext& ctx) {
-  auto j = run_transform_noise(transform_noise_params(ctx.fast, ctx.seed), ctx.out_dir);
+  auto j = run_transform_noise(transform_noise_params(ctx.fast, ctx.seed), ctx.out_dir, ctx.progress);
   j["fast"] = ctx.fast;
   return j;
 }

@@ -8,6 +8,7 @@
 // recording. Each approximator is trained two ways: the unsupervised transform EM
 // (transform_em.hpp, what the modeller does) and plain regression on every sample (the
 // thesis' figures).
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -37,8 +38,10 @@ struct TransformNoiseParams {
 /// folds) or the fast one for the test suite (10 × 150 pairs at 10 Hz, junk 0 and 80 %,
 /// the first four folds), for a seed.
 TransformNoiseParams transform_noise_params(bool fast, std::uint64_t seed);
-/// Runs it; figures under out_dir/transform-noise/. Returns the JSON of the experiment.
-nlohmann::json run_transform_noise(const TransformNoiseParams& p, const std::string& out_dir);
+/// Runs it; figures under out_dir/transform-noise/, a line per junk share on `progress` (if
+/// given). Returns the JSON of the experiment.
+nlohmann::json run_transform_noise(const TransformNoiseParams& p, const std::string& out_dir,
+                                   std::ostream* progress = nullptr);
 /// The registered experiment (ctx: seed, fast, out_dir).
 nlohmann::json transform_noise_experiment(const ExperimentContext& ctx);
 /// Adds `transform-noise` to the registry.
