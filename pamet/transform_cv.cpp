@@ -46,6 +46,16 @@ std::vector<bool> replace_with_junk(SampleSet& s, const std::vector<double>& t, 
   return tracking;
 }
 
+void clip_to_box(std::vector<double>& pred, const std::vector<double>& lo, const std::vector<double>& hi) {
+  COG_REQUIRE(!lo.empty() && lo.size() == hi.size() && pred.size() % lo.size() == 0,
+              "clip: box and predictions do not match");
+  for (std::size_t i = 0; i < pred.size(); ++i) {
+    const std::size_t j = i % lo.size();
+    COG_REQUIRE(lo[j] <= hi[j], "clip: box needs lo <= hi");
+    pred[i] = std::clamp(pred[i], lo[j], hi[j]);
+  }
+}
+
 FitQuality fit_quality(const std::vector<double>& pred, const SampleSet& test) {
   validate(test, "fit quality test set");
   COG_REQUIRE(pred.size() == test.y.size(), "fit quality: " << pred.size() << " predictions for " << test.y.size() << " values");

@@ -33,6 +33,9 @@ struct FitQuality {
   double rms = 0;   // √(mean over samples and axes of (ŷ − y)²) (units of y)
   double corr = 0;  // mean over axes of Pearson r(ŷ, y)
 };
+/// Clips predictions (N·dy, row-major) into the box lo..hi per axis: an estimate off the
+/// image is scored at its nearest edge (a chain passing near the camera can put it at 10⁷ px).
+void clip_to_box(std::vector<double>& pred, const std::vector<double>& lo, const std::vector<double>& hi);
 /// Quality of predictions `pred` (N·dy, row-major) against the test set's y.
 FitQuality fit_quality(const std::vector<double>& pred, const SampleSet& test);
 

@@ -85,6 +85,10 @@ TEST(TransformCv, QualityByHand) {
   // Σab = 14/3 + 1/3 + 8 = 13, Σa² = 14, Σb² = 114/9 → 13/√(14·114/9) = 39/√1596.
   EXPECT_NEAR(q.corr, (0.5 + 39 / std::sqrt(1596.0)) / 2, 1e-12);
   EXPECT_THROW(fit_quality({1, 2}, test), InputError);
+  std::vector<double> wild{-5, 300, 64, 1e7};
+  clip_to_box(wild, {0, 0}, {128, 128});
+  EXPECT_EQ(wild, (std::vector<double>{0, 128, 64, 128}));
+  EXPECT_THROW(clip_to_box(wild, {0}, {128, 1}), InputError);
   const auto ms = mean_sd({1, 2, 3, 4});
   EXPECT_DOUBLE_EQ(ms.mean, 2.5);
   EXPECT_NEAR(ms.sd, std::sqrt(5.0 / 3.0), 1e-12);

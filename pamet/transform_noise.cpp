@@ -76,6 +76,13 @@ nlohmann::json curve(const std::vector<Cell>& cells, bool em) {
   return j;
 }
 
+// RMS and correlation on the clean held-out recording, estimates clipped to the image.
+FitQuality quality(const TransformNoiseParams& p, const Approximator& f, const SampleSet& test) {
+  auto pred = predict_all(f, test);
+  clip_to_box(pred, p.junk.lo, p.junk.hi);
+  return fit_quality(pred, test);
+}
+
 std::size_t index_of(const std::vector<double>& v, double x) {
   for (std::size_t i = 0; i < v.size(); ++i)
     if (std::abs(v[i] - x) < 1e-9) return i;
@@ -166,7 +173,7 @@ nlohmann::json run_transform_noise(const TransformNoiseParams& p, const std::str
       for (std::size_t m = 0; m < names.size(); ++m) {
         const auto st = run_em(p.em, a.prototypes[m], train.train);
         Cell& e = em_cells[names[m]][si];
-        const auto q = fit_quality(predict_all(st.f, test), test);
+        const auto q = quality(p, st.f, test);
         e.rms.push_back(q.rms);
         e.corr.push_back(q.corr);
         e.share.push_back(st.share);
@@ -175,7 +182,7 @@ nlohmann::json run_transform_noise(const TransformNoiseParams& p, const std::str
         e.good += good_enough(p.em, st, train.test) ? 1 : 0;  // held out as the modeller has it, junk and all
         Approximator plain = a.prototypes[m];
         fit(plain, train.train, std::vector<double>(train.train.size(), 1.0));
-        const auto pq = fit_quality(predict_all(plain, test), test);
+        const auto pq = quality(p, plain, test);
         plain_cells[names[m]][si].rms.push_back(pq.rms);
         plain_cells[names[m]][si].corr.push_back(pq.corr);
       }
