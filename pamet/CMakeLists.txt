@@ -2,7 +2,7 @@
 cog_library(cog_pamet SOURCES
   stats.cpp reward.cpp mover.cpp mover_modeller.cpp controller.cpp action_model.cpp actor.cpp
   trigger_model.cpp emotion.cpp age.cpp transform.cpp serialize.cpp names.cpp figures.cpp
-  samples.cpp memory_approximator.cpp loose_approximator.cpp kinematic_approximator.cpp approximator.cpp
+  samples.cpp memory_approximator.cpp loose_approximator.cpp kinematic_chain.cpp kinematic_approximator.cpp approximator.cpp
   transform_em.cpp transform_controller.cpp transform_serialize.cpp transform_cv.cpp
   DEPS cog_common Eigen3::Eigen)
 
