@@ -58,7 +58,8 @@ double label_accuracy(const std::vector<double>& gamma, const std::vector<bool>&
 
 nlohmann::json curve(const std::vector<Cell>& cells, bool em) {
   nlohmann::json j;
-  for (const char* key : {"rms_px", "rms_px_sd", "corr", "corr_sd"}) j[key] = nlohmann::json::array();
+  for (const char* key : {"rms_px", "rms_px_sd", "corr", "corr_sd", "rms_px_folds", "corr_folds"})
+    j[key] = nlohmann::json::array();
   if (em)
     for (const char* key : {"share", "label_accuracy", "converged", "good_enough"}) j[key] = nlohmann::json::array();
   for (const Cell& c : cells) {
@@ -67,6 +68,8 @@ nlohmann::json curve(const std::vector<Cell>& cells, bool em) {
     j["rms_px_sd"].push_back(r.sd);
     j["corr"].push_back(q.mean);
     j["corr_sd"].push_back(q.sd);
+    j["rms_px_folds"].push_back(c.rms);
+    j["corr_folds"].push_back(c.corr);
     if (!em) continue;
     j["share"].push_back(mean_sd(c.share).mean);
     j["label_accuracy"].push_back(mean_sd(c.accuracy).mean);
@@ -123,7 +126,7 @@ TransformNoiseParams transform_noise_params(bool fast, std::uint64_t seed) {
   } else {
     p.recording.samples = 2000;
     p.recording.frame_stride = 2;
-    for (int k = 0; k <= 9; ++k) p.junk_shares.push_back(0.1 * k);
+    for (int k = 0; k <= 9; ++k) p.junk_shares.push_back(k / 10.0);
   }
   p.memory_sigmas = {0.04, 0.07, 0.1, 0.15, 0.25};
   return p;
