@@ -4,6 +4,7 @@
 #include "devices/modules/devices_kinds.hpp"
 #include "meso/experiments.hpp"
 #include "pamet/modules/kinds.hpp"
+#include "pamet/transform_noise.hpp"
 #include "scenarios/experiments.hpp"
 #include "scenarios/trainer_module.hpp"
 #include "perception/modules/perception_kinds.hpp"
@@ -23,6 +24,7 @@ void register_all_experiments(ExperimentRegistry& reg) {
   register_meso_experiments(reg);
   perception::register_perception_experiments(reg);
   pamet::register_pamet_experiments(reg);
+  pamet::register_transform_experiments(reg);
 }
 
 }  // namespace cog::apps

@@ -9,53 +9,6 @@
 
 namespace cog::pamet {
 
-void validate(const MemoryTransform& t) {
-  COG_REQUIRE(std::isfinite(t.sigma) && t.sigma > 0, "memory transform: sigma must be > 0");
-  COG_REQUIRE(!t.xs.empty() && t.xs.size() == t.ys.size(), "memory transform: needs equal, non-zero sample counts");
-  const std::size_t dx = t.xs.front().size(), dy = t.ys.front().size();
-  COG_REQUIRE(dx > 0 && dy > 0, "memory transform: zero-dimensional samples");
-  for (std::size_t i = 0; i < t.xs.size(); ++i) {
-    COG_REQUIRE(t.xs[i].size() == dx && t.ys[i].size() == dy, "memory transform: ragged samples");
-    require_finite(t.xs[i], "memory transform x");
-    require_finite(t.ys[i], "memory transform y");
-  }
-}
-
-void add_sample(MemoryTransform& t, const std::vector<double>& x, const std::vector<double>& y) {
-  COG_REQUIRE(!x.empty() && !y.empty(), "memory transform: empty sample");
-  require_finite(x, "memory transform x");
-  require_finite(y, "memory transform y");
-  if (!t.xs.empty())
-    COG_REQUIRE(x.size() == t.xs.front().size() && y.size() == t.ys.front().size(),
-                "memory transform: sample dimensions differ from earlier samples");
-  t.xs.push_back(x);
-  t.ys.push_back(y);
-}
-
-std::vector<double> estimate(const MemoryTransform& t, const std::vector<double>& x) {
-  validate(t);
-  COG_REQUIRE(x.size() == t.xs.front().size(), "memory transform: query has wrong dimension");
-  require_finite(x, "memory transform query");
-  std::vector<double> d2(t.xs.size());
-  double dmin = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < t.xs.size(); ++i) {
-    double s = 0;
-    for (std::size_t k = 0; k < x.size(); ++k) s += (x[k] - t.xs[i][k]) * (x[k] - t.xs[i][k]);
-    d2[i] = s;
-    dmin = std::min(dmin, s);
-  }
-  const double inv = 1.0 / (2 * t.sigma * t.sigma);
-  std::vector<double> y(t.ys.front().size(), 0.0);
-  double wsum = 0;
-  for (std::size_t i = 0; i < t.xs.size(); ++i) {
-    const double w = std::exp(-(d2[i] - dmin) * inv);  // the shift cancels in the ratio
-    wsum += w;
-    for (std::size_t k = 0; k < y.size(); ++k) y[k] += w * t.ys[i][k];
-  }
-  for (double& v : y) v /= wsum;
-  return y;
-}
-
 namespace {
 std::size_t pow3(std::size_t n) {
   std::size_t r = 1;
@@ -80,18 +33,29 @@ void validate(const LooseTransform& t) {
   require_finite(t.w, "loose transform weights");
 }
 
+namespace {
+// z_d(θ_j) for each joint j and digit d (1, cos θ_j, sin θ_j), 3 per joint.
+std::vector<double> digit_values(const std::vector<double>& theta) {
+  std::vector<double> z(3 * theta.size());
+  for (std::size_t j = 0; j < theta.size(); ++j) {
+    z[3 * j] = 1.0;
+    z[3 * j + 1] = std::cos(theta[j]);
+    z[3 * j + 2] = std::sin(theta[j]);
+  }
+  return z;
+}
+}  // namespace
+
 std::vector<double> loose_basis(const std::vector<double>& theta) {
   COG_REQUIRE(!theta.empty() && theta.size() <= 10, "loose transform: 1..10 joint angles");
   require_finite(theta, "loose transform angles");
+  const auto zd = digit_values(theta);
   const std::size_t n = pow3(theta.size());
   std::vector<double> z(n);
   for (std::size_t i = 0; i < n; ++i) {
     double p = 1;
     std::size_t code = i;
-    for (std::size_t j = 0; j < theta.size(); ++j, code /= 3) {
-      const std::size_t digit = code % 3;
-      p *= digit == 0 ? 1.0 : digit == 1 ? std::cos(theta[j]) : std::sin(theta[j]);
-    }
+    for (std::size_t j = 0; j < theta.size(); ++j, code /= 3) p *= zd[3 * j + code % 3];
     z[i] = p;
   }
   return z;
@@ -124,17 +88,15 @@ std::vector<double> jacobian(const LooseTransform& t, const std::vector<double>&
   COG_REQUIRE(theta.size() == t.joints, "loose transform: expected " << t.joints << " angles");
   require_finite(theta, "loose transform angles");
   const std::size_t n = pow3(t.joints);
+  const auto zd = digit_values(theta);
   std::vector<double> jac(t.outputs * t.joints, 0.0);
   for (std::size_t q = 0; q < t.joints; ++q) {
+    // d z_d(θ_q)/dθ_q: 0, −sin, cos.
+    const double dz[3] = {0.0, -zd[3 * q + 2], zd[3 * q + 1]};
     for (std::size_t i = 0; i < n; ++i) {
       double p = 1;
       std::size_t code = i;
-      for (std::size_t j = 0; j < t.joints; ++j, code /= 3) {
-        const std::size_t digit = code % 3;
-        const double c = std::cos(theta[j]), s = std::sin(theta[j]);
-        if (j == q) p *= digit == 0 ? 0.0 : digit == 1 ? -s : c;
-        else p *= digit == 0 ? 1.0 : digit == 1 ? c : s;
-      }
+      for (std::size_t j = 0; j < t.joints; ++j, code /= 3) p *= j == q ? dz[code % 3] : zd[3 * j + code % 3];
       if (p == 0.0) continue;
       for (std::size_t o = 0; o < t.outputs; ++o) jac[o * t.joints + q] += t.w[i * t.outputs + o] * p;
     }
