@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "actors/sequence_tally.hpp"
 #include "common/check.hpp"
 #include "messages/payloads.pb.h"
 
@@ -254,6 +255,82 @@ ModuleDecl declare_age(const msg::ModuleSpec& s) {
   return d;
 }
 
+// ---------------------------------------------------------------- sequence
+// The next number is kept in parameter memory: a restarted body goes on from it.
+class SequenceBody : public Body {
+ public:
+  void start(BodyContext& ctx) override {
+    out_ = ctx.port("STATE.out");
+    next_ = read_double_param(ctx.params(), 0.0);
+  }
+  void on_tick(BodyContext& ctx) override {
+    ctx.emit(out_, make_payload(make_vector(ctx.now(), {next_})));
+    next_ += 1;
+    ctx.save_params(write_double_param(next_));
+    ctx.set_status("next=" + std::to_string(static_cast<std::uint64_t>(next_)));
+  }
+
+ private:
+  double next_ = 0;
+  std::size_t out_ = 0;
+};
+
+ModuleDecl declare_sequence(const msg::ModuleSpec& s) {
+  const double rate = param_double(s, "rate", 50.0);
+  COG_REQUIRE(rate > 0 && rate <= 10000, s.name() << ": rate must be in (0, 10000] Hz, got " << rate);
+  ModuleDecl d;
+  d.ports.push_back(outport("STATE.out", vector_type(1, {"seq"})));
+  d.rate_hz = rate;
+  return d;
+}
+
+// ---------------------------------------------------------- sequence_check
+// Values that are not whole numbers in [0, 2^53] are ignored (counted as refused).
+class SequenceCheckBody : public Body {
+ public:
+  void start(BodyContext& ctx) override {
+    in_ = ctx.port("STATE.in");
+    out_ = ctx.port("STATE.stats");
+    const auto kept = read_vector_param(ctx.params());
+    if (kept.size() == SequenceTally::Counts{}.size() + 1) {
+      SequenceTally::Counts c;
+      for (std::size_t i = 0; i < c.size(); ++i) c[i] = static_cast<std::uint64_t>(kept[i]);
+      tally_ = SequenceTally::resume(c);
+      refused_ = static_cast<std::uint64_t>(kept.back());
+    }
+    report(ctx);
+  }
+  void on_input(BodyContext& ctx, std::size_t port) override {
+    double t;
+    std::vector<double> v;
+    if (port != in_ || !payload_values(ctx.take(port), t, v)) return;
+    if (v.size() == 1 && v[0] >= 0 && v[0] <= 9007199254740992.0 && v[0] == std::floor(v[0]))
+      tally_.see(static_cast<std::uint64_t>(v[0]));
+    else
+      ++refused_;
+    std::vector<double> kept;
+    for (auto c : tally_.counts()) kept.push_back(static_cast<double>(c));
+    kept.push_back(static_cast<double>(refused_));
+    ctx.save_params(write_vector_param(kept));
+    report(ctx);
+    kept.pop_back();
+    ctx.emit(out_, make_payload(make_vector(t, kept)));
+  }
+
+ private:
+  void report(BodyContext& ctx) { ctx.set_status(tally_.summary() + " refused=" + std::to_string(refused_)); }
+  SequenceTally tally_;
+  std::uint64_t refused_ = 0;
+  std::size_t in_ = 0, out_ = 0;
+};
+
+ModuleDecl declare_sequence_check(const msg::ModuleSpec&) {
+  ModuleDecl d;
+  d.ports.push_back(inport("STATE.in", vector_type(1, {"seq"})));
+  d.ports.push_back(outport("STATE.stats", vector_type(5, {"received", "lost", "duplicated", "reordered", "highest"})));
+  return d;
+}
+
 template <class B>
 ModuleKind kind(std::string name, std::string desc, ModuleDecl (*declare)(const msg::ModuleSpec&)) {
   return ModuleKind{std::move(name), std::move(desc), declare,
@@ -273,6 +350,9 @@ void register_generic_kinds(KindRegistry& reg) {
   reg.add(kind<AccumulatorBody>("accumulator", "running sum kept in parameter memory", declare_accumulator));
   reg.add(kind<RecorderBody>("recorder", "writes port streams to a file", declare_recorder));
   reg.add(kind<AgeBody>("age", "the robot's age in days, broadcast each robot-second", declare_age));
+  reg.add(kind<SequenceBody>("sequence", "numbers 0, 1, 2, ... at a fixed rate (loss accounting)", declare_sequence));
+  reg.add(kind<SequenceCheckBody>("sequence_check", "counts received, lost, duplicated, reordered numbers",
+                                  declare_sequence_check));
 }
 
 std::vector<msg::ModuleSpec> example_network_modules() {

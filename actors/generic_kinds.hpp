@@ -8,6 +8,10 @@
 //   age          the robot's age in days on STATE.age each robot-second; rate = days of
 //                age per day of robot time; CTL.adjust (Vector[1], days) adds or removes
 //                an interval; age kept in parameter memory
+//   sequence     source: STATE.out = 0, 1, 2, ... (Vector[1]) at rate Hz; the next number
+//                kept in parameter memory
+//   sequence_check  STATE.in numbers → status and STATE.stats = received, lost, duplicated,
+//                reordered, highest (actors/sequence_tally.hpp); counts kept in parameter memory
 #include "actors/module_kind.hpp"
 
 namespace cog::actors {
