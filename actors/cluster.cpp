@@ -1,16 +1,8 @@
 #include "actors/cluster.hpp"
 
-#include <caf/openssl/all.hpp>
 #include <google/protobuf/io/tokenizer.h>
 #include <google/protobuf/text_format.h>
-#include <openssl/err.h>
-#include <openssl/pem.h>
-#include <openssl/x509.h>
-#include <openssl/x509_vfy.h>
 
-#include <unistd.h>
-
-#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -73,70 +65,9 @@ const msg::RackNode& rack_node(const msg::Rack& rack, const std::string& name) {
   throw InputError("no node '" + name + "' in the rack (nodes: " + known + ")");
 }
 
-// ---------------------------------------------------------------- TLS ----
-
-std::string openssl_error() {
-  std::string s;
-  while (auto e = ERR_get_error()) {
-    char buf[256];
-    ERR_error_string_n(e, buf, sizeof buf);
-    s += (s.empty() ? "" : "; ") + std::string(buf);
-  }
-  return s.empty() ? "no detail" : s;
-}
-
-namespace {
-
-// Opens a PEM file or throws one line naming it.
-std::unique_ptr<BIO, decltype(&BIO_free)> open_pem(const std::string& path, const std::string& what) {
-  std::ifstream probe(path);
-  COG_REQUIRE(probe, "cannot read " << what << " '" << path << "'");
-  std::unique_ptr<BIO, decltype(&BIO_free)> bio(BIO_new_file(path.c_str(), "r"), BIO_free);
-  COG_REQUIRE(bio, "cannot read " << what << " '" << path << "'");
-  return bio;
-}
-
-std::unique_ptr<X509, decltype(&X509_free)> read_cert(const std::string& path, const std::string& what) {
-  auto bio = open_pem(path, what);
-  std::unique_ptr<X509, decltype(&X509_free)> x(PEM_read_bio_X509(bio.get(), nullptr, nullptr, nullptr), X509_free);
-  COG_REQUIRE(x, what << " '" << path << "' is not a PEM certificate (" << openssl_error() << ")");
-  return x;
-}
-
-}  // namespace
-
-TlsFiles load_tls(const std::string& dir, const std::string& name) {
-  COG_REQUIRE(!dir.empty(), "--certs needs a cluster directory (made by `cog cluster init`)");
-  COG_REQUIRE(std::filesystem::is_directory(dir) && access(dir.c_str(), R_OK | X_OK) == 0,
-              "cannot read cluster directory '" << dir << "' (make one with `cog cluster init`)");
-  TlsFiles f{dir + "/ca.pem", dir + "/" + name + ".pem", dir + "/" + name + ".key"};
-  ERR_clear_error();
-  auto ca = read_cert(f.ca, "cluster CA certificate");
-  auto cert = read_cert(f.cert, "certificate of '" + name + "'");
-  auto kbio = open_pem(f.key, "key of '" + name + "'");
-  std::unique_ptr<EVP_PKEY, decltype(&EVP_PKEY_free)> key(PEM_read_bio_PrivateKey(kbio.get(), nullptr, nullptr, nullptr),
-                                                          EVP_PKEY_free);
-  COG_REQUIRE(key, "key of '" << name << "' '" << f.key << "' is not a PEM private key (" << openssl_error() << ")");
-  COG_REQUIRE(X509_check_private_key(cert.get(), key.get()) == 1,
-              "key '" << f.key << "' does not belong to certificate '" << f.cert << "'");
-  std::unique_ptr<X509_STORE, decltype(&X509_STORE_free)> store(X509_STORE_new(), X509_STORE_free);
-  std::unique_ptr<X509_STORE_CTX, decltype(&X509_STORE_CTX_free)> ctx(X509_STORE_CTX_new(), X509_STORE_CTX_free);
-  COG_CHECK(store && ctx && X509_STORE_add_cert(store.get(), ca.get()) == 1, "OpenSSL: " << openssl_error());
-  COG_CHECK(X509_STORE_CTX_init(ctx.get(), store.get(), cert.get(), nullptr) == 1, "OpenSSL: " << openssl_error());
-  const bool ok = X509_verify_cert(ctx.get()) == 1;
-  COG_REQUIRE(ok, "certificate '" << f.cert << "' is not signed by the cluster CA '" << f.ca
-                                  << "': " << X509_verify_cert_error_string(X509_STORE_CTX_get_error(ctx.get())));
-  return f;
-}
-
 void configure_network(caf::actor_system_config& cfg, const NetOptions& opts) {
   cfg.load<caf::io::middleman>();
-  if (opts.tls) {
-    cfg.openssl_cafile = opts.tls->ca;
-    cfg.openssl_certificate = opts.tls->cert;
-    cfg.openssl_key = opts.tls->key;
-    cfg.load<caf::openssl::manager>();
-  }
+  if (opts.tls) set_tls_files(cfg, *opts.tls);
   if (opts.low_latency) {
     // See docs/cluster.md, "Round trip": idle scheduler threads block on a condition
     // variable that every enqueue signals (work stealing polls with 50 µs sleeps), after
@@ -154,30 +85,37 @@ void configure_network(caf::actor_system_config& cfg, const NetOptions& opts) {
 
 caf::expected<std::uint16_t> publish_node(caf::actor_system& sys, const caf::actor& who, const std::string& host,
                                           std::uint16_t port) {
-  if (sys.has_openssl_manager()) return caf::openssl::publish(who, port, host.c_str(), true);
-  return sys.middleman().publish(who, port, host.c_str(), true);
+  if (!tls_enabled(sys)) return sys.middleman().publish(who, port, host.c_str(), true);
+  auto f = caf::make_function_view(tls_middleman(sys));
+  return f(caf::publish_atom::value, port, caf::actor_cast<caf::strong_actor_ptr>(who), std::set<std::string>{}, host,
+           true);
 }
 
 caf::expected<caf::actor> reach_node(caf::actor_system& sys, const std::string& host, std::uint16_t port) {
-  if (sys.has_openssl_manager()) return caf::openssl::remote_actor(sys, host, port);
-  return sys.middleman().remote_actor(host, port);
+  if (!tls_enabled(sys)) return sys.middleman().remote_actor(host, port);
+  auto f = caf::make_function_view(tls_middleman(sys));
+  auto r = f(caf::connect_atom::value, host, port);
+  if (!r) return std::move(r.error());
+  auto a = caf::actor_cast<caf::actor>(std::get<1>(*r));
+  if (!a) return caf::make_error(caf::sec::no_actor_published_at_port);
+  return a;
 }
 
 std::string reach_error(caf::actor_system& sys, const caf::error& e) {
   auto s = sys.render(e);
-  // The dialling side checks the node's certificate inside connect (cannot_connect_to_node);
-  // the node's refusal of ours shows as a disconnect during CAF's handshake.
+  // A TLS handshake that either side refuses ends the connection before CAF's own
+  // handshake completes: a disconnect during handshake.
   if (e == caf::sec::disconnect_during_handshake)
-    s += sys.has_openssl_manager()
+    s += tls_enabled(sys)
              ? " (the TLS handshake failed: is it a TLS node of the same cluster as these certificates?)"
              : " (no certificates given: a TLS node refuses processes without the cluster's --certs)";
-  else if (e == caf::sec::cannot_connect_to_node && sys.has_openssl_manager())
+  else if (e == caf::sec::cannot_connect_to_node && tls_enabled(sys))
     s += " (nothing listens there, or the TLS handshake failed: is it a TLS node of the same cluster?)";
   return s;
 }
 
 caf::io::middleman_actor connector(caf::actor_system& sys) {
-  return sys.has_openssl_manager() ? sys.openssl_manager().actor_handle() : sys.middleman().actor_handle();
+  return tls_enabled(sys) ? tls_middleman(sys) : sys.middleman().actor_handle();
 }
 
 }  // namespace cog::actors

@@ -20,6 +20,7 @@
 #include <optional>
 #include <string>
 
+#include "actors/tls.hpp"
 #include "messages/rack.pb.h"
 
 namespace cog::actors {
@@ -39,48 +40,25 @@ std::string place(const msg::Rack& rack, const std::string& module);
 /// The rack node named `name` (throws cog::InputError naming the rack's nodes if none).
 const msg::RackNode& rack_node(const msg::Rack& rack, const std::string& name);
 
-// ---------------------------------------------------------------- TLS ----
-// A cluster directory (made by `cog cluster init`, see docs/cluster.md) holds ca.pem
-// (the cluster CA), ca.key, and one NAME.pem + NAME.key per node plus client.pem +
-// client.key for the `cog sok` / `cog boot` tools. With TLS files set, caf-openssl
-// requires and verifies the peer's certificate against ca.pem on both ends
-// (SSL_VERIFY_PEER | SSL_VERIFY_FAIL_IF_NO_PEER_CERT); it does not check host names:
-// any certificate the cluster CA signed is a member.
-
-/// The three files one process presents: the CA to trust, its certificate and key (paths).
-struct TlsFiles {
-  std::string ca;
-  std::string cert;
-  std::string key;
-};
-
-/// OpenSSL's queued errors as one line (and clears the queue).
-std::string openssl_error();
-
-/// The TLS files of identity `name` ("client" for the tools) in cluster directory `dir`;
-/// checks that each parses, that the key matches the certificate and that the cluster CA
-/// signed it. Throws cog::InputError with one line naming the file and the problem.
-TlsFiles load_tls(const std::string& dir, const std::string& name);
-
 /// How a process reaches other nodes. Fields left unset keep CAF's defaults.
 struct NetOptions {
-  std::optional<TlsFiles> tls;   // set: TLS with certificates (caf-openssl); else plain TCP
+  std::optional<TlsFiles> tls;   // set: TLS with certificates (actors/tls.hpp); else plain TCP
   bool low_latency = false;      // tune for round trips: WakeAfterUnlock scheduler, no BASP workers (docs/cluster.md)
   std::map<std::string, std::string> caf_settings;  // more CAF settings, "key" → value text (applied last)
 };
 
-/// Loads the middleman (and the openssl manager with `opts.tls`) into a config and applies
+/// Loads the middleman into a config, gives it `opts.tls` (cog's TLS transport) and applies
 /// the tuning; throws cog::InputError for a caf_settings value that does not parse.
 void configure_network(caf::actor_system_config& cfg, const NetOptions& opts);
-/// Publishes `who` on host:port (TLS when the system has the openssl manager); returns
+/// Publishes `who` on host:port (TLS when the system has TLS files); returns
 /// the bound port (port 0: one the OS picks).
 caf::expected<std::uint16_t> publish_node(caf::actor_system& sys, const caf::actor& who, const std::string& host,
                                           std::uint16_t port);
-/// Connects to the actor published at host:port (TLS when the system has the openssl manager).
+/// Connects to the actor published at host:port (TLS when the system has TLS files).
 caf::expected<caf::actor> reach_node(caf::actor_system& sys, const std::string& host, std::uint16_t port);
 /// One line on why reach_node failed, with a hint when the TLS handshake was refused.
 std::string reach_error(caf::actor_system& sys, const caf::error& e);
-/// The middleman actor to connect through: the openssl manager's when loaded, else the plain one.
+/// The middleman actor to connect through: the TLS one (tls_middleman) with TLS files, else CAF's.
 caf::io::middleman_actor connector(caf::actor_system& sys);
 
 }  // namespace cog::actors

@@ -9,7 +9,7 @@ cog_test(supervision_runtime_test SOURCES supervision_runtime_test.cpp DEPS cog_
 cog_test(rack_process_test SOURCES rack_process_test.cpp DEPS cog_test_process nlohmann_json::nlohmann_json)
 add_dependencies(rack_process_test cog)
 cog_bench(runtime_checkpoint_bench SOURCES runtime_checkpoint_bench.cpp DEPS cog_actors)
-cog_test(tls_process_test SOURCES tls_process_test.cpp DEPS cog_test_process nlohmann_json::nlohmann_json)
+cog_test(tls_process_test SOURCES tls_process_test.cpp DEPS cog_test_process nlohmann_json::nlohmann_json OpenSSL::SSL)
 add_dependencies(tls_process_test cog)
 cog_bench(net_roundtrip_bench SOURCES net_roundtrip_bench.cpp DEPS cog_actors)
 add_dependencies(net_roundtrip_bench cog)

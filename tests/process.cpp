@@ -38,57 +38,91 @@ std::string cog_binary() {
 // Longest a `cog` command may run in a test (s).
 constexpr int kRunTimeoutS = 90;
 
-Run run_cog(const std::vector<std::string>& args) {
-  const auto bin = cog_binary();
+namespace {
+
+// A started `cog` command whose output is still being read.
+struct Child {
+  pid_t pid = -1;
+  pollfd fds[2];  // stdout, stderr (fd < 0 once closed)
+  Run run;
+};
+
+Child start_cog(const std::string& bin, const std::vector<std::string>& args) {
   int out[2], err[2];
   if (pipe(out) || pipe(err)) throw std::runtime_error("pipe failed");
-  const pid_t pid = fork();
-  if (pid == 0) {
+  auto v = argv_of(bin, args);  // before fork: the child only dup2s and execs
+  Child c;
+  c.pid = fork();
+  if (c.pid == 0) {
     dup2(out[1], 1);
     dup2(err[1], 2);
     close(out[0]);
     close(err[0]);
-    auto v = argv_of(bin, args);
     unsetenv("COG_CERTS");  // tests name their certificates explicitly
     execv(bin.c_str(), v.data());
     _exit(127);
   }
   close(out[1]);
   close(err[1]);
-  Run r;
-  // Read both pipes without deadlocking on a full one.
-  pollfd fds[2] = {{out[0], POLLIN, 0}, {err[0], POLLIN, 0}};
-  int open_fds = 2, waited_ms = 0;
+  c.fds[0] = {out[0], POLLIN, 0};
+  c.fds[1] = {err[0], POLLIN, 0};
+  return c;
+}
+
+}  // namespace
+
+Run run_cog(const std::vector<std::string>& args) { return run_cogs({args})[0]; }
+
+std::vector<Run> run_cogs(const std::vector<std::vector<std::string>>& commands) {
+  const auto bin = cog_binary();
+  std::vector<Child> kids;
+  for (const auto& args : commands) kids.push_back(start_cog(bin, args));
+  // Read every pipe without deadlocking on a full one.
+  std::vector<pollfd> fds;
+  int waited_ms = 0;
   char buf[4096];
-  while (open_fds > 0) {
-    const int ready = poll(fds, 2, 100);
+  for (;;) {
+    fds.clear();
+    for (auto& k : kids)
+      for (auto& f : k.fds)
+        if (f.fd >= 0) fds.push_back(f);
+    if (fds.empty()) break;
+    const int ready = poll(fds.data(), fds.size(), 100);
     if (ready < 0) break;
     if (ready == 0) {  // a command that hangs fails the test with what it printed, not ctest's timeout
-      if ((waited_ms += 100) >= kRunTimeoutS * 1000) {
-        kill(pid, SIGKILL);
-        r.err += "\n(killed by the test: no exit within " + std::to_string(kRunTimeoutS) + " s)";
-        break;
-      }
-      continue;
+      if ((waited_ms += 100) < kRunTimeoutS * 1000) continue;
+      for (auto& k : kids)
+        if (k.fds[0].fd >= 0 || k.fds[1].fd >= 0) {
+          kill(k.pid, SIGKILL);
+          k.run.err += "\n(killed by the test: no exit within " + std::to_string(kRunTimeoutS) + " s)";
+        }
+      break;
     }
-    for (int i = 0; i < 2; ++i) {
-      if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP))) continue;
-      const ssize_t n = read(fds[i].fd, buf, sizeof buf);
-      if (n <= 0) {
-        close(fds[i].fd);
-        fds[i].fd = -1;
-        --open_fds;
-      } else {
-        (i == 0 ? r.out : r.err).append(buf, n);
+    std::size_t j = 0;
+    for (auto& k : kids)
+      for (int i = 0; i < 2; ++i) {
+        if (k.fds[i].fd < 0) continue;
+        const auto revents = fds[j++].revents;
+        if (!(revents & (POLLIN | POLLHUP))) continue;
+        const ssize_t n = read(k.fds[i].fd, buf, sizeof buf);
+        if (n <= 0) {
+          close(k.fds[i].fd);
+          k.fds[i].fd = -1;
+        } else {
+          (i == 0 ? k.run.out : k.run.err).append(buf, n);
+        }
       }
-    }
   }
-  for (auto& f : fds)
-    if (f.fd >= 0) close(f.fd);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
+  std::vector<Run> runs;
+  for (auto& k : kids) {
+    for (auto& f : k.fds)
+      if (f.fd >= 0) close(f.fd);
+    int status = 0;
+    waitpid(k.pid, &status, 0);
+    k.run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    runs.push_back(std::move(k.run));
+  }
+  return runs;
 }
 
 Daemon::Daemon(const std::vector<std::string>& args, const std::string& ready_marker) {
@@ -161,6 +195,17 @@ std::vector<std::string> Daemon::wait_for_all(const std::vector<std::string>& ma
     line.clear();
   }
   throw std::runtime_error("daemon exited before printing '" + markers[0] + "'" + (markers.size() > 1 ? " ..." : ""));
+}
+
+std::string Daemon::drain() {
+  std::string s;
+  char buf[4096];
+  for (pollfd p{out_fd_, POLLIN, 0}; poll(&p, 1, 0) > 0 && (p.revents & POLLIN);) {
+    const ssize_t n = read(out_fd_, buf, sizeof buf);
+    if (n <= 0) break;
+    s.append(buf, n);
+  }
+  return s;
 }
 
 int Daemon::port() const {

@@ -16,6 +16,8 @@ struct Run {
 };
 /// Runs `cog ARGS...` and waits for it.
 Run run_cog(const std::vector<std::string>& args);
+/// Runs several `cog` commands at once and waits for all; results in the order given.
+std::vector<Run> run_cogs(const std::vector<std::vector<std::string>>& commands);
 
 /// A background `cog node` (or other long-running cog command). The constructor waits
 /// until the process prints a line containing `ready_marker`; the destructor kills it.
@@ -36,6 +38,8 @@ class Daemon {
   /// The same for several markers printed in any order (a node's "restored checkpoint" and
   /// "peer … connected" race); returns the matching lines in the order of `markers`.
   std::vector<std::string> wait_for_all(const std::vector<std::string>& markers, int timeout_s = 60);
+  /// What the daemon printed since the last read, without waiting for more.
+  std::string drain();
   /// Sends a signal and waits for exit; returns the exit status (waitpid form).
   int stop(int sig);
 

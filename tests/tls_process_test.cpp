@@ -10,6 +10,8 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <openssl/ssl.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -44,7 +46,8 @@ const Cluster& cluster() {
     std::ofstream(c.rack) << "name: \"tlstest\"\n"
                           << "nodes { name: \"n1\" host: \"127.0.0.1\" port: " << c.p1 << " }\n"
                           << "nodes { name: \"n2\" host: \"127.0.0.1\" port: " << c.p2 << " }\n"
-                          << "placements { prefix: \"example/sum\" node: \"n2\" }\n";
+                          << "placements { prefix: \"example/sum\" node: \"n2\" }\n"
+                          << "placements { prefix: \"stream/check\" node: \"n2\" }\n";
     c.certs = (c.dir / "certs").string();
     c.other = (c.dir / "other").string();
     for (const auto& d : {c.certs, c.other}) {
@@ -58,9 +61,8 @@ const Cluster& cluster() {
 
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
-// Connects over raw TCP, writes garbage, and returns whether the node closed the connection
-// within 10 s (it must not answer garbage with anything but a close).
-bool garbage_is_dropped(int port) {
+// A raw TCP connection to loopback:port (-1 if refused).
+int tcp_to(int port) {
   const int fd = socket(AF_INET, SOCK_STREAM, 0);
   sockaddr_in a{};
   a.sin_family = AF_INET;
@@ -68,8 +70,16 @@ bool garbage_is_dropped(int port) {
   inet_pton(AF_INET, "127.0.0.1", &a.sin_addr);
   if (connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
     close(fd);
-    return false;
+    return -1;
   }
+  return fd;
+}
+
+// Connects over raw TCP, writes garbage, and returns whether the node closed the connection
+// within 10 s (it must not answer garbage with anything but a close).
+bool garbage_is_dropped(int port) {
+  const int fd = tcp_to(port);
+  if (fd < 0) return false;
   const std::string junk = "GET / HTTP/1.0\r\n\r\n\x16\x03\x01\xff\xff garbage garbage garbage";
   (void)!write(fd, junk.data(), junk.size());
   bool closed = false;
@@ -83,6 +93,25 @@ bool garbage_is_dropped(int port) {
   }
   close(fd);
   return closed;
+}
+
+// A member's TLS client that completes the handshake and hangs up without a close_notify,
+// as a tool that exits does; returns whether the handshake completed.
+bool tls_hang_up(int port, const std::string& certs) {
+  std::unique_ptr<SSL_CTX, decltype(&SSL_CTX_free)> ctx(SSL_CTX_new(TLS_client_method()), SSL_CTX_free);
+  if (!ctx || SSL_CTX_use_certificate_chain_file(ctx.get(), (certs + "/client.pem").c_str()) != 1 ||
+      SSL_CTX_use_PrivateKey_file(ctx.get(), (certs + "/client.key").c_str(), SSL_FILETYPE_PEM) != 1 ||
+      SSL_CTX_load_verify_locations(ctx.get(), (certs + "/ca.pem").c_str(), nullptr) != 1)
+    return false;
+  SSL_CTX_set_verify(ctx.get(), SSL_VERIFY_PEER, nullptr);
+  const int fd = tcp_to(port);
+  if (fd < 0) return false;
+  SSL* ssl = SSL_new(ctx.get());
+  SSL_set_fd(ssl, fd);
+  const bool ok = SSL_connect(ssl) == 1;
+  close(fd);  // no SSL_shutdown: the node sees an unexpected EOF
+  SSL_free(ssl);
+  return ok;
 }
 
 TEST(TlsProcess, MembersGetInStrangersAreRefusedAndTheNodeServesOn) {
@@ -141,6 +170,71 @@ TEST(TlsProcess, RackNodesMeetOverTlsAndStreamsCross) {
   auto bare = run_cog({"boot", "--rack", c.rack});
   EXPECT_NE(bare.exit_code, 0);
   EXPECT_EQ(lines(bare.err), 1) << bare.err;
+}
+
+// The defect of issue 15: every tool that left a TLS node (no close_notify) made it drop
+// its healthy link to the other rack node (caf-openssl's stale OpenSSL error queue, see
+// actors/tls.hpp), so peers flapped lost/connected and streams between them lost messages.
+TEST(TlsProcess, ToolsAndStrangersNeverMakeALivePeerLookLostNorLoseAMessage) {
+  const auto& c = cluster();
+  Daemon n1({"node", "--certs", c.certs, "--rack", c.rack, "--name", "n1"}, "listening on");
+  Daemon n2({"node", "--certs", c.certs, "--rack", c.rack, "--name", "n2"}, "listening on");
+  const auto a1 = "127.0.0.1:" + std::to_string(c.p1);
+  const auto a2 = "127.0.0.1:" + std::to_string(c.p2);
+  auto tool = [&](std::vector<std::string> args, const std::string& node) {
+    args.insert(args.end(), {"--node", node, "--certs", c.certs});
+    return args;
+  };
+  auto boot = run_cog({"boot", "--rack", c.rack, "--example", "--certs", c.certs});
+  ASSERT_EQ(boot.exit_code, 0) << boot.err;
+  // A numbered stream from n1 to n2, 100 messages a second.
+  ASSERT_EQ(run_cog(tool({"sok", "spawn", "sequence", "stream/seq", "rate=100"}, a1)).exit_code, 0);
+  ASSERT_EQ(run_cog(tool({"sok", "spawn", "sequence_check", "stream/check"}, a2)).exit_code, 0);
+  auto conn = run_cog(tool({"sok", "connect", "stream/seq:STATE.out", "stream/check:STATE.in"}, a1));
+  ASSERT_EQ(conn.exit_code, 0) << conn.err;
+  ASSERT_EQ(run_cog(tool({"sok", "echo", "stream/check:STATE.stats", "--count", "1"}, a2)).exit_code, 0);
+  auto check_status = [&] {
+    auto r = run_cog(tool({"sok", "ls", "--json"}, a2));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    for (const auto& m : nlohmann::json::parse(r.exit_code == 0 ? r.out : "[]"))
+      if (m["name"] == "stream/check") return m["status"].get<std::string>();
+    return std::string("no stream/check");
+  };
+  const auto highest = [](const std::string& st) { return std::stoull(st.substr(st.find("highest=") + 8)); };
+  const auto before = check_status();
+
+  // 100 tool connections, four at a time, to both nodes; strangers between the rounds.
+  int tools = 0, lost_listings = 0;
+  std::string first_lost;
+  for (int round = 0; round < 25; ++round) {
+    std::vector<std::vector<std::string>> batch;
+    for (int i = 0; i < 4; ++i) batch.push_back(tool({"sok", "ls", "--json"}, i % 2 ? a1 : a2));
+    for (const auto& r : run_cogs(batch)) {
+      ++tools;
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      for (const auto& m : nlohmann::json::parse(r.out))
+        if (m["state"] == "lost" && lost_listings++ == 0) first_lost = "tool " + std::to_string(tools) + ": " + m.dump();
+    }
+    if (round % 5 == 0) {
+      EXPECT_TRUE(tls_hang_up(c.p2, c.certs));
+      EXPECT_TRUE(garbage_is_dropped(c.p2));
+      EXPECT_NE(run_cog({"sok", "ls", "--node", a2, "--certs", c.other}).exit_code, 0);  // another CA
+    }
+  }
+  EXPECT_EQ(tools, 100);
+  EXPECT_EQ(lost_listings, 0) << "first: " << first_lost;
+  const auto after = check_status();
+  EXPECT_EQ(after.substr(after.find(" lost=")), " lost=0 duplicated=0 reordered=0 highest=" +
+                                                    std::to_string(highest(after)) + " refused=0")
+      << after;
+  EXPECT_GT(highest(after), highest(before)) << before << " → " << after;  // it flowed all along
+  const auto log1 = n1.drain(), log2 = n2.drain();
+  EXPECT_EQ(log1.find("lost"), std::string::npos) << log1;
+  EXPECT_EQ(log2.find("lost"), std::string::npos) << log2;
+
+  // A peer that really dies is still reported lost at once.
+  n1.stop(SIGKILL);
+  EXPECT_NO_THROW(n2.wait_for("peer n1 lost", 5));
 }
 
 TEST(TlsProcess, BadCertificatesAndMissingChoicesAreOneClearError) {
