@@ -3,26 +3,13 @@
 
 #include <gtest/gtest.h>
 
-#include "actors/runtime.hpp"
+#include "actors/test_runtime.hpp"
 
 namespace cog::actors {
 namespace {
 
-const KindRegistry& generic() {
-  static const KindRegistry reg = [] {
-    KindRegistry r;
-    register_generic_kinds(r);
-    return r;
-  }();
-  return reg;
-}
-
-RuntimeOptions det() {
-  RuntimeOptions o;
-  o.node_name = "test";
-  o.deterministic = true;
-  return o;
-}
+using test::op;
+using Op = msg::ControlRequest;
 
 std::string status(Runtime& rt, const std::string& name) {
   const auto ls = rt.ls();
@@ -32,15 +19,8 @@ std::string status(Runtime& rt, const std::string& name) {
   return "";
 }
 
-msg::ControlRequest kill(const std::string& module) {
-  msg::ControlRequest r;
-  r.set_op(msg::ControlRequest::KILL);
-  r.set_module(module);
-  return r;
-}
-
 TEST(SequenceKinds, EveryNumberArrivesOnceAndInOrderAcrossBodyKills) {
-  Runtime rt(det(), generic());
+  Runtime rt(test::deterministic(), test::generic_kinds());
   ASSERT_TRUE(rt.spawn("sequence", "seq", {{"rate", "100"}}).ok());
   ASSERT_TRUE(rt.spawn("sequence_check", "check").ok());
   ASSERT_TRUE(rt.connect("seq:STATE.out", "check:STATE.in").ok());
@@ -48,27 +28,21 @@ TEST(SequenceKinds, EveryNumberArrivesOnceAndInOrderAcrossBodyKills) {
   EXPECT_EQ(status(rt, "check"), "received=100 lost=0 duplicated=0 reordered=0 highest=99 refused=0");
   EXPECT_EQ(status(rt, "seq"), "next=100");
   // A killed source goes on from its parameter memory; a killed checker keeps its counts.
-  ASSERT_TRUE(rt.control(kill("seq")).ok());
-  ASSERT_TRUE(rt.control(kill("check")).ok());
+  ASSERT_TRUE(op(rt, Op::KILL, "seq").ok());
+  ASSERT_TRUE(op(rt, Op::KILL, "check").ok());
   rt.run();
   rt.advance(1.0);
   EXPECT_EQ(status(rt, "check"), "received=200 lost=0 duplicated=0 reordered=0 highest=199 refused=0");
 }
 
 TEST(SequenceKinds, GapsAndForeignValuesAreCountedNotTrusted) {
-  Runtime rt(det(), generic());
+  Runtime rt(test::deterministic(), test::generic_kinds());
   ASSERT_TRUE(rt.spawn("sequence", "seq", {{"rate", "10"}}).ok());
   ASSERT_TRUE(rt.spawn("signal", "junk", {{"shape", "constant"}, {"amp", "-1"}, {"rate", "10"}}).ok());
   ASSERT_TRUE(rt.spawn("sequence_check", "check").ok());
   ASSERT_TRUE(rt.connect("seq:STATE.out", "check:STATE.in").ok());
   rt.advance(0.5);
-  ASSERT_TRUE(rt.control([] {
-                  msg::ControlRequest r;
-                  r.set_op(msg::ControlRequest::SUSPEND);
-                  r.set_module("seq");
-                  return r;
-                }())
-                  .ok());
+  ASSERT_TRUE(op(rt, Op::SUSPEND, "seq").ok());
   rt.advance(0.1);
   ASSERT_TRUE(rt.connect("junk:STATE.out", "check:STATE.in").ok());  // -1: not a sequence number
   rt.advance(0.3);

@@ -8,33 +8,14 @@
 #include "actors/runtime.hpp"
 #include "actors/shell.hpp"
 #include "actors/sup_tree.hpp"
+#include "actors/test_runtime.hpp"
 
 namespace cog::actors {
 namespace {
 
-const KindRegistry& kinds() {
-  static KindRegistry reg = [] {
-    KindRegistry r;
-    register_generic_kinds(r);
-    return r;
-  }();
-  return reg;
-}
-
-RuntimeOptions det() {
-  RuntimeOptions o;
-  o.node_name = "test";
-  o.deterministic = true;
-  return o;
-}
-
-msg::ControlReply op(Runtime& rt, msg::ControlRequest::Op o, const std::string& module = {}, bool shell = false) {
-  msg::ControlRequest r;
-  r.set_op(o);
-  r.set_module(module);
-  r.set_shell(shell);
-  return rt.control(r);
-}
+using test::op;
+const KindRegistry& kinds() { return test::generic_kinds(); }
+RuntimeOptions det() { return test::deterministic(); }
 
 const msg::ModuleInfo* find(const msg::ControlReply& ls, const std::string& name) {
   for (const auto& m : ls.modules())
