@@ -4,9 +4,11 @@
 # directories, which makes CMake refuse to generate; link the library directly instead
 # (its headers are in the default include path as <mujoco/mujoco.h>).
 find_library(COG_MUJOCO_LIBRARY NAMES mujoco REQUIRED)
+# The names of Cog's joints, groups and tactile channels (pure; scenario files use them).
+cog_library(cog_devices_vocabulary SOURCES vocabulary.cpp DEPS cog_common)
 cog_library(cog_devices
-  SOURCES vocabulary.cpp sea.cpp sensors.cpp cog_sim.cpp renderer.cpp trainer.cpp sim_devices.cpp tactile_normalizer.cpp trainer_script.cpp hand.cpp
-  DEPS cog_common nlohmann_json::nlohmann_json ${COG_MUJOCO_LIBRARY} OpenGL::EGL OpenGL::OpenGL)
+  SOURCES sea.cpp sensors.cpp cog_sim.cpp renderer.cpp trainer.cpp sim_devices.cpp tactile_normalizer.cpp trainer_script.cpp hand.cpp
+  DEPS cog_devices_vocabulary cog_common nlohmann_json::nlohmann_json ${COG_MUJOCO_LIBRARY} OpenGL::EGL OpenGL::OpenGL)
 target_compile_definitions(cog_devices PRIVATE COG_DEVICES_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 
 cog_test(devices_model_test SOURCES vocabulary_test.cpp sea_test.cpp sensors_test.cpp tactile_normalizer_test.cpp DEPS cog_devices)

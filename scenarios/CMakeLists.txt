@@ -12,8 +12,10 @@ target_include_directories(cog_scenario_proto PUBLIC ${PROJECT_BINARY_DIR} ${PRO
 target_link_libraries(cog_scenario_proto PUBLIC protobuf::libprotobuf)
 target_compile_options(cog_scenario_proto PRIVATE -w)
 
+# Scenario files alone (parse, validate): what the scenario fuzz target needs.
+cog_library(cog_scenario_file SOURCES scenario_file.cpp DEPS cog_scenario_proto cog_devices_vocabulary cog_common)
 cog_library(cog_scenarios SOURCES runner.cpp trainer.cpp scenario_body.cpp experiments.cpp
-  DEPS cog_pamet_modules cog_devices_modules cog_meso_modules cog_perception_modules cog_scenario_proto cog_persistence
+  DEPS cog_pamet_modules cog_devices_modules cog_meso_modules cog_perception_modules cog_scenario_file cog_persistence
        nlohmann_json::nlohmann_json)
 target_compile_definitions(cog_scenarios PRIVATE COG_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 cog_test(scenarios_test SOURCES scenarios_test.cpp scenario_body_test.cpp trainer_test.cpp DEPS cog_scenarios TIMEOUT 900)

@@ -11,18 +11,9 @@
 
 #include "actors/module_kind.hpp"
 #include "scenarios/scenario.pb.h"
+#include "scenarios/scenario_file.hpp"
 
 namespace cog::pamet {
-
-/// Parses a scenario from Protobuf text; throws cog::InputError naming the file and the
-/// parser's complaint, or the first inconsistency (unknown group, empty posture, ...).
-scenario::Scenario parse_scenario(const std::string& text, const std::string& origin = "<text>");
-/// Reads and parses a file (InputError when unreadable).
-scenario::Scenario load_scenario(const std::string& path);
-/// Throws cog::InputError unless the scenario is usable.
-void validate(const scenario::Scenario& s);
-/// The scenario as `body` is taught and tested on it: on "cog" each posture with cog_joints takes them.
-scenario::Scenario for_body(const scenario::Scenario& s, const std::string& body);
 
 struct ScenarioOptions {
   std::uint64_t seed = 1;

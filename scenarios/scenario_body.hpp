@@ -21,9 +21,7 @@
 
 namespace cog::pamet {
 
-/// The body kinds a scenario can ask for.
-inline constexpr const char* kCogBody = "cog";
-inline constexpr const char* kKinematicBody = "kinematic";
+// The body kinds a scenario can ask for: kCogBody, kKinematicBody (scenario_file.hpp).
 
 /// Where the rest of a scenario's network connects to the body.
 struct ScenarioBody {

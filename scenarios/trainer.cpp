@@ -5,27 +5,8 @@
 #include <limits>
 
 #include "common/check.hpp"
-#include "devices/vocabulary.hpp"
 
 namespace cog::pamet {
-
-int touch_cue_channel(const std::string& object) {
-  if (object.rfind("tap:", 0) != 0) return -1;
-  try {
-    return static_cast<int>(devices::tactile_channel_index(object.substr(4)));
-  } catch (const InputError&) {
-    COG_REQUIRE(false, "unknown touch cue '" << object << "' (tap:thumb_inner ... tap:paddle_outer)");
-  }
-  return -1;
-}
-
-std::vector<double> object_features(const std::string& object) {
-  if (object == "none" || object.empty() || touch_cue_channel(object) >= 0) return {0, 0, 0, 0};
-  if (object == "red_ball") return {0.9, 0.1, 0.1, 0.5};
-  if (object == "green_tube") return {0.1, 0.9, 0.8, 0.4};
-  COG_REQUIRE(false, "unknown object '" << object << "' (red_ball, green_tube, tap:<channel>, none)");
-  return {};
-}
 
 bool axis_counted(const scenario::Posture& p, int j) {
   if (p.axes_size() == 0) return true;

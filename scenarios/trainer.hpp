@@ -9,15 +9,10 @@
 #include "pamet/modules/kinds.hpp"
 #include "pamet/modules/services.hpp"
 #include "scenarios/scenario.pb.h"
+#include "scenarios/scenario_file.hpp"
 
 namespace cog::pamet {
 
-/// The tactile channel (0..5) of a touch cue "tap:<channel name>", −1 for any other
-/// object; throws cog::InputError for "tap:" with an unknown channel.
-int touch_cue_channel(const std::string& object);
-/// Stand-in visual features (redness, greenness, elongation, size) of a named object;
-/// throws cog::InputError for an unknown one ("none" = nothing in view).
-std::vector<double> object_features(const std::string& object);
 /// Whether joint j counts in posture p (it lists no axes, or lists j).
 bool axis_counted(const scenario::Posture& p, int j);
 /// Whether joints q of posture p's group are near it.
