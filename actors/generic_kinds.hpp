@@ -16,6 +16,10 @@
 //   activator    AOUT.out: an Activation of `level` (default 1) at 50 Hz from robot time
 //                `from` for `for_s` seconds (0: until it exits) — a hand on an actor's
 //                ACT.in, to make a learned action happen from the command line
+//   sequence     source: STATE.out = 0, 1, 2, ... (Vector[1]) at rate Hz; the next number
+//                kept in parameter memory
+//   sequence_check  STATE.in numbers → status and STATE.stats = received, lost, duplicated,
+//                reordered, highest (actors/sequence_tally.hpp); counts kept in parameter memory
 #include "actors/module_kind.hpp"
 
 namespace cog::actors {

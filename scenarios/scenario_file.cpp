@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "common/check.hpp"
-#include "scenarios/trainer.hpp"
+#include "devices/vocabulary.hpp"
 
 namespace cog::pamet {
 namespace {
@@ -58,6 +58,24 @@ std::vector<std::string> groups_of(const Scenario& s) {
   std::vector<std::string> g(s.groups().begin(), s.groups().end());
   if (g.empty()) g = {"arm", "hand"};
   return g;
+}
+
+int touch_cue_channel(const std::string& object) {
+  if (object.rfind("tap:", 0) != 0) return -1;
+  try {
+    return static_cast<int>(devices::tactile_channel_index(object.substr(4)));
+  } catch (const InputError&) {
+    COG_REQUIRE(false, "unknown touch cue '" << object << "' (tap:thumb_inner ... tap:paddle_outer)");
+  }
+  return -1;
+}
+
+std::vector<double> object_features(const std::string& object) {
+  if (object == "none" || object.empty() || touch_cue_channel(object) >= 0) return {0, 0, 0, 0};
+  if (object == "red_ball") return {0.9, 0.1, 0.1, 0.5};
+  if (object == "green_tube") return {0.1, 0.9, 0.8, 0.4};
+  COG_REQUIRE(false, "unknown object '" << object << "' (red_ball, green_tube, tap:<channel>, none)");
+  return {};
 }
 
 void validate(const Scenario& s) {

@@ -30,6 +30,13 @@ double total_duration(const scenario::Scenario& s, bool fast);
 /// A phase's robot time (s), fast or full.
 double phase_duration(const scenario::Phase& p, bool fast);
 
+/// The tactile channel (0..5) of a touch cue "tap:<channel name>", −1 for any other
+/// object; throws cog::InputError for "tap:" with an unknown channel.
+int touch_cue_channel(const std::string& object);
+/// Stand-in visual features (redness, greenness, elongation, size) of a named object;
+/// throws cog::InputError for an unknown one ("none" = nothing in view).
+std::vector<double> object_features(const std::string& object);
+
 /// The source tree's scenarios folder ($COG_SOURCE_DIR/scenarios, else the compiled-in path).
 std::string scenarios_dir();
 
