@@ -19,11 +19,7 @@
 namespace cog::apps {
 
 int cmd_boot(int argc, char** argv) {
-  auto flags = robot_flags();
-  flags.insert("example");
-  auto options = robot_options();
-  options.insert({"rack", "certs", "seed"});
-  Args args(argc, argv, 2, flags, options);
+  Args args(argc, argv, 2, "boot");
   COG_REQUIRE(args.has("rack") && args.positional().empty(),
               "usage: cog boot --rack FILE [--example | --robot [--body B] [--vision] [--groups G] [--stimuli S] "
               "[--lesson FILE [--fast]]] [--certs DIR]");

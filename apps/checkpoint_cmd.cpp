@@ -11,7 +11,7 @@
 namespace cog::apps {
 
 int cmd_checkpoint(int argc, char** argv) {
-  Args args(argc, argv, 2, {}, {"db"});
+  Args args(argc, argv, 2, "checkpoint");
   const auto& pos = args.positional();
   COG_REQUIRE(!pos.empty() && (pos[0] == "ls" || pos[0] == "rm"), "usage: cog checkpoint ls|rm ID [--db DIR]");
   const std::string db = args.get("db", actors::kDefaultDbDir);

@@ -1,41 +1,62 @@
 #include "apps/cli_args.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 
+#include <CLI/CLI.hpp>
+
+#include "apps/help.hpp"
 #include "common/check.hpp"
 
 namespace cog::apps {
 
 Args::Args(int argc, char** argv, int first, std::set<std::string> flags, std::set<std::string> options) {
-  for (int i = first; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a.rfind("--", 0) != 0 || a == "--") {
-      pos_.push_back(a);
-      continue;
-    }
-    std::string key = a.substr(2), value;
-    bool has_value = false;
-    if (auto eq = key.find('='); eq != std::string::npos) {
-      value = key.substr(eq + 1);
-      key = key.substr(0, eq);
-      has_value = true;
-    }
-    if (flags.count(key)) {
-      COG_REQUIRE(!has_value, "option --" << key << " takes no value");
-      flags_on_.insert(key);
-    } else if (options.count(key)) {
-      if (!has_value) {
-        COG_REQUIRE(i + 1 < argc, "option --" << key << " needs a value");
-        value = argv[++i];
-      }
-      values_[key] = value;
-    } else {
-      throw InputError("unknown option --" + key);
-    }
+  std::vector<std::string> tokens(argv + std::min(first, argc), argv + argc);
+  for (const auto& t : tokens)  // CLI11 would take --flag=true; cog's flags take no value
+    if (t.rfind("--", 0) == 0 && t.find('=') != std::string::npos && flags.count(t.substr(2, t.find('=') - 2)))
+      throw InputError("option " + t.substr(0, t.find('=')) + " takes no value");
+  CLI::App app;
+  app.set_help_flag();  // --help is answered by cog's main, from apps/help.hpp
+  app.allow_extras(true);
+  std::map<std::string, CLI::Option*> flag_opts, value_opts;
+  std::map<std::string, std::string> values;
+  for (const auto& f : flags) flag_opts[f] = app.add_flag("--" + f);
+  for (const auto& o : options)
+    value_opts[o] = app.add_option("--" + o, values[o])->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  app.add_option("operands", pos_);
+  std::reverse(tokens.begin(), tokens.end());  // CLI11 takes its arguments last first
+  try {
+    app.parse(tokens);
+  } catch (const CLI::ParseError& e) {
+    for (const auto& [name, opt] : value_opts)
+      if (std::string(e.what()).find("--" + name) != std::string::npos) throw InputError("option --" + name + " needs a value");
+    throw InputError(e.what());
   }
+  for (const auto& extra : app.remaining()) {
+    const std::string key = extra.substr(0, extra.find('='));
+    throw InputError("unknown option " + key);
+  }
+  for (const auto& [name, opt] : flag_opts)
+    if (opt->count()) flags_on_.insert(name);
+  for (const auto& [name, opt] : value_opts)
+    if (opt->count()) values_[name] = values[name];
 }
+
+namespace {
+std::set<std::string> names_of(const std::string& command, bool want_flags) {
+  const auto opts = parsed_options(command);
+  COG_REQUIRE(find_command(command), "internal: no command '" << command << "' in apps/help_catalog.cpp");
+  std::set<std::string> out;
+  for (const auto& o : opts)
+    if (o.value.empty() == want_flags) out.insert(o.name);
+  return out;
+}
+}  // namespace
+
+Args::Args(int argc, char** argv, int first, const std::string& command)
+    : Args(argc, argv, first, names_of(command, true), names_of(command, false)) {}
 
 std::string Args::get(const std::string& name, const std::string& dflt) const {
   auto it = values_.find(name);

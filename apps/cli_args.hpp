@@ -1,6 +1,7 @@
 #pragma once
-// A small command-line parser: positionals, "--key value", "--key=value" and boolean
-// "--flag"s. Unknown options are refused with one clear line.
+// The command line of a `cog` command, parsed by CLI11: positionals, "--key value",
+// "--key=value" and boolean "--flag"s (the last of a repeated option counts). Unknown
+// options are refused with one clear line.
 #include <map>
 #include <set>
 #include <string>
@@ -15,6 +16,9 @@ class Args {
   /// Parses argv[first..argc); `flags` are the boolean options (no value), `options`
   /// the ones that take a value. Throws cog::InputError for anything else.
   Args(int argc, char** argv, int first, std::set<std::string> flags, std::set<std::string> options);
+  /// Parses argv[first..argc) with the options `command` (and its subcommands) take in
+  /// apps/help.hpp's table; throws cog::InputError for anything else.
+  Args(int argc, char** argv, int first, const std::string& command);
 
   const std::vector<std::string>& positional() const { return pos_; }
   bool flag(const std::string& name) const { return flags_on_.count(name) != 0; }

@@ -25,6 +25,26 @@ TEST(Args, RefusesUnknownOptionsAndMissingValues) {
   EXPECT_THROW(a.get_int("seed", 0), InputError);
 }
 
+TEST(Args, KeepsTodaysMessagesAndTheLastOfARepeatedOption) {
+  auto message = [](std::vector<const char*> argv, std::set<std::string> flags, std::set<std::string> options) {
+    try {
+      Args(static_cast<int>(argv.size()), const_cast<char**>(argv.data()), 2, flags, options);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message({"cog", "x", "--bogus", "v"}, {}, {}), "unknown option --bogus");
+  EXPECT_EQ(message({"cog", "x", "--bogus=v"}, {}, {}), "unknown option --bogus");
+  EXPECT_EQ(message({"cog", "x", "--seed"}, {}, {"seed"}), "option --seed needs a value");
+  EXPECT_EQ(message({"cog", "x", "--json=1"}, {"json"}, {}), "option --json takes no value");
+  const char* argv[] = {"cog", "x", "--seed", "1", "a", "--seed=2", "b"};
+  Args a(7, const_cast<char**>(argv), 2, {}, {"seed"});
+  EXPECT_EQ(a.get_int("seed", 0), 2);
+  EXPECT_EQ(a.positional(), (std::vector<std::string>{"a", "b"}));
+  EXPECT_FALSE(a.has("other"));
+}
+
 TEST(Args, HostPortAndDurations) {
   EXPECT_EQ(parse_host_port("127.0.0.1:4242"), (std::pair<std::string, std::uint16_t>{"127.0.0.1", 4242}));
   EXPECT_THROW(parse_host_port("nohost"), InputError);

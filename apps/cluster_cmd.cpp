@@ -103,7 +103,7 @@ void write_new(const std::string& path, const std::string& text, mode_t mode) {
 }  // namespace
 
 int cmd_cluster(int argc, char** argv) {
-  Args args(argc, argv, 2, {}, {"rack", "days"});
+  Args args(argc, argv, 2, "cluster");
   const auto& pos = args.positional();
   COG_REQUIRE(pos.size() == 2 && pos[0] == "init", "usage: cog cluster init DIR [--rack FILE] [--days N]");
   const std::string dir = pos[1];

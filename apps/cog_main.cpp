@@ -5,27 +5,9 @@
 #include <opencv2/core.hpp>
 
 #include "apps/commands.hpp"
+#include "apps/help.hpp"
 #include "common/check.hpp"
 #include "devices/renderer.hpp"
-
-namespace {
-void usage() {
-  std::cerr << "usage: cog <command> [options]\n"
-               "  node (--certs DIR | --insecure) [--name N] [--listen HOST:PORT] [--example] [--db DIR]\n"
-               "       [--checkpoint-every MIN] [--rack FILE [--restore]] [--caf-defaults]  run a node in real time\n"
-               "  sok ls|connect|disconnect|spawn|kill [--shell|--hold [--for D]]|suspend|resume|exit|echo|\n"
-               "      tree|dump [--db DIR]|restore [--db DIR] [--id ID]|shutdown ... [--node HOST:PORT] [--certs DIR]\n"
-               "  boot --rack FILE [--example] [--certs DIR]          connect a rack's nodes and place modules\n"
-               "  cluster init DIR [--rack FILE] [--days N]           make a cluster CA and node/tool certificates\n"
-               "  checkpoint ls|rm ID [--db DIR]                      list or remove checkpoints\n"
-               "  sim --seed S --duration D [--digest]                the example network in virtual time\n"
-               "  kinds                                               list module kinds\n"
-               "  experiment NAME [--seed S] [--json]                 run a reproduction of the thesis\n"
-               "  demo [--body B] [--jobs N] [--seed S] [--out DIR] [--db DIR] [--json]\n"
-               "                                                      the main job, its stages in parallel lanes\n"
-               "  scenario run FILE [--seed S] [--json] [--fast] [--db DIR]  a trainer's scenario in virtual time\n";
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   // OpenCV runs on the calling thread: on 128x128 frames its thread pool's hand-offs cost
@@ -33,12 +15,24 @@ int main(int argc, char** argv) {
   // without it, the same results bit for bit), and the second core is the render thread's.
   cv::setNumThreads(0);
   cog::devices::rasterise_on_the_drawing_thread();  // llvmpipe too: the render thread draws alone
-  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "help")) {
-    usage();
-    return argc < 2 ? 2 : 0;
+  using cog::apps::help_text;
+  if (argc < 2) {
+    std::cerr << help_text("");
+    return 2;
   }
   const std::string cmd = argv[1];
+  const std::string path = cog::apps::command_path(argc, argv);
+  if (cog::apps::asks_for_help(argc, argv)) {  // `cog help`, `cog CMD ... --help`, `-h`
+    std::cout << help_text(cmd == "help" ? cog::apps::command_path(argc - 1, argv + 1) : path);
+    return 0;
+  }
+  const std::string see = path.empty() ? " (see cog --help)" : " (see cog " + path + " --help)";
   try {
+    if (cmd == "completion") {
+      if (argc != 3 || std::strcmp(argv[2], "bash")) throw cog::InputError("usage: cog completion bash");
+      std::cout << cog::apps::bash_completion();
+      return 0;
+    }
     if (cmd == "node") return cog::apps::cmd_node(argc, argv);
     if (cmd == "sok") return cog::apps::cmd_sok(argc, argv);
     if (cmd == "checkpoint") return cog::apps::cmd_checkpoint(argc, argv);
@@ -49,11 +43,10 @@ int main(int argc, char** argv) {
     if (cmd == "experiment") return cog::apps::cmd_experiment(argc, argv);
     if (cmd == "demo") return cog::apps::cmd_demo(argc, argv);
     if (cmd == "scenario") return cog::apps::cmd_scenario(argc, argv);
-    std::cerr << "cog: unknown command '" << cmd << "'\n";
-    usage();
+    std::cerr << "cog: unknown command '" << cmd << "'" << see << "\n";
     return 2;
   } catch (const cog::InputError& e) {
-    std::cerr << "cog: " << e.what() << "\n";
+    std::cerr << "cog: " << e.what() << see << "\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "cog: internal error: " << e.what() << "\n";

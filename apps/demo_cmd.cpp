@@ -140,7 +140,7 @@ void say_plan(const std::vector<ChildStage>& stages, int lanes, const std::strin
 }  // namespace
 
 int cmd_demo(int argc, char** argv) {
-  Args args(argc, argv, 2, {"json"}, {"seed", "out", "db", "body", "jobs"});
+  Args args(argc, argv, 2, "demo");
   const auto t0 = std::chrono::steady_clock::now();  // the demo's wall time, for the summary only
   const char* bin = std::getenv("COG_BINARY_DIR");
   DemoDirs dirs;

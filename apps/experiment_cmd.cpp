@@ -21,7 +21,7 @@ void print_metrics(const nlohmann::json& j, const std::string& prefix = "") {
 }  // namespace
 
 int cmd_experiment(int argc, char** argv) {
-  Args args(argc, argv, 2, {"json", "list", "fast", "progress"}, {"seed", "out", "body", "db"});
+  Args args(argc, argv, 2, "experiment");
   ExperimentRegistry reg;
   register_all_experiments(reg);
   if (args.flag("list") || args.positional().empty()) {

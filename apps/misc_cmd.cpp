@@ -7,7 +7,7 @@
 namespace cog::apps {
 
 int cmd_kinds(int argc, char** argv) {
-  Args args(argc, argv, 2, {}, {});
+  Args args(argc, argv, 2, "kinds");
   actors::KindRegistry kinds;
   register_all_kinds(kinds);
   for (const auto& n : kinds.names()) std::cout << n << "  " << kinds.get(n).description << "\n";

@@ -55,11 +55,7 @@ void watch_time_scale(actors::Runtime& rt, double asked, std::atomic<bool>& stop
 }  // namespace
 
 int cmd_node(int argc, char** argv) {
-  auto flags = robot_flags();
-  flags.insert({"example", "restore", "insecure", "caf-defaults"});
-  auto options = robot_options();
-  options.insert({"name", "listen", "seed", "threads", "db", "checkpoint-every", "rack", "certs", "time-scale"});
-  Args args(argc, argv, 2, flags, options);
+  Args args(argc, argv, 2, "node");
   // Only cluster members get in: TLS with the node's certificate, or an explicit --insecure.
   COG_REQUIRE(!(args.has("certs") && args.flag("insecure")), "--certs and --insecure exclude each other");
   COG_REQUIRE(args.has("certs") || args.flag("insecure"),

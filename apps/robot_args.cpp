@@ -9,15 +9,6 @@
 
 namespace cog::apps {
 
-const std::set<std::string>& robot_flags() {
-  static const std::set<std::string> f{"robot", "vision", "fast"};
-  return f;
-}
-const std::set<std::string>& robot_options() {
-  static const std::set<std::string> o{"body", "groups", "stimuli", "lesson"};
-  return o;
-}
-
 std::vector<std::string> split_list(const std::string& s) {
   std::vector<std::string> out;
   std::stringstream ss(s);

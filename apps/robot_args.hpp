@@ -1,5 +1,5 @@
 #pragma once
-// The robot options of `cog node --robot` and `cog boot --rack FILE --robot`:
+// The robot options (declared in apps/help_catalog.cpp) of `cog node --robot` and `cog boot --rack FILE --robot`:
 //   --body cog|kinematic   the simulated Cog (default) or pamet's stand-in
 //   --vision               cameras, eye/vision and head/control (Cog)
 //   --groups arm,hand      the movers groups (default both)
@@ -13,10 +13,6 @@
 #include "scenarios/robot_plan.hpp"
 
 namespace cog::apps {
-
-/// The flags and valued options above (for Args).
-const std::set<std::string>& robot_flags();
-const std::set<std::string>& robot_options();
 
 struct RobotArgs {
   pamet::RobotConfig config;

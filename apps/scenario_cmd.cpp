@@ -94,7 +94,7 @@ nlohmann::json run_on_node(const scenario::Scenario& s, const std::string& where
 }  // namespace
 
 int cmd_scenario(int argc, char** argv) {
-  Args args(argc, argv, 2, {"json", "fast", "quiet"}, {"seed", "db", "report", "body", "node", "certs", "timeout", "restore"});
+  Args args(argc, argv, 2, "scenario");
   const auto& pos = args.positional();
   COG_REQUIRE(pos.size() == 2 && pos[0] == "run",
               "usage: cog scenario run FILE [--seed S] [--json] [--fast] [--body cog|kinematic] [--db DIR] [--restore DIR] "

@@ -11,7 +11,7 @@
 namespace cog::apps {
 
 int cmd_sim(int argc, char** argv) {
-  Args args(argc, argv, 2, {"digest", "ls"}, {"seed", "duration"});
+  Args args(argc, argv, 2, "sim");
   COG_REQUIRE(args.positional().empty(), "cog sim takes no positional arguments");
   actors::KindRegistry kinds;
   register_all_kinds(kinds);

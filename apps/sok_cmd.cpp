@@ -144,7 +144,7 @@ int registry(Client& client, bool json) {
 }  // namespace
 
 int cmd_sok(int argc, char** argv) {
-  Args args(argc, argv, 2, sok_flags(), sok_options());
+  Args args(argc, argv, 2, "sok");
   const auto& pos = args.positional();
   const std::string where = args.get("node", "127.0.0.1:4242");
   const auto net = tool_net(args);

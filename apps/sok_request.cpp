@@ -22,16 +22,6 @@ msg::Connection parse_connection(const std::vector<std::string>& pos) {
 
 }  // namespace
 
-const std::set<std::string>& sok_flags() {
-  static const std::set<std::string> f{"json", "hold", "shell"};
-  return f;
-}
-
-const std::set<std::string>& sok_options() {
-  static const std::set<std::string> o{"node", "count", "for", "db", "id", "certs"};
-  return o;
-}
-
 std::optional<msg::ControlRequest> sok_request(const Args& args) {
   const auto& pos = args.positional();
   COG_REQUIRE(!pos.empty(),

@@ -10,12 +10,8 @@
 
 namespace cog::apps {
 
-/// The boolean flags and the valued options of `cog sok`.
-const std::set<std::string>& sok_flags();
-const std::set<std::string>& sok_options();
-
 /// The control request of a parsed `cog sok` command line (positionals VERB ...; options
-/// as sok_flags/sok_options); nullopt for `echo`, which taps a port instead. Throws
+/// those of `sok` in apps/help_catalog.cpp); nullopt for `echo`, which taps a port instead. Throws
 /// cog::InputError with a usage line for an unknown verb, missing or extra operands,
 /// malformed MODULE:PORT or key=value, or options that do not fit the verb.
 std::optional<msg::ControlRequest> sok_request(const Args& args);

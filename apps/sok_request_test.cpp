@@ -11,7 +11,7 @@ std::optional<msg::ControlRequest> request(std::vector<std::string> words) {
   words.insert(words.begin(), {"cog", "sok"});
   std::vector<char*> argv;
   for (auto& w : words) argv.push_back(w.data());
-  return sok_request(Args(static_cast<int>(argv.size()), argv.data(), 2, sok_flags(), sok_options()));
+  return sok_request(Args(static_cast<int>(argv.size()), argv.data(), 2, "sok"));
 }
 
 TEST(SokRequest, BuildsEachVerbsRequest) {
