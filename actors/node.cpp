@@ -18,6 +18,7 @@
 #include "actors/sup_tree.hpp"
 #include "common/check.hpp"
 #include "messages/control.pb.h"
+#include "persistence/checkpoint_schedule.hpp"
 #include "persistence/checkpoint_store.hpp"
 
 namespace cog::actors {
@@ -38,6 +39,7 @@ struct NodeState {
   std::map<std::string, ModuleEntry> modules;
   caf::actor locator;
   bool dumping = false;  // a checkpoint is being gathered
+  persistence::CheckpointScheduleState schedule;  // the last checkpoint into opts.db_dir
   caf::error quit_reason;  // set while the node waits for its tree to stop
   caf::actor tree;       // the root supervisor
   SupSharedPtr shared = std::make_shared<SupShared>();
@@ -48,6 +50,12 @@ struct NodeState {
   std::vector<caf::response_promise> peer_waiters;            // (peer, query): answered when all are up
   std::vector<msg::Connection> pending;                       // restored connections to peers not yet reached
 };
+
+// A checkpoint was taken into the node's db at robot time `now` (s).
+void note_taken(NodeState& st, double now) {
+  if (now < st.schedule.last_robot_time_s) st.schedule.last_robot_time_s = now;
+  persistence::note_checkpoint(st.schedule, now);
+}
 
 // In a rack: is `module` placed on another node?
 bool elsewhere(const NodeState& st, const std::string& module) {
@@ -529,6 +537,7 @@ void do_dump(node_actor* self, const std::string& db, const std::string& note,
     try {
       const auto id = g->store->commit(*g->builder);
       g->store.reset();
+      if (db == self->state.opts.db_dir) note_taken(self->state, now);  // the periodic clock restarts
       msg::ControlReply r;
       r.set_ok(true);
       r.set_checkpoint_id(id);
@@ -660,6 +669,7 @@ void do_restore(node_actor* self, const msg::ControlRequest& req, caf::response_
   }
   // The robot's time goes on from the checkpoint's (before anything restored starts).
   st.ctx->continue_robot_time(cp.meta.robot_time_s(), self->clock().now());
+  st.schedule.last_robot_time_s = st.ctx->robot_time(self->clock().now());  // the next periodic one a period on
   std::vector<msg::Connection> conns;
   // Modules that provide a node service first (sim/world before the glue that uses it).
   auto order = cp.modules;
@@ -702,10 +712,44 @@ void do_restore(node_actor* self, const msg::ControlRequest& req, caf::response_
   }
 }
 
+// Periodic checkpoints (persistence/checkpoint_schedule.hpp): every N robot-minutes from
+// the last checkpoint into the node's db, a `sok dump` there included.
+persistence::CheckpointScheduleParams schedule_params(const NodeState& st) {
+  return {st.opts.checkpoint_every_min};
+}
+
+// Robot time goes back after a restore: the schedule starts again from there.
+void sync_schedule(NodeState& st, double now) {
+  if (now < st.schedule.last_robot_time_s) st.schedule.last_robot_time_s = now;
+}
+
 void schedule_checkpoint(node_actor* self) {
-  const double s = self->state.opts.checkpoint_every_min * 60.0;
-  if (s <= 0) return;
-  self->delayed_send(self, self->state.ctx->clock_duration(s), ckpt_atom::value);
+  auto& st = self->state;
+  if (st.opts.checkpoint_every_min <= 0) return;
+  const double now = st.ctx->robot_time(self->clock().now());
+  sync_schedule(st, now);
+  const double wait = std::max(persistence::seconds_until_due(schedule_params(st), st.schedule, now), 1e-3);
+  self->delayed_send(self, st.ctx->clock_duration(wait), ckpt_atom::value);
+}
+
+void periodic_checkpoint(node_actor* self) {
+  auto& st = self->state;
+  const double now = st.ctx->robot_time(self->clock().now());
+  sync_schedule(st, now);
+  if (!persistence::checkpoint_due(schedule_params(st), st.schedule, now)) return schedule_checkpoint(self);
+  if (st.dumping || st.modules.empty()) {  // nothing to take, or one under way: skip this period
+    note_taken(st, now);
+    return schedule_checkpoint(self);
+  }
+  do_dump(self, st.opts.db_dir, "periodic", [=](std::string r) {
+    msg::ControlReply rep;
+    rep.ParseFromString(r);
+    if (!rep.ok()) {
+      std::fprintf(stderr, "cog node: periodic %s\n", rep.error().c_str());
+      note_taken(self->state, now);  // try again a period later, not at once
+    }
+    schedule_checkpoint(self);
+  });
 }
 
 // ------------------------------------------------------- supervision ----
@@ -1030,6 +1074,7 @@ caf::behavior node_fun(node_actor* self, NodeContextPtr ctx, NodeOptions opts) {
   if (opts.own_locator) spawn_own_locator(self);
   self->state.tree = spawn_node_tree(self, self->state.ctx, self->state.shared);
   self->monitor(self->state.tree);
+  self->state.schedule.last_robot_time_s = self->state.ctx->robot_time(self->clock().now());
   schedule_checkpoint(self);
   if (opts.restore_on_start) {
     msg::ControlRequest r;
@@ -1126,15 +1171,7 @@ caf::behavior node_fun(node_actor* self, NodeContextPtr ctx, NodeOptions opts) {
         return rp;
       },
       [=](shell_up_atom, const std::string& name, caf::actor shell) { adopt_shell(self, name, std::move(shell)); },
-      [=](ckpt_atom) {
-        schedule_checkpoint(self);
-        if (self->state.dumping || self->state.modules.empty()) return;
-        do_dump(self, self->state.opts.db_dir, "periodic", [=](std::string r) {
-          msg::ControlReply rep;
-          rep.ParseFromString(r);
-          if (!rep.ok()) std::fprintf(stderr, "cog node: periodic %s\n", rep.error().c_str());
-        });
-      },
+      [=](ckpt_atom) { periodic_checkpoint(self); },
   };
 }
 

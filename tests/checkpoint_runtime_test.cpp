@@ -271,5 +271,28 @@ TEST(CheckpointRuntime, PeriodicCheckpointsEveryNRobotMinutes) {
   EXPECT_EQ(metas[0].note(), "periodic");
 }
 
+TEST(CheckpointRuntime, ADumpIntoTheNodesDbRestartsThePeriod) {
+  const auto db = scratch("periodic_after_dump");
+  {
+    Runtime rt(det(db, 0.05), kinds());  // every 3 robot-seconds from the last checkpoint
+    ASSERT_TRUE(rt.spawn("accumulator", "acc").ok());
+    rt.advance(2.0, 0.01);
+    msg::ControlRequest dump;
+    dump.set_op(msg::ControlRequest::DUMP);
+    dump.set_db(db);
+    ASSERT_TRUE(rt.control(dump).ok());
+    rt.advance(6.5, 0.01);  // to 8.5 robot-s
+  }
+  persistence::OpenOptions oo;
+  oo.read_only = true;
+  auto metas = persistence::CheckpointStore::open(db, oo).list();
+  ASSERT_EQ(metas.size(), 3u);
+  EXPECT_NEAR(metas[0].robot_time_s(), 2.0, 0.011);  // the dump
+  EXPECT_NE(metas[0].note(), "periodic");
+  EXPECT_NEAR(metas[1].robot_time_s(), 5.0, 0.011);  // a period after it, not at 3
+  EXPECT_NEAR(metas[2].robot_time_s(), 8.0, 0.011);
+  EXPECT_EQ(metas[2].note(), "periodic");
+}
+
 }  // namespace
 }  // namespace cog::actors
