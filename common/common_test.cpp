@@ -133,5 +133,19 @@ TEST(SvgChart, RendersSeriesAndEllipses) {
   EXPECT_NE(s.find(">line<"), std::string::npos);
 }
 
+TEST(SvgChart, MarkerLabelsThatWouldOverlapTakeRowsOfTheirOwn) {
+  SvgChart c("t", "robot time (s)", "y");
+  c.add(SvgSeries{"line", "#000", {{0, 0}, {100, 1}}, false});
+  c.marker(10, "training").marker(11, "test").marker(80, "rest");
+  const auto s = c.render();
+  auto y_of = [&](const std::string& label) {
+    const auto end = s.find(">" + label + "<");
+    const auto y = s.rfind(" y='", end);
+    return std::stod(s.substr(y + 4));
+  };
+  EXPECT_LT(y_of("training"), y_of("test"));    // close: the second a row lower
+  EXPECT_EQ(y_of("training"), y_of("rest"));    // far apart: the same row
+}
+
 }  // namespace
 }  // namespace cog

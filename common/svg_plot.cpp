@@ -69,6 +69,11 @@ SvgChart& SvgChart::equal_aspect(bool on) {
   return *this;
 }
 
+namespace {
+// Width (px) of a label at 12 px sans-serif, roughly: 0.6 em a character.
+double text_width(const std::string& s) { return 7.2 * static_cast<double>(s.size()); }
+}  // namespace
+
 std::string SvgChart::render(int width, int height) const {
   Box b;
   for (const auto& s : series_)
@@ -111,10 +116,19 @@ std::string SvgChart::render(int width, int height) const {
   o << "<text x='" << ml + pw / 2 << "' y='" << height - 12 << "' text-anchor='middle'>" << esc(x_label_) << "</text>\n";
   o << "<text transform='translate(16," << mt + ph / 2 << ") rotate(-90)' text-anchor='middle'>" << esc(y_label_)
     << "</text>\n";
-  for (const auto& [x, label] : markers_) {
+  // Marker labels in rows: each takes the first row where it clears the labels before it.
+  std::vector<double> row_end;  // x (px) where each row's last label ends
+  auto sorted = markers_;
+  std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [x, label] : sorted) {
     if (x < b.x0 || x > b.x1) continue;
+    const double lx = X(x) + 3, w = text_width(label);
+    std::size_t row = 0;
+    while (row < row_end.size() && row_end[row] > lx - 4) ++row;
+    if (row == row_end.size()) row_end.push_back(0);
+    row_end[row] = lx + w;
     o << "<line x1='" << X(x) << "' y1='" << mt << "' x2='" << X(x) << "' y2='" << mt + ph
-      << "' stroke='#999' stroke-dasharray='4,3'/><text x='" << X(x) + 3 << "' y='" << mt + 12
+      << "' stroke='#999' stroke-dasharray='4,3'/><text x='" << lx << "' y='" << mt + 12 + 13 * row
       << "' fill='#666'>" << esc(label) << "</text>\n";
   }
   int legend = 0;

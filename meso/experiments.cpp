@@ -212,7 +212,7 @@ JointPainResult joint_pain_experiment(const std::string& svg_path) {
   r.restored_high = s.hi[0];
 
   if (!svg_path.empty()) {
-    SvgChart chart("Joint pain through the range of r_elbow (Figure 3-10)", "elbow angle (rad)", "pain");
+    SvgChart chart("Joint pain through the range of r_elbow (Figure 3-10)", "elbow angle (rad)", "pain (unitless, 0 = none)");
     auto a = series("learned limits", "#d62728");
     a.points = r.curve;
     auto b = series("after 2 h without stretching", "#1f77b4");

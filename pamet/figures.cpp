@@ -42,7 +42,7 @@ SvgChart mover_fit_figure(const std::vector<double>& a, const std::vector<std::v
   validate(m);
   COG_REQUIRE(axes.size() == axis_names.size(), "mover figure: one name per axis");
   COG_REQUIRE(a.size() == v.size(), "mover figure: one velocity row per activation");
-  SvgChart c("Mover model " + m.mover + " on " + m.state, "activation A", "velocity (units/s)");
+  SvgChart c("Mover model " + m.mover + " on " + m.state, "activation A (unitless)", "state velocity (rad/s)");
   double amin = 0, amax = 0;
   for (double x : a) { amin = std::min(amin, x); amax = std::max(amax, x); }
   for (std::size_t i = 0; i < axes.size(); ++i) {
@@ -71,7 +71,7 @@ SvgChart cdf_figure(const std::string& title, const std::vector<double>& t_sampl
   std::ostringstream t;
   t.precision(3);
   t << title << " (area " << area << ")";
-  SvgChart c(t.str(), "s", "P(s)");
+  SvgChart c(t.str(), "s, the value on the axis (rad for a joint, 0-1 for a stimulus)", "P(value <= s)");
   auto curve = [](std::vector<double> xs, std::string label, std::string color) {
     std::sort(xs.begin(), xs.end());
     SvgSeries s{std::move(label), std::move(color), {}, false};

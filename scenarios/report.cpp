@@ -1,5 +1,6 @@
 #include "scenarios/report.hpp"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -16,6 +17,39 @@ std::string html_escape(const std::string& s) {
   std::string o;
   for (char c : s) o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
   return o;
+}
+
+constexpr const char* kStyle =
+    "body{font-family:sans-serif;max-width:60em;margin:1em auto;padding:0 1em}"
+    "table{border-collapse:collapse;margin:.5em 0}"
+    "td,th{border:1px solid #ccc;padding:3px 8px;text-align:left;vertical-align:top}"
+    "th{background:#eee}tr:nth-child(even) td{background:#f7f7f7}"
+    "td.n{text-align:right;font-variant-numeric:tabular-nums}figure{margin:1em 0}img{max-width:100%}";
+
+// A measurement's value readable in a table cell: numbers to 4 significant digits, an
+// object as one "key: value" line per key, a list comma-separated (the first 12).
+std::string html_cell(const nlohmann::json& v) {
+  if (v.is_number_integer() || v.is_boolean()) return v.dump();
+  if (v.is_number()) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", v.get<double>());
+    return buf;
+  }
+  if (v.is_string()) return html_escape(v.get<std::string>());
+  std::string out;
+  if (v.is_object()) {
+    for (auto it = v.begin(); it != v.end(); ++it) out += (out.empty() ? "" : "<br>") + html_escape(it.key()) + ": " + html_cell(*it);
+    return out;
+  }
+  if (v.is_array()) {
+    std::size_t n = 0;
+    for (const auto& x : v) {
+      if (n++ == 12) return out + ", … (" + std::to_string(v.size()) + " in all)";
+      out += (out.empty() ? "" : ", ") + html_cell(x);
+    }
+    return out;
+  }
+  return html_escape(v.dump());
 }
 
 }  // namespace
@@ -74,8 +108,8 @@ void write_report(const scenario::Scenario& s, const ModelRegistry& reg, const n
     }
     int k = 0;
     for (const auto& [ax, models] : by_axes) {
-      add(action_models_figure(models, ax.first, ax.second, "joint " + std::to_string(ax.first),
-                               "joint " + std::to_string(ax.second)),
+      add(action_models_figure(models, ax.first, ax.second, "state axis " + std::to_string(ax.first) + " (rad)",
+                               "state axis " + std::to_string(ax.second) + " (rad)"),
           "action_models_" + std::to_string(k++) + ".svg", "Fig. 7-7: action models (rewarded means, 1-sigma ellipses)");
     }
   }
@@ -84,24 +118,24 @@ void write_report(const scenario::Scenario& s, const ModelRegistry& reg, const n
   for (const auto& [n, t] : reg.triggers) {
     const auto ax = claimed_axes(t.model.axes);
     if (ax.empty()) continue;
-    add(trigger_figure(t.model, ax[0], -0.2, 1.2, "stimulus axis " + std::to_string(ax[0]), t.bounded),
+    add(trigger_figure(t.model, ax[0], -0.2, 1.2, "stimulus axis " + std::to_string(ax[0]) + " (normalised, 0-1)", t.bounded),
         "trigger_" + std::to_string(k++) + ".svg", "Fig. 7-11: trigger " + n + " (" + t.model.stimulus + ")");
   }
   std::ofstream f(path);
   COG_REQUIRE(f, "cannot write report " << path);
   f << "<!doctype html><html><head><meta charset='utf-8'><title>" << html_escape(s.name())
-    << "</title></head><body style='font-family:sans-serif'>\n<h1>scenario " << html_escape(s.name()) << "</h1>\n<p>"
+    << "</title><style>" << kStyle << "</style></head><body>\n<h1>scenario " << html_escape(s.name()) << "</h1>\n<p>"
     << html_escape(s.description()) << "</p>\n<p>seed " << result["seed"].get<std::uint64_t>()
     << (result["fast"].get<bool>() ? ", fast variant" : "") << ", body: "
     << (result["body"] == kCogBody ? "the simulated Cog (MuJoCo, meso, touch, vision)" : "kinematic stand-in")
-    << ", robot time " << result["robot_time_s"].get<double>() << " s</p>\n<h2>measurements</h2><table border=1>";
+    << ", robot time " << result["robot_time_s"].get<double>() << " s</p>\n<h2>measurements</h2><table><tr><th>measurement</th><th>value</th></tr>";
   for (auto it = result["measurements"].begin(); it != result["measurements"].end(); ++it)
-    f << "<tr><td>" << html_escape(it.key()) << "</td><td>" << it->dump() << "</td></tr>";
+    f << "<tr><td>" << html_escape(it.key()) << "</td><td>" << html_cell(*it) << "</td></tr>";
   f << "</table>\n<h2>figures</h2>\n";
   for (const auto& [file, cap] : figs) f << "<figure><img src='" << file << "'><figcaption>" << html_escape(cap) << "</figcaption></figure>\n";
-  f << "<h2>learning events</h2><table border=1><tr><th>t (s)</th><th>what</th><th>module</th><th>detail</th></tr>";
+  f << "<h2>learning events</h2><table><tr><th>robot time (s)</th><th>what</th><th>module</th><th>detail</th></tr>";
   for (const auto& e : result["events"])
-    f << "<tr><td>" << e["t"].get<double>() << "</td><td>" << e["what"].get<std::string>() << "</td><td>"
+    f << "<tr><td class=n>" << html_cell(e["t"]) << "</td><td>" << html_escape(e["what"].get<std::string>()) << "</td><td>"
       << html_escape(e["name"].get<std::string>()) << "</td><td>" << html_escape(e["detail"].get<std::string>()) << "</td></tr>";
   f << "</table></body></html>\n";
 }
