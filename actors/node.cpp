@@ -14,6 +14,7 @@
 #include <caf/io/all.hpp>
 #include <iostream>
 #include "actors/locator.hpp"
+#include "actors/restore_check.hpp"
 #include "actors/shell.hpp"
 #include "actors/sup_tree.hpp"
 #include "common/check.hpp"
@@ -110,12 +111,6 @@ std::string err_text(const caf::error& e) {
   return s.empty() ? caf::to_string(e) : s;
 }
 
-const msg::PortDecl* find_decl(const ModuleDecl& d, const std::string& port, bool inport) {
-  for (const auto& p : d.ports)
-    if (p.name() == port && p.inport() == inport) return &p;
-  return nullptr;
-}
-
 std::string port_list(const ModuleDecl& d, bool inport) {
   std::string s;
   for (const auto& p : d.ports)
@@ -147,30 +142,23 @@ void attach_locator(node_actor* self, caf::actor loc) {
 void spawn_own_locator(node_actor* self) { attach_locator(self, self->spawn(locator_fun)); }
 
 // The placement rule of kinds that share a node-local device (ModuleKind::needs): "" when
-// `spec` may run here — the service is there, or a module that provides it runs here or
-// is among `coming` (a restore's modules) — else the error line.
-std::string missing_service(const NodeState& st, const msg::ModuleSpec& spec, const std::vector<msg::ModuleSpec>& coming) {
-  const auto& kind = st.ctx->kinds->get(spec.kind());
-  std::string svc;
-  try {
-    svc = kind.needs ? kind.needs(spec) : std::string{};
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  if (svc.empty() || st.ctx->services->has(svc)) return {};
-  auto provides = [&](const msg::ModuleSpec& m) {
-    return st.ctx->kinds->has(m.kind()) && st.ctx->kinds->get(m.kind()).provides == svc;
+// What the node has, as the pure checks of actors/restore_check.hpp see it.
+RestoreView view_of(const NodeState& st) {
+  RestoreView v;
+  v.kinds = st.ctx->kinds;
+  v.node_name = st.ctx->node_name;
+  v.running = [&st](const std::string& n) -> const ModuleDecl* {
+    auto m = st.modules.find(n);
+    return m == st.modules.end() ? nullptr : &m->second.decl;
   };
-  for (const auto& [n, e] : st.modules)
-    if (provides(e.spec)) return {};
-  for (const auto& m : coming)
-    if (provides(m)) return {};
-  std::string who;
-  for (const auto& k : st.ctx->kinds->names())
-    if (st.ctx->kinds->get(k).provides == svc) who += (who.empty() ? "" : " or ") + k;
-  return spec.name() + " (" + spec.kind() + ") must run on the node of " + (who.empty() ? "the module" : who) +
-         ": it uses the node-local service '" + svc + "' that module provides, and node " + st.ctx->node_name +
-         " has none (place it with the rack's placements beside " + (who.empty() ? "it" : who) + ")";
+  v.running_specs = [&st] {
+    std::vector<msg::ModuleSpec> specs;
+    for (const auto& [n, e] : st.modules) specs.push_back(e.spec);
+    return specs;
+  };
+  v.elsewhere = [&st](const std::string& n) { return elsewhere(st, n); };
+  v.has_service = [&st](const std::string& svc) { return st.ctx->services->has(svc); };
+  return v;
 }
 
 // Validates and spawns one module; returns "" or an error line.
@@ -183,7 +171,7 @@ std::string do_spawn(node_actor* self, msg::ModuleSpec spec, const std::string& 
     for (auto& k : st.ctx->kinds->names()) known += (known.empty() ? "" : ", ") + k;
     return "unknown module kind '" + spec.kind() + "' (known: " + known + ")";
   }
-  if (const auto missing = missing_service(st, spec, {}); !missing.empty()) return missing;
+  if (const auto missing = missing_service(view_of(st), spec, {}); !missing.empty()) return missing;
   ModuleDecl decl;
   try {
     decl = st.ctx->kinds->get(spec.kind()).declare(spec);
@@ -601,52 +589,6 @@ void do_dump(node_actor* self, const std::string& db, const std::string& note,
   }
 }
 
-// Everything a restore would do wrong, as one line ("" when it can go ahead).
-std::string check_restore(const NodeState& st, const persistence::Checkpoint& cp,
-                          std::map<std::string, ModuleDecl>& decls) {
-  try {
-    persistence::require_restorable(
-        cp, [&](const std::string& k) { return st.ctx->kinds->has(k); },
-        [&](const std::string& n) { return st.modules.count(n) != 0 || elsewhere(st, n); });
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  std::vector<std::string> clash;
-  for (const auto& r : cp.modules)
-    if (st.modules.count(r.spec().name())) clash.push_back(r.spec().name());
-  if (!clash.empty()) return "modules already running here: " + names_line(clash);
-  std::vector<msg::ModuleSpec> coming;
-  for (const auto& r : cp.modules) coming.push_back(r.spec());
-  for (const auto& r : cp.modules)
-    if (const auto missing = missing_service(st, r.spec(), coming); !missing.empty()) return missing;
-  for (const auto& r : cp.modules) {
-    try {
-      decls[r.spec().name()] = st.ctx->kinds->get(r.spec().kind()).declare(r.spec());
-    } catch (const std::exception& e) {
-      return r.spec().name() + ": " + e.what();
-    }
-  }
-  auto decl_of = [&](const std::string& n) -> const ModuleDecl* {
-    auto d = decls.find(n);
-    if (d != decls.end()) return &d->second;
-    auto m = st.modules.find(n);
-    return m == st.modules.end() ? nullptr : &m->second.decl;
-  };
-  for (const auto& r : cp.modules)
-    for (const auto& c : r.connections()) {
-      const auto* sd = decl_of(c.src_module());
-      const auto* dd = decl_of(c.dst_module());
-      if (!dd && elsewhere(st, c.dst_module())) continue;  // checked by the far node when connecting
-      const auto* out = sd ? find_decl(*sd, c.src_port(), false) : nullptr;
-      const auto* in = dd ? find_decl(*dd, c.dst_port(), true) : nullptr;
-      if (!out || !in) return "checkpoint connection " + describe(c) + " names a port that does not exist";
-      if (!types_compatible(out->type(), in->type()))
-        return "checkpoint connection " + describe(c) + ": " + describe_type(out->type()) + " does not fit " +
-               describe_type(in->type());
-    }
-  return {};
-}
-
 void do_restore(node_actor* self, const msg::ControlRequest& req, caf::response_promise rp) {
   auto& st = self->state;
   const auto db = db_of(st, req);
@@ -662,7 +604,7 @@ void do_restore(node_actor* self, const msg::ControlRequest& req, caf::response_
     return;
   }
   std::map<std::string, ModuleDecl> decls;
-  const auto problem = check_restore(st, cp, decls);
+  const auto problem = check_restore(view_of(st), cp, decls);
   if (!problem.empty()) {
     rp.deliver(reply_error("restore refused, nothing spawned: " + problem));
     return;

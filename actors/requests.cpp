@@ -4,6 +4,10 @@
 
 namespace cog::actors {
 
+std::string describe(const msg::Connection& c) {
+  return c.src_module() + ":" + c.src_port() + " -> " + c.dst_module() + ":" + c.dst_port();
+}
+
 std::pair<std::string, std::string> split_port_ref(const std::string& ref) {
   const auto pos = ref.rfind(':');
   COG_REQUIRE(pos != std::string::npos && pos > 0 && pos + 1 < ref.size(), "expected MODULE:PORT, got '" << ref << "'");

@@ -9,6 +9,8 @@
 
 namespace cog::actors {
 
+/// "src:port -> dst:port".
+std::string describe(const msg::Connection& c);
 /// Parses "module:PORT" into its two halves; throws cog::InputError when malformed.
 std::pair<std::string, std::string> split_port_ref(const std::string& ref);
 /// SPAWN of `kind` as `name` with `params`.

@@ -18,10 +18,6 @@ std::uint64_t connection_id(const msg::Connection& c) {
   return fnv1a64(c.src_module() + ":" + c.src_port() + "->" + c.dst_module() + ":" + c.dst_port());
 }
 
-std::string describe(const msg::Connection& c) {
-  return c.src_module() + ":" + c.src_port() + " -> " + c.dst_module() + ":" + c.dst_port();
-}
-
 namespace {
 
 // --------------------------------------------------------------- shell ----

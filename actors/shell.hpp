@@ -23,6 +23,7 @@
 #include <string>
 
 #include "actors/node_context.hpp"
+#include "actors/requests.hpp"
 
 namespace cog::actors {
 
@@ -69,8 +70,6 @@ caf::actor spawn_shell(caf::actor_system& sys, NodeContextPtr ctx, const msg::Mo
 
 /// Stable id of a connection (both ends by name).
 std::uint64_t connection_id(const msg::Connection& c);
-/// "src:port -> dst:port".
-std::string describe(const msg::Connection& c);
 
 }  // namespace cog::actors
 
