@@ -123,19 +123,27 @@ void peer_up(node_actor* self, const std::string& name, caf::actor a);
 void try_peer(node_actor* self, const std::string& name);
 bool peer_down(node_actor* self, const caf::actor_addr& who);
 
-// Forwards a lifecycle command to one module's shell.
-template <class... Ts>
-void to_shell(node_actor* self, const std::string& module, caf::response_promise rp, std::string done, Ts... xs) {
+/// The entry of `module` with its shell up, or nullptr once `rp` has the refusal (an
+/// unknown module, or its shell being restarted).
+inline const ModuleEntry* live_shell(node_actor* self, const std::string& module, caf::response_promise& rp) {
   auto it = self->state.modules.find(module);
   if (it == self->state.modules.end()) {
     rp.deliver(reply_error("unknown module '" + module + "'"));
-    return;
+    return nullptr;
   }
   if (!it->second.shell) {
     rp.deliver(reply_error(module + "'s shell is being restarted"));
-    return;
+    return nullptr;
   }
-  self->request(it->second.shell, std::chrono::seconds(10), xs...)
+  return &it->second;
+}
+
+// Forwards a lifecycle command to one module's shell.
+template <class... Ts>
+void to_shell(node_actor* self, const std::string& module, caf::response_promise rp, std::string done, Ts... xs) {
+  const ModuleEntry* e = live_shell(self, module, rp);
+  if (!e) return;
+  self->request(e->shell, std::chrono::seconds(10), xs...)
       .then([=]() mutable { rp.deliver(reply_ok(done)); },
             [=](const caf::error& e) mutable { rp.deliver(reply_error(err_text(e))); });
 }

@@ -9,15 +9,8 @@ namespace cog::actors::node_impl {
 // ------------------------------------------------------- supervision ----
 
 void kill_shell(node_actor* self, const std::string& module, caf::response_promise rp) {
-  auto it = self->state.modules.find(module);
-  if (it == self->state.modules.end()) {
-    rp.deliver(reply_error("unknown module '" + module + "'"));
-    return;
-  }
-  if (!it->second.shell) {
-    rp.deliver(reply_error(module + "'s shell is being restarted"));
-    return;
-  }
+  const ModuleEntry* e = live_shell(self, module, rp);
+  if (!e) return;
   if (!self->state.tree || self->state.pending_kill.count(module)) {
     rp.deliver(reply_error(self->state.tree ? module + "'s shell is being killed already"
                                             : "this node has no supervision tree to restart " + module));
@@ -25,7 +18,7 @@ void kill_shell(node_actor* self, const std::string& module, caf::response_promi
   }
   // Answered when the supervisor's new shell is back with its connections (adopt_shell).
   self->state.pending_kill.emplace(module, rp);
-  self->send_exit(it->second.shell, caf::exit_reason::kill);
+  self->send_exit(e->shell, caf::exit_reason::kill);
 }
 
 void do_tree(node_actor* self, caf::response_promise rp) {
