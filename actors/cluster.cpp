@@ -1,4 +1,5 @@
 #include "actors/cluster.hpp"
+#include "actors/requests.hpp"
 
 #include <google/protobuf/io/tokenizer.h>
 #include <google/protobuf/text_format.h>
@@ -14,15 +15,7 @@ namespace cog::actors {
 
 msg::Rack parse_rack(const std::string& text, const std::string& where) {
   msg::Rack r;
-  struct Collector : google::protobuf::io::ErrorCollector {
-    std::string first;
-    void AddError(int line, int col, const std::string& m) override {
-      if (first.empty()) first = "line " + std::to_string(line + 1) + ": " + m;
-    }
-  } errors;
-  google::protobuf::TextFormat::Parser p;
-  p.RecordErrorsTo(&errors);
-  COG_REQUIRE(p.ParseFromString(text, &r), where << " is not a rack textproto (" << errors.first << ")");
+  parse_text_message(text, r, where, "rack");
   COG_REQUIRE(r.nodes_size() > 0, where << " names no nodes");
   std::set<std::string> names;
   for (const auto& n : r.nodes()) {

@@ -1,5 +1,12 @@
 #include "actors/requests.hpp"
 
+#include <google/protobuf/io/tokenizer.h>
+#include <google/protobuf/text_format.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
 #include "common/check.hpp"
 
 namespace cog::actors {
@@ -69,6 +76,42 @@ void Plan::connect(const std::string& src, const std::string& dst) {
 void Plan::append(const Plan& other) {
   modules.insert(modules.end(), other.modules.begin(), other.modules.end());
   connections.insert(connections.end(), other.connections.begin(), other.connections.end());
+}
+
+void parse_text_message(const std::string& text, google::protobuf::Message& m, const std::string& where,
+                        const std::string& what) {
+  struct Collector : google::protobuf::io::ErrorCollector {
+    std::string first;
+    void AddError(int line, int col, const std::string& e) override {
+      if (first.empty()) first = "line " + std::to_string(line + 1) + ": " + e;
+    }
+  } errors;
+  google::protobuf::TextFormat::Parser p;
+  p.RecordErrorsTo(&errors);
+  COG_REQUIRE(p.ParseFromString(text, &m), where << " is not a " << what << " textproto (" << errors.first << ")");
+}
+
+Plan load_network(const std::string& path) {
+  std::ifstream in(path);
+  COG_REQUIRE(in, "cannot read network file '" << path << "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string where = "network file '" + path + "'";
+  msg::Network n;
+  parse_text_message(ss.str(), n, where, "network");
+  Plan plan;
+  std::set<std::string> names;
+  for (const auto& m : n.modules()) {
+    COG_REQUIRE(!m.kind().empty() && !m.name().empty(), where << ": a module needs a kind and a name");
+    COG_REQUIRE(names.insert(m.name()).second, where << ": module '" << m.name() << "' appears twice");
+    plan.modules.push_back(m);
+  }
+  for (const auto& c : n.connections()) {
+    COG_REQUIRE(!c.src_module().empty() && !c.src_port().empty() && !c.dst_module().empty() && !c.dst_port().empty(),
+                where << ": connection " << describe(c) << " needs both modules and both ports");
+    plan.connections.push_back(c);
+  }
+  return plan;
 }
 
 }  // namespace cog::actors

@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include <google/protobuf/message.h>
+
 #include "messages/control.pb.h"
 
 namespace cog::actors {
@@ -37,5 +39,14 @@ struct Plan {
   /// Adds everything of another plan after this one's.
   void append(const Plan& other);
 };
+
+/// Parses a textproto into `m`; throws cog::InputError "<where> is not a <what> textproto
+/// (line N: …)" naming the first error.
+void parse_text_message(const std::string& text, google::protobuf::Message& m, const std::string& where,
+                        const std::string& what);
+/// A network file (msg::Network as textproto) as a Plan; throws cog::InputError for an
+/// unreadable file, a syntax error, a module without kind or name, a name twice, or a
+/// malformed connection. Kinds and ports are checked by check_network.
+Plan load_network(const std::string& path);
 
 }  // namespace cog::actors

@@ -83,4 +83,26 @@ std::string check_restore(const RestoreView& v, const persistence::Checkpoint& c
   return {};
 }
 
+std::string check_network(const KindRegistry& kinds, const Plan& plan) {
+  std::map<std::string, ModuleDecl> decls;
+  for (const auto& m : plan.modules) {
+    if (!kinds.has(m.kind())) return m.name() + ": unknown module kind '" + m.kind() + "'";
+    try {
+      decls[m.name()] = kinds.get(m.kind()).declare(m);
+    } catch (const std::exception& e) {
+      return m.name() + ": " + e.what();
+    }
+  }
+  for (const auto& c : plan.connections) {
+    auto s = decls.find(c.src_module()), d = decls.find(c.dst_module());
+    if (s == decls.end() || d == decls.end()) continue;  // to a module already running: its node checks
+    const auto* out = find_decl(s->second, c.src_port(), false);
+    const auto* in = find_decl(d->second, c.dst_port(), true);
+    if (!out || !in) return "connection " + describe(c) + " names a port that does not exist";
+    if (!types_compatible(out->type(), in->type()))
+      return "connection " + describe(c) + ": " + describe_type(out->type()) + " does not fit " + describe_type(in->type());
+  }
+  return {};
+}
+
 }  // namespace cog::actors

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "actors/module_kind.hpp"
+#include "actors/requests.hpp"
 #include "persistence/checkpoint.hpp"
 
 namespace cog::actors {
@@ -37,6 +38,11 @@ std::string missing_service(const RestoreView& v, const msg::ModuleSpec& spec, c
 /// placed elsewhere is left to that node). Fills `decls` with the checkpoint's
 /// declarations by module name.
 std::string check_restore(const RestoreView& v, const persistence::Checkpoint& cp, std::map<std::string, ModuleDecl>& decls);
+
+/// "" when every module of `plan` declares with `kinds` (known kind, good parameters) and
+/// every connection between two of its modules joins existing ports of compatible types;
+/// else the first problem as one line (what a tool checks before it spawns anything).
+std::string check_network(const KindRegistry& kinds, const Plan& plan);
 
 /// The port `port` of `d` (an inport if `inport`), or nullptr.
 const msg::PortDecl* find_decl(const ModuleDecl& d, const std::string& port, bool inport);

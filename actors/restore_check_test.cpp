@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 
 #include "common/check.hpp"
 
@@ -152,6 +153,56 @@ TEST(RestoreCheck, AServiceUserNeedsItsProviderHereOrComing) {
   Node with_service;
   with_service.service = true;
   EXPECT_EQ(missing_service(with_service.view(), alone.modules[0].spec(), {}), "");
+}
+
+TEST(RestoreCheck, ANetworkIsCheckedBeforeAnythingSpawns) {
+  const auto k = kinds();
+  Plan p;
+  p.spawn("src", "a");
+  p.spawn("dst", "b");
+  p.connect("a:STATE.out", "b:STATE.in");
+  p.connect("a:STATE.out", "running_elsewhere:STATE.in");
+  EXPECT_EQ(check_network(k, p), "");
+  Plan wide = p;
+  wide.spawn("wide", "w");
+  wide.connect("a:STATE.out", "w:STATE.in");
+  EXPECT_NE(check_network(k, wide).find("does not fit"), std::string::npos);
+  Plan unknown = p;
+  unknown.spawn("wings", "x");
+  EXPECT_EQ(check_network(k, unknown), "x: unknown module kind 'wings'");
+  Plan bad = p;
+  bad.spawn("src", "y", {{"bad", "1"}});
+  EXPECT_EQ(check_network(k, bad), "y: y: bad parameter");
+  Plan noport = p;
+  noport.connect("a:STATE.nope", "b:STATE.in");
+  EXPECT_NE(check_network(k, noport).find("names a port that does not exist"), std::string::npos);
+}
+
+TEST(RestoreCheck, ANetworkFileIsReadWholeOrRefusedWithOneLine) {
+  const std::string f = ::testing::TempDir() + "network.textproto";
+  auto write = [&](const std::string& text) { std::ofstream(f) << text; };
+  write("modules { kind: \"src\" name: \"a\" } modules { kind: \"dst\" name: \"b\" }\n"
+        "connections { src_module: \"a\" src_port: \"STATE.out\" dst_module: \"b\" dst_port: \"STATE.in\" }\n");
+  const auto plan = load_network(f);
+  EXPECT_EQ(plan.modules.size(), 2u);
+  EXPECT_EQ(plan.connections.size(), 1u);
+  EXPECT_EQ(check_network(kinds(), plan), "");
+  auto refusal = [&](const std::string& text) {
+    write(text);
+    try {
+      load_network(f);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(refusal("modules { kind: \"src\" name: ").find("is not a network textproto (line 1"), std::string::npos);
+  EXPECT_NE(refusal("modules { kind: \"src\" }").find("needs a kind and a name"), std::string::npos);
+  EXPECT_NE(refusal("modules { kind: \"src\" name: \"a\" } modules { kind: \"dst\" name: \"a\" }").find("appears twice"),
+            std::string::npos);
+  EXPECT_NE(refusal("connections { src_module: \"a\" }").find("needs both modules and both ports"), std::string::npos);
+  EXPECT_NE(refusal("").find("accepted"), std::string::npos);  // an empty network is a network
+  EXPECT_THROW(load_network(f + ".missing"), InputError);
 }
 
 }  // namespace

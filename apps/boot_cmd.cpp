@@ -10,6 +10,7 @@
 #include "actors/atoms.hpp"
 #include "actors/cluster.hpp"
 #include "actors/generic_kinds.hpp"
+#include "actors/restore_check.hpp"
 #include "actors/runtime.hpp"
 #include "apps/cli_args.hpp"
 #include "apps/commands.hpp"
@@ -22,11 +23,19 @@ int cmd_boot(int argc, char** argv) {
   Args args(argc, argv, 2, "boot");
   COG_REQUIRE(args.has("rack") && args.positional().empty(),
               "usage: cog boot --rack FILE [--example | --robot [--body B] [--vision] [--groups G] [--stimuli S] "
-              "[--lesson FILE [--fast]]] [--certs DIR]");
+              "[--lesson FILE [--fast]]] [--network FILE] [--certs DIR]");
   COG_REQUIRE(!(args.flag("example") && args.flag("robot")), "--example and --robot exclude each other");
   const auto rack = actors::load_rack(args.get("rack", ""));
   std::optional<RobotArgs> robot;
   if (args.flag("robot")) robot = robot_args(args, static_cast<std::uint64_t>(args.get_int("seed", 1)));
+  std::optional<actors::Plan> network;
+  if (args.has("network")) {  // checked whole before anything is spawned
+    network = actors::load_network(args.get("network", ""));
+    actors::KindRegistry kinds;
+    register_all_kinds(kinds);
+    const auto problem = actors::check_network(kinds, *network);
+    COG_REQUIRE(problem.empty(), "network file '" << args.get("network", "") << "': " << problem << "; nothing spawned");
+  }
   caf::actor_system_config cfg;
   actors::add_cog_types(cfg);
   actors::configure_network(cfg, tool_net(args));
@@ -61,7 +70,7 @@ int cmd_boot(int argc, char** argv) {
       const auto node = actors::place(rack, spec.name());
       spec.set_node(node);
       call(node, actors::spawn_request(spec));
-      std::cout << "spawned " << spec.name() << " on " << node << "\n";
+      if (plan.modules.size() <= 50) std::cout << "spawned " << spec.name() << " on " << node << "\n";
       ++spawned;
     }
     for (const auto& c : plan.connections) {
@@ -69,6 +78,7 @@ int cmd_boot(int argc, char** argv) {
       ++connected;
     }
   };
+  if (network) build(*network);
   if (args.flag("example")) {
     actors::Plan example;
     example.modules = actors::example_network_modules();

@@ -62,7 +62,7 @@ std::vector<CommandDoc> make_docs() {
   d.push_back({"sok disconnect", "SRC:OUTPORT DST:INPORT", "remove a connection", {kNode, kCerts},
                {"cog sok disconnect motor/msprings:STATE.arm watch:STATE.in"}});
   d.push_back({"sok spawn", "KIND NAME [key=value ...]", "start a module of a kind (`cog kinds` lists them)",
-               {kNode, kCerts}, {"cog sok spawn sine s1 freq=0.5"}});
+               {kNode, kCerts}, {"cog sok spawn signal s1 shape=sine freq=0.5"}});
   d.push_back({"sok kill", "MODULE", "kill a module's body (its supervisor restarts it) — a lesion",
                {kNode, kCerts,
                 {"hold", "", "keep it down until `sok resume`"},
@@ -85,9 +85,10 @@ std::vector<CommandDoc> make_docs() {
   d.push_back({"boot", "", "connect a rack's nodes and place the modules on them",
                join(std::vector<OptionDoc>{{"rack", "FILE", "the rack (textproto: nodes and placements)"},
                                            {"example", "", "the example network"},
+                                           {"network", "FILE", "a network of modules and connections (msg::Network textproto)"},
                                            kCerts, kSeed},
                     robot_docs()),
-               {"cog boot --rack rack.textproto --robot --vision"}});
+               {"cog boot --rack rack.textproto --robot --vision", "cog boot --rack rack.textproto --network net.textproto"}});
   d.push_back({"cluster", "init DIR", "make a cluster's CA and the node and tool certificates", {},
                {"cog cluster init cluster --rack rack.textproto"}});
   d.push_back({"cluster init", "DIR", "make a cluster's CA and the node and tool certificates",

@@ -18,6 +18,8 @@ cog_test(robot_process_test SOURCES robot_process_test.cpp DEPS cog_test_process
 add_dependencies(robot_process_test cog)
 cog_bench(robot_node_bench SOURCES robot_node_bench.cpp DEPS cog_test_process nlohmann_json::nlohmann_json)
 add_dependencies(robot_node_bench cog)
+cog_bench(rack_scale_bench SOURCES rack_scale_bench.cpp DEPS cog_test_process nlohmann_json::nlohmann_json)
+add_dependencies(rack_scale_bench cog)
 cog_bench(net_roundtrip_bench SOURCES net_roundtrip_bench.cpp DEPS cog_actors)
 add_dependencies(net_roundtrip_bench cog)
 
