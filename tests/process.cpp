@@ -1,5 +1,7 @@
 #include "tests/process.hpp"
 
+#include <filesystem>
+
 #include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -28,6 +30,15 @@ std::string read_all(int fd) {
 }
 
 }  // namespace
+
+std::string scratch_dir(const std::string& name) {
+  namespace fs = std::filesystem;
+  const char* b = std::getenv("COG_BINARY_DIR");
+  auto d = fs::path(b ? b : fs::temp_directory_path().string()) / "scratch" / (name + "_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d.string();
+}
 
 std::string cog_binary() {
   const char* dir = std::getenv("COG_BINARY_DIR");

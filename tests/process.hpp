@@ -7,6 +7,9 @@ namespace cog::testing {
 
 /// Path of the built `cog` binary (from COG_BINARY_DIR, set by ctest).
 std::string cog_binary();
+/// A fresh, empty folder for one test's files: $COG_BINARY_DIR/scratch/NAME_PID (else under
+/// the system's temporary folder).
+std::string scratch_dir(const std::string& name);
 
 /// Result of running a command to completion.
 struct Run {

@@ -31,13 +31,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const char* b = std::getenv("COG_BINARY_DIR");
-  auto d = fs::path(b ? b : fs::temp_directory_path().string()) / "scratch" / (name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return scratch_dir(name); }
 
 int port(int k) { return 23000 + (getpid() % 1000) * 4 + k; }
 

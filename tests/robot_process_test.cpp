@@ -29,13 +29,7 @@ std::string source(const std::string& rel) {
   return std::string(s ? s : ".") + "/" + rel;
 }
 
-fs::path scratch(const std::string& name) {
-  const char* b = std::getenv("COG_BINARY_DIR");
-  auto d = fs::path(b ? b : fs::temp_directory_path().string()) / "scratch" / (name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return scratch_dir(name); }
 
 // Ports from the process id (below the ephemeral range), so parallel runs do not collide.
 int base_port(int offset) { return 21000 + (getpid() % 2000) * 4 + offset; }
