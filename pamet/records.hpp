@@ -11,6 +11,7 @@
 #include "pamet/actor.hpp"
 #include "pamet/mover.hpp"
 #include "pamet/mover_modeller.hpp"
+#include "pamet/transform_em.hpp"
 #include "pamet/trigger_model.hpp"
 
 namespace cog::pamet {
@@ -44,6 +45,25 @@ struct TriggerRecord {
   TriggerState state;
   int firings = 0;   // onsets of firing so far
   bool bounded = false;  // the criterion it ran with (TriggerParams::bounded)
+};
+
+/// A transform modeller (_XFMMod/): where its EM over the pair's samples stands.
+struct TransformModellerRecord {
+  std::optional<TransformEmState> em;  // the last EM's model (a bootstrap, or refined once found)
+  bool found = false;                  // good_enough on held-out samples: a transformer was spawned
+  bool gave_up = false;                // no model after max_batches: the modeller leaves sok space
+  int batches = 0;                     // analysed batches
+  std::uint64_t version = 0;           // of the model sent to its transformer (1: the one it was spawned with)
+  double found_t = -1;                 // robot time the model was found (s); −1 before
+  double held_out_gain = 0;            // the last batch's held-out log-likelihood gain (nats/sample)
+  std::string transformer;             // the _XFM/ it spawned ("" before)
+};
+
+/// A transformer (_XFM/): its model (the latest its modeller sent) and how it has been used.
+struct TransformerRecord {
+  TransformEmState model;
+  std::uint64_t version = 1;  // grows with each refined model
+  double found_t = -1;        // robot time its first model was found (s)
 };
 
 }  // namespace cog::pamet

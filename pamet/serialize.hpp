@@ -36,6 +36,8 @@ enum class ModelTag : std::uint8_t {
   kTriggerRecord = 14,
   kApproximator = 15,
   kTransformEmState = 16,
+  kTransformModellerRecord = 17,
+  kTransformerRecord = 18,
 };
 
 /// The tag of an encoding (validates header and checksum; throws InputError otherwise).
@@ -59,6 +61,8 @@ std::string to_bytes(const TriggerRecord& r);
 std::string to_bytes(const Approximator& a);
 /// A transform model with its approximator and where its EM stands.
 std::string to_bytes(const TransformEmState& s);
+std::string to_bytes(const TransformModellerRecord& r);
+std::string to_bytes(const TransformerRecord& r);
 
 MoverModel mover_model_from_bytes(std::string_view bytes);
 ActionModel action_model_from_bytes(std::string_view bytes);
@@ -79,6 +83,8 @@ std::string to_hex(const std::string& bytes);
 std::string from_hex(const std::string& hex);
 Approximator approximator_from_bytes(std::string_view bytes);
 TransformEmState transform_em_state_from_bytes(std::string_view bytes);
+TransformModellerRecord transform_modeller_record_from_bytes(std::string_view bytes);
+TransformerRecord transformer_record_from_bytes(std::string_view bytes);
 
 /// Decodes bytes into `out` only if they are valid; on error `out` is untouched.
 template <typename T, typename Decode>

@@ -14,7 +14,7 @@
 
 namespace cog::pamet::serial {
 
-inline constexpr std::uint8_t kMaxTag = 16;
+inline constexpr std::uint8_t kMaxTag = 18;
 inline constexpr std::uint8_t kRetiredMemoryTransform = 5;  // before the k-d tree approximator
 inline constexpr std::uint8_t kRetiredTransformModel = 9;   // before the transform EM state
 

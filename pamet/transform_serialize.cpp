@@ -1,4 +1,5 @@
 // Encodings of the transform approximators and the transform EM state (serialize.hpp).
+#include <algorithm>
 #include <cmath>
 
 #include "common/check.hpp"
@@ -155,6 +156,46 @@ TransformEmState transform_em_state_from_bytes(std::string_view bytes) {
     s.stalled = static_cast<int>(stalled);
     validate(s);
     return s;
+  });
+}
+
+// The records nest the EM state's own encoding (its checksum and all).
+std::string to_bytes(const TransformModellerRecord& rec) {
+  Writer w;
+  w.u8(rec.em ? 1 : 0);
+  if (rec.em) w.str(to_bytes(*rec.em));
+  w.u8(rec.found ? 1 : 0); w.u8(rec.gave_up ? 1 : 0);
+  w.u32(static_cast<std::uint32_t>(std::max(0, rec.batches))); w.u64(rec.version);
+  w.f64(rec.found_t); w.f64(rec.held_out_gain); w.str(rec.transformer);
+  return w.finish(ModelTag::kTransformModellerRecord);
+}
+TransformModellerRecord transform_modeller_record_from_bytes(std::string_view bytes) {
+  return decode<TransformModellerRecord>(bytes, ModelTag::kTransformModellerRecord, "transform modeller record", [](Reader& r) {
+    TransformModellerRecord rec;
+    if (flag(r)) rec.em = transform_em_state_from_bytes(r.str());
+    rec.found = flag(r); rec.gave_up = flag(r);
+    const std::uint32_t b = r.u32();
+    COG_REQUIRE(b <= 0x7fffffffu, "model bytes: batch count out of range");
+    rec.batches = static_cast<int>(b);
+    rec.version = r.u64(); rec.found_t = r.f64(); rec.held_out_gain = r.f64(); rec.transformer = r.str();
+    COG_REQUIRE(!rec.found || rec.em, "transform modeller record: found without a model");
+    return rec;
+  });
+}
+
+std::string to_bytes(const TransformerRecord& rec) {
+  Writer w;
+  w.str(to_bytes(rec.model));
+  w.u64(rec.version); w.f64(rec.found_t);
+  return w.finish(ModelTag::kTransformerRecord);
+}
+TransformerRecord transformer_record_from_bytes(std::string_view bytes) {
+  return decode<TransformerRecord>(bytes, ModelTag::kTransformerRecord, "transformer record", [](Reader& r) {
+    TransformerRecord rec;
+    rec.model = transform_em_state_from_bytes(r.str());
+    rec.version = r.u64(); rec.found_t = r.f64();
+    COG_REQUIRE(rec.version >= 1, "transformer record: version 0");
+    return rec;
   });
 }
 

@@ -82,5 +82,45 @@ TEST(TransformSerialize, BadBytesProduceNothing) {
   EXPECT_THROW(to_bytes(st), InputError);  // refuses to write an invalid model
 }
 
+TEST(TransformSerialize, RecordsRoundTrip) {
+  const auto st = run_em(TransformEmParams{}, make_loose_approx(LooseParams{}), wave(100));
+  TransformModellerRecord none;  // before any batch: no model
+  none.batches = 0;
+  const auto n2 = transform_modeller_record_from_bytes(to_bytes(none));
+  EXPECT_FALSE(n2.em.has_value());
+  EXPECT_FALSE(n2.found);
+  TransformModellerRecord rec;
+  rec.em = st;
+  rec.found = true;
+  rec.batches = 3;
+  rec.version = 2;
+  rec.found_t = 12.5;
+  rec.held_out_gain = 0.7;
+  rec.transformer = "_XFM/0x12345678";
+  const auto back = transform_modeller_record_from_bytes(to_bytes(rec));
+  ASSERT_TRUE(back.em.has_value());
+  EXPECT_EQ(to_bytes(*back.em), to_bytes(st));
+  EXPECT_TRUE(back.found);
+  EXPECT_EQ(back.batches, 3);
+  EXPECT_EQ(back.version, 2u);
+  EXPECT_EQ(back.found_t, 12.5);
+  EXPECT_EQ(back.held_out_gain, 0.7);
+  EXPECT_EQ(back.transformer, rec.transformer);
+  EXPECT_EQ(peek_tag(to_bytes(rec)), ModelTag::kTransformModellerRecord);
+
+  TransformerRecord tr{st, 4, 9.0};
+  const auto t2 = transformer_record_from_bytes(to_bytes(tr));
+  EXPECT_EQ(to_bytes(t2.model), to_bytes(st));
+  EXPECT_EQ(t2.version, 4u);
+  EXPECT_EQ(t2.found_t, 9.0);
+  EXPECT_EQ(peek_tag(to_bytes(tr)), ModelTag::kTransformerRecord);
+  EXPECT_THROW(transformer_record_from_bytes(to_bytes(rec)), InputError);  // another record's tag
+  auto bad = to_bytes(tr);
+  bad[bad.size() - 20] ^= 4;
+  EXPECT_THROW(transformer_record_from_bytes(bad), InputError);
+  tr.version = 0;
+  EXPECT_THROW(transformer_record_from_bytes(to_bytes(tr)), InputError);
+}
+
 }  // namespace
 }  // namespace cog::pamet
