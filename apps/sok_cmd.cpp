@@ -1,6 +1,7 @@
 // `cog sok ...`: the sok utility — talks to a running node over CAF's middleman.
 #include <caf/io/all.hpp>
 
+#include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -123,12 +124,20 @@ int registry(Client& client, bool json) {
   for (const auto& [n, t] : reg.triggers)
     j["triggers"].push_back({{"name", n}, {"stimulus", t.stimulus_ref}, {"actor", t.actor},
                              {"axes", pamet::claimed_axes(t.model.axes)}, {"lag_s", t.model.lag_s}, {"firings", t.firings}});
+  j["transformers"] = nlohmann::json::array();
+  for (const auto& [n, t] : reg.transformers) {
+    std::vector<double> sd;
+    for (double v : t.model->noise_var) sd.push_back(std::sqrt(v));
+    j["transformers"].push_back({{"name", n}, {"x", t.x_ref}, {"y", t.y_ref}, {"approximator", pamet::kind_name(t.model->f)},
+                                 {"share", t.model->share}, {"noise_sd", sd}, {"version", t.version},
+                                 {"controller", t.controller}});
+  }
   j["problems"] = problems;
   if (json) {
     std::cout << j.dump(2) << std::endl;
     return 0;
   }
-  for (const char* family : {"movers", "controllers", "actors", "triggers"}) {
+  for (const char* family : {"movers", "controllers", "actors", "triggers", "transformers"}) {
     std::cout << family << " (" << j[family].size() << ")\n";
     for (const auto& e : j[family]) {
       std::cout << "  " << e["name"].get<std::string>();

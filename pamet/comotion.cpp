@@ -29,30 +29,57 @@ void add_value(const ComotionParams& p, SpeedTrace& s, const std::vector<double>
 }
 
 namespace {
-// Moving indicators of the newest n speeds: above their median.
-std::vector<bool> moving(const std::deque<double>& s, std::size_t n) {
-  std::vector<double> v(s.end() - static_cast<std::ptrdiff_t>(n), s.end());
-  auto sorted = v;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(n / 2), sorted.end());
-  const double median = sorted[n / 2];
-  std::vector<bool> out(n);
-  for (std::size_t i = 0; i < n; ++i) out[i] = v[i] > median;
-  return out;
+// Ranks (1-based, ties their mean) of v.
+std::vector<double> ranks(const std::vector<double>& v) {
+  const std::size_t n = v.size();
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
+  std::vector<double> r(n);
+  for (std::size_t i = 0; i < n;) {
+    std::size_t k = i;
+    while (k + 1 < n && v[order[k + 1]] == v[order[i]]) ++k;
+    for (std::size_t m = i; m <= k; ++m) r[order[m]] = 0.5 * static_cast<double>(i + k) + 1;
+    i = k + 1;
+  }
+  return r;
 }
 }  // namespace
 
 double comotion(const SpeedTrace& a, const SpeedTrace& b) {
   const std::size_t n = std::min(a.speeds.size(), b.speeds.size());
-  if (n < 2) return 0;
-  const auto ma = moving(a.speeds, n), mb = moving(b.speeds, n);
-  double n11 = 0, n10 = 0, n01 = 0, n00 = 0;
-  for (std::size_t i = 0; i < n; ++i) (ma[i] ? (mb[i] ? n11 : n10) : (mb[i] ? n01 : n00)) += 1;
-  const double den = (n11 + n10) * (n01 + n00) * (n11 + n01) * (n10 + n00);
-  return den > 0 ? (n11 * n00 - n10 * n01) / std::sqrt(den) : 0.0;
+  std::vector<double> sa, sb;  // the common newest instants where both moved
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = a.speeds[a.speeds.size() - n + i], y = b.speeds[b.speeds.size() - n + i];
+    if (x > 0 && y > 0) {
+      sa.push_back(x);
+      sb.push_back(y);
+    }
+  }
+  const std::size_t m = sa.size();
+  if (m < 2) return 0;
+  const auto ra = ranks(sa), rb = ranks(sb);
+  const double mean = 0.5 * static_cast<double>(m + 1);
+  double sab = 0, saa = 0, sbb = 0;
+  for (std::size_t i = 0; i < m; ++i) {
+    sab += (ra[i] - mean) * (rb[i] - mean);
+    saa += (ra[i] - mean) * (ra[i] - mean);
+    sbb += (rb[i] - mean) * (rb[i] - mean);
+  }
+  return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : 0.0;
+}
+
+std::size_t moved_together(const SpeedTrace& a, const SpeedTrace& b) {
+  const std::size_t n = std::min(a.speeds.size(), b.speeds.size());
+  std::size_t m = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    m += a.speeds[a.speeds.size() - n + i] > 0 && b.speeds[b.speeds.size() - n + i] > 0;
+  return m;
 }
 
 bool related(const ComotionParams& p, const SpeedTrace& a, const SpeedTrace& b) {
-  return std::min(a.speeds.size(), b.speeds.size()) >= p.min_samples && comotion(a, b) >= p.threshold;
+  if (std::min(a.speeds.size(), b.speeds.size()) < p.min_samples) return false;
+  return moved_together(a, b) >= p.min_samples / 4 && comotion(a, b) >= p.threshold;
 }
 
 }  // namespace cog::pamet

@@ -3,10 +3,13 @@
 // modeller is worth running for "every pair of state parameters" that might be two views
 // of one process): two views of one process move together. Each stream, sampled at the
 // proto-module's instants, gives a speed per instant (‖v_t − v_{t−1}‖, in its own units);
-// "moving" is a speed above the stream's median over the window, and the pair's score is
-// the φ coefficient (the correlation of the two moving indicators) over the instants both
-// streams have. Scale-free and blind to units, O(window) per judgement; unrelated streams
-// score ≈ 0, the arm and the tracker that follows the hand part of the time ≈ its share.
+// the pair's score is Spearman's rank correlation of the two speed series over the
+// instants both streams have and where both moved (a value repeated exactly, a pose
+// held or a tracker holding a junk target, is no observation of the other's motion;
+// ties get their mean rank). Ranks make it scale-free and blind to units, and the
+// tracker's jumps to junk count as no more than the fastest speeds; O(window log
+// window) per judgement. Unrelated streams score ≈ 0 (±0.2 over a window of the test's
+// babble); the test arm with a tracker on its hand 40-50 % of the time ≈ 0.5.
 #include <cstddef>
 #include <deque>
 #include <vector>
@@ -17,7 +20,7 @@ namespace cog::pamet {
 struct ComotionParams {
   std::size_t window = 300;       // speeds kept per stream (instants), ≥ 10
   std::size_t min_samples = 100;  // instants both streams need before the pair is judged, in [10, window]
-  double threshold = 0.25;        // φ ≥ this: related, in (0, 1]
+  double threshold = 0.3;         // ρ ≥ this: related, in (0, 1]
 };
 /// Throws cog::InputError unless usable.
 void validate(const ComotionParams& p);
@@ -30,10 +33,13 @@ struct SpeedTrace {
 /// Adds the stream's value at the next instant (the first only sets `last`). Empty,
 /// non-finite or resized values throw InputError and leave the trace unchanged.
 void add_value(const ComotionParams& p, SpeedTrace& s, const std::vector<double>& v);
-/// φ of the two traces' moving indicators over their common newest instants (0 when
-/// either has fewer than two, or never varies).
+/// Spearman's ρ of the two traces' speeds over their common newest instants where both
+/// moved (speed > 0); 0 when there are fewer than two, or either never varies.
+/// How many of their common newest instants both moved in.
+std::size_t moved_together(const SpeedTrace& a, const SpeedTrace& b);
 double comotion(const SpeedTrace& a, const SpeedTrace& b);
-/// Whether the pair looks related: ≥ min_samples common instants and φ ≥ threshold.
+/// Whether the pair looks related: ≥ min_samples common instants, ≥ min_samples/4 of
+/// them moving together, and ρ ≥ threshold.
 bool related(const ComotionParams& p, const SpeedTrace& a, const SpeedTrace& b);
 
 }  // namespace cog::pamet

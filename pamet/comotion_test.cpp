@@ -10,29 +10,31 @@
 namespace cog::pamet {
 namespace {
 
-TEST(Comotion, HandComputedPhi) {
+TEST(Comotion, HandComputedSpearman) {
   ComotionParams p;
-  SpeedTrace a, b;
-  // Speeds a: 1 3 1 3, b: 2 4 4 2. With n = 4 the median is the 3rd smallest (a's 3,
-  // b's 4): nothing is above it, neither varies → φ = 0.
-  for (double x : {0.0, 1.0, 4.0, 5.0, 8.0}) add_value(p, a, {x});
-  for (double x : {0.0, 2.0, 6.0, 10.0, 12.0}) add_value(p, b, {x});
-  EXPECT_EQ(comotion(a, b), 0.0);
-  // Speeds a: 1 3 1 3 1, b: 2 4 2 4 2 (median 1 and 2): moving 0 1 0 1 0 both → φ = 1.
-  SpeedTrace c, d;
-  for (double x : {0.0, 1.0, 4.0, 5.0, 8.0, 9.0}) add_value(p, c, {x});
-  for (double x : {0.0, 2.0, 6.0, 8.0, 12.0, 14.0}) add_value(p, d, {x});
-  EXPECT_DOUBLE_EQ(comotion(c, d), 1.0);
-  // Speeds 3 1 3 1 1 (median 1): moving 1 0 1 0 0 against 0 1 0 1 0:
-  // n11 = 0, n10 = 2, n01 = 2, n00 = 1 → φ = (0·1 − 2·2)/√(2·3·2·3) = −2/3.
-  SpeedTrace e;
-  for (double x : {0.0, 3.0, 4.0, 7.0, 8.0, 9.0}) add_value(p, e, {x});
-  EXPECT_DOUBLE_EQ(comotion(c, e), -2.0 / 3.0);
+  SpeedTrace a, b, c, d, e;
+  for (double x : {0.0, 1.0, 4.0, 6.0}) add_value(p, a, {x});     // speeds 1 3 2
+  for (double x : {0.0, 10.0, 40.0, 60.0}) add_value(p, b, {x});  // 10 30 20: the same order
+  EXPECT_DOUBLE_EQ(comotion(a, b), 1.0);
+  for (double x : {0.0, 30.0, 40.0, 60.0}) add_value(p, c, {x});  // 30 10 20: ranks 3 1 2 against 1 3 2
+  EXPECT_DOUBLE_EQ(comotion(a, c), -1.0);                        // 1 − 6·(4 + 4 + 0)/(3·(9 − 1))
+  // Ties: speeds 1 1 2 (ranks 1.5 1.5 3) against 1 2 3: cov 1.5, var 1.5 and 2 → 1.5/√3.
+  for (double x : {0.0, 1.0, 2.0, 4.0}) add_value(p, d, {x});
+  for (double x : {0.0, 1.0, 3.0, 6.0}) add_value(p, e, {x});
+  EXPECT_DOUBLE_EQ(comotion(d, e), 1.5 / std::sqrt(3.0));
+  // Instants where either did not move are left out: speeds 1 0 2 3 against 5 6 0 7
+  // leave (1, 5) and (3, 7): ρ = 1.
+  SpeedTrace g, h;
+  for (double x : {0.0, 1.0, 1.0, 3.0, 6.0}) add_value(p, g, {x});
+  for (double x : {0.0, 5.0, 11.0, 11.0, 18.0}) add_value(p, h, {x});
+  EXPECT_DOUBLE_EQ(comotion(g, h), 1.0);
+  EXPECT_EQ(moved_together(g, h), 2u);
   // 2-d values: the speed is the Euclidean norm (3-4-5).
   SpeedTrace f;
   add_value(p, f, {0.0, 0.0});
   add_value(p, f, {3.0, 4.0});
   EXPECT_DOUBLE_EQ(f.speeds.back(), 5.0);
+  EXPECT_EQ(comotion(f, a), 0.0);  // one common instant
 }
 
 // x babbles; y follows it (a view of the same process) a share of the time and holds

@@ -30,4 +30,10 @@ std::string trigger_description(const std::string& stimulus, const std::string& 
   return "trigger " + stimulus + " -> " + actor + " #" + std::to_string(model_id);
 }
 
+std::string transform_modeller_description(const std::string& x, const std::string& y) {
+  return "transform-modeller " + x + " -> " + y;
+}
+
+std::string transformer_description(const std::string& x, const std::string& y) { return "transformer " + x + " -> " + y; }
+
 }  // namespace cog::pamet

@@ -31,4 +31,9 @@ std::string action_description(const std::string& kind, const std::string& state
 /// Description of a trigger modeller or trigger: "trigger <stimulus> -> <actor> #<model id>".
 std::string trigger_description(const std::string& stimulus, const std::string& actor, unsigned model_id);
 
+/// Description of a transform modeller: "transform-modeller <x> -> <y>".
+std::string transform_modeller_description(const std::string& x, const std::string& y);
+/// Description of a transformer: "transformer <x> -> <y>".
+std::string transformer_description(const std::string& x, const std::string& y);
+
 }  // namespace cog::pamet

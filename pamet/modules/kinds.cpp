@@ -10,6 +10,7 @@ void register_pamet_kinds(actors::KindRegistry& reg) {
   register_action_kinds(reg);
   register_trigger_kinds(reg);
   register_body_and_emotion_kinds(reg);
+  register_transform_kinds(reg);
 }
 
 }  // namespace cog::pamet

@@ -20,6 +20,11 @@
 //   pamet/proto-trigger-modeller spawns a _PTMod/ per (actor × stimulus)
 //   pamet/trigger-modeller       §6.3; spawns _PTG/ triggers
 //   pamet/trigger                §5.3.4; STATE.in → AOUT.out (P(T|s)) to its actor
+//   pamet/proto-transform-modeller  samples xs=… × ys=… state parameters, spawns a _XFMMod/
+//                                per pair that moves together (comotion.hpp)
+//   pamet/transform-modeller     §6.4 unsupervised EM on (x, y) pairs; spawns a _XFM/
+//   pamet/transformer            §5.3.5: STATE.x → STATE.yhat, AOUT.xy = P(T|x,y),
+//                                VEL.in ẏ (or STATE.goal y*) → VEL.out ẋ to x's controller
 //   emo/happy, emo/sad           §5.4.2, 40 Hz
 //   pamet/kinematic-body         stand-in body (6 arm + 2 hand joints) for runs without MuJoCo
 //   pamet/finger-body            the one-finger toy robot of §5.1 (finger_body.hpp)

@@ -27,6 +27,7 @@ void register_controller_kinds(actors::KindRegistry& reg);
 void register_action_kinds(actors::KindRegistry& reg);
 void register_trigger_kinds(actors::KindRegistry& reg);
 void register_body_and_emotion_kinds(actors::KindRegistry& reg);
+void register_transform_kinds(actors::KindRegistry& reg);  // kinds_transforms.cpp
 
 namespace kinds_detail {
 

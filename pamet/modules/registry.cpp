@@ -106,6 +106,41 @@ void read_trigger(const msg::ModuleInfo& m, ModelRegistry& reg, RecordCache* cac
   reg.triggers[s.name()] = std::move(t);
 }
 
+void read_transform_modeller(const msg::ModuleInfo& m, ModelRegistry& reg, RecordCache* cache) {
+  const auto& s = m.spec();
+  auto& d = reg.transform_diag[s.name()];
+  d.x_ref = param_string(s, "x", "");
+  d.y_ref = param_string(s, "y", "");
+  reg.transform_modelled.insert(d.x_ref + "|" + d.y_ref);
+  if (m.param_memory().empty() || !tagged(m.param_memory(), ModelTag::kTransformModellerRecord)) return;
+  const auto rec = decoded(s.name(), m.param_memory(), cache ? &cache->transform_modellers : nullptr,
+                           transform_modeller_record_from_bytes);
+  d.batches = rec->batches;
+  d.found = rec->found;
+  d.gave_up = rec->gave_up;
+  d.held_out_gain = rec->held_out_gain;
+  d.share = rec->em ? rec->em->share : 0;
+  d.transformer = rec->transformer;
+}
+
+void read_transformer(const msg::ModuleInfo& m, ModelRegistry& reg, RecordCache* cache) {
+  const auto& s = m.spec();
+  ModelRegistry::Transformer t;
+  if (!m.param_memory().empty() && tagged(m.param_memory(), ModelTag::kTransformerRecord)) {
+    const auto rec = decoded(s.name(), m.param_memory(), cache ? &cache->transformers : nullptr, transformer_record_from_bytes);
+    t.model = std::shared_ptr<const TransformEmState>(rec, &rec->model);
+    t.version = rec->version;
+    t.found_t = rec->found_t;
+  } else {  // not yet saved: the spawn's model
+    t.model = std::make_shared<const TransformEmState>(transform_em_state_from_bytes(from_hex(param_string(s, "model", ""))));
+    t.found_t = actors::param_double(s, "found_t", -1);
+  }
+  t.x_ref = param_string(s, "x", "");
+  t.y_ref = param_string(s, "y", "");
+  t.controller = fed_by(m, "VEL.out");
+  reg.transformers[s.name()] = std::move(t);
+}
+
 }  // namespace
 
 msg::ControlRequest find_request(const std::string& prefix) {
@@ -126,6 +161,8 @@ ModelRegistry registry_of(const msg::ControlReply& find, std::vector<std::string
       else if (kind == "pamet/controller") read_controller(m, reg);
       else if (kind == "pamet/actor") read_actor(m, reg, cache);
       else if (kind == "pamet/trigger") read_trigger(m, reg, cache);
+      else if (kind == "pamet/transform-modeller") read_transform_modeller(m, reg, cache);
+      else if (kind == "pamet/transformer") read_transformer(m, reg, cache);
       else if (kind == "pamet/action-modeller") {
         const auto state = param_string(s, "state", ""), goal = param_string(s, "goal", "");
         if (goal.empty()) reg.action_modelled_states.insert(state);
@@ -193,10 +230,26 @@ void observe(ModelRegistry& kept, const ModelRegistry& now, double t) {
       kept.log(t, "trigger-merge", n);
     kept.triggers[n] = tr;
   }
+  // Transformers: new ones and refined models; transform modellers that gave up.
+  for (const auto& [n, tr] : now.transformers) {
+    const auto old = kept.transformers.find(n);
+    if (old == kept.transformers.end())
+      kept.log(tr.found_t >= 0 ? tr.found_t : born(n), "transform-model", n, tr.x_ref + " -> " + tr.y_ref);
+    else if (tr.version > old->second.version)
+      kept.log(t, "transform-refined", n);
+    kept.transformers[n] = tr;
+  }
+  for (const auto& [n, d] : now.transform_diag) {
+    const auto old = kept.transform_diag.find(n);
+    if (d.gave_up && (old == kept.transform_diag.end() || !old->second.gave_up))
+      kept.log(t, "transform-gave-up", n, d.x_ref + " -> " + d.y_ref);
+    kept.transform_diag[n] = d;
+  }
   for (const auto& [n, b] : now.born) kept.born[n] = b;
   kept.action_modelled_states.insert(now.action_modelled_states.begin(), now.action_modelled_states.end());
   kept.action_modelled_pairs.insert(now.action_modelled_pairs.begin(), now.action_modelled_pairs.end());
   kept.trigger_modelled.insert(now.trigger_modelled.begin(), now.trigger_modelled.end());
+  kept.transform_modelled.insert(now.transform_modelled.begin(), now.transform_modelled.end());
   std::stable_sort(kept.events.begin(), kept.events.end(), [](const PametEvent& a, const PametEvent& b) { return a.t < b.t; });
 }
 

@@ -9,7 +9,9 @@
 //   pamet/controller      _CTRL/   spawn parameters: state, models, movers
 //   pamet/actor           _PCA/ _PPA/  ActorRecord (model, version, activity)
 //   pamet/trigger         _PTG/    TriggerRecord (model, version, firings)
-//   pamet/action-modeller, pamet/trigger-modeller: which (state, goal) and (actor, stimulus)
+//   pamet/transform-modeller _XFMMod/  TransformModellerRecord (batches, held-out gain, found)
+//   pamet/transformer     _XFM/    TransformerRecord (model, version)
+//   pamet/action-modeller, pamet/trigger-modeller, pamet/transform-modeller: which (state, goal) and (actor, stimulus)
 //                         pairs already have a modeller
 // Records are in pamet/records.hpp, their bytes in pamet/serialize.hpp.
 #include <cstdint>
@@ -73,17 +75,25 @@ class ModelRegistry {
   struct Trigger { TriggerModel model; std::uint64_t version = 1; std::string stimulus_ref, actor; int firings = 0;
                    bool bounded = false; };
   std::map<std::string, Trigger> triggers;                  // by trigger name
+  // A transformer: its pair, its model (π, σ per y axis, approximator) and the controller it drives.
+  struct Transformer { std::shared_ptr<const TransformEmState> model; std::uint64_t version = 1;
+                       std::string x_ref, y_ref, controller; double found_t = -1; };
+  std::map<std::string, Transformer> transformers;          // by transformer name
+  struct TransformDiag { std::string x_ref, y_ref, transformer; int batches = 0; bool found = false, gave_up = false;
+                         double held_out_gain = 0, share = 0; };
+  std::map<std::string, TransformDiag> transform_diag;      // by transform modeller name
   std::map<std::string, double> born;                       // robot time each module above was spawned (s)
   std::vector<PametEvent> events;                           // kept by observe()
   std::set<std::string> action_modelled_states;             // state refs with a position-constant modeller
   std::set<std::string> action_modelled_pairs;              // "state|goal" pairs with a position-parameter modeller
   std::set<std::string> trigger_modelled;                   // "actor|stimulus" pairs with a trigger modeller
+  std::set<std::string> transform_modelled;                 // "x|y" pairs with a transform modeller
 
   void log(double t, std::string what, std::string name, std::string detail = "") {
     events.push_back({t, std::move(what), std::move(name), std::move(detail)});
   }
-  /// Number of learned things (mover models + action models + trigger models).
-  std::size_t learned() const { return movers.size() + actors.size() + triggers.size(); }
+  /// Number of learned things (mover, action, trigger and transform models).
+  std::size_t learned() const { return movers.size() + actors.size() + triggers.size() + transformers.size(); }
 };
 
 /// The FIND request for pamet's run-time modules under `prefix` ("_": all of them), with
@@ -98,6 +108,8 @@ struct RecordCache {
   Entries<MoverModellerRecord> movers;
   Entries<ActorRecord> actors;
   Entries<TriggerRecord> triggers;
+  Entries<TransformModellerRecord> transform_modellers;
+  Entries<TransformerRecord> transformers;
 };
 
 /// Decodes a FIND reply into a registry (events empty). A module whose parameter memory
