@@ -133,8 +133,9 @@ ModuleDecl declare_proto_transform_modeller(const msg::ModuleSpec& s) {
 // Collects (x, y) pairs at sample_hz while both are fresh; every batch new pairs runs the
 // transform EM (unsupervised) on the newest ≤ max_samples, every hold_out-th held out;
 // when good_enough on the held-out ones it spawns a _XFM/ transformer with the model and
-// wires x and y into it. Afterwards each batch refines the model (refine_steps EM steps)
-// and, when it is still good enough, sends it to the transformer on CTL.model. Its
+// wires x and y into it. Afterwards each batch refines the model (EM steps from it on the
+// newest pairs, to convergence or refine_steps) and, when it is still good enough, sends
+// it to the transformer on CTL.model. Its
 // record (TransformModellerRecord: the EM state and where it stands) is in parameter
 // memory; after max_batches without a model it gives up and leaves sok space.
 class TransformModellerBody : public Body {
@@ -200,7 +201,12 @@ class TransformModellerBody : public Body {
       auto em = *rec_.em;
       const bool same_dims = input_dim(em.f) == tr.dx && output_dim(em.f) == tr.dy;
       if (same_dims) {
-        for (int k = 0; k < mp_.refine_steps; ++k) em_step(ep_, em, tr);
+        // EM from the model as it is, over the new window, to convergence (as run_em's last phase).
+        em.converged = false;
+        em.lik_annealed = true;
+        em.best_log_lik = -1e300;
+        em.stalled = 0;
+        for (int k = 0; k < mp_.refine_steps && !em.converged; ++k) em_step(ep_, em, tr);
         rec_.held_out_gain = log_lik_gain(em, ho);
         if (good_enough(ep_, em, ho)) {
           rec_.em = em;

@@ -315,6 +315,15 @@ TEST(TransformModules, TheHandToImageTransformIsFoundWithoutLabelsAndReaches) {
   }
   EXPECT_NE(status_of(f.rt, kTransformer).find("velocity commands to arm"), std::string::npos) << status_of(f.rt, kTransformer);
 
+  // The modeller goes on: its next batch refines the model (EM steps on the new pairs)
+  // and sends it to the transformer on CTL.model, which takes it (version 2).
+  f.advance(80);
+  ASSERT_GE(f.reg.transformers.at(kTransformer).version, 2u) << status_of(f.rt, kModeller);
+  bool refined = false;
+  for (const auto& e : f.reg.events) refined = refined || (e.what == "transform-refined" && e.name == kTransformer);
+  EXPECT_TRUE(refined);
+  EXPECT_LT(f.rms_against_truth(*f.reg.transformers.at(kTransformer).model), 3.0);
+
   // A sok-space checkpoint holds the transformer's model (and the modeller's record);
   // restored into a fresh node, the registry read from sok space has the same model and
   // the transformer reaches again.
@@ -425,6 +434,41 @@ TEST(TransformModules, AModellerRefusesNonFiniteAndResizedSamples) {
   const auto reg = read_registry(f.rt);
   EXPECT_EQ(reg.transform_diag.at("_XFMMod/test").batches, 0);
   EXPECT_TRUE(reg.transformers.empty());
+}
+
+// Without controller=, a transformer finds the _CTRL/ of its x in sok space and drives
+// it: its VEL.out goes to the controller's VEL.in (the path the actors' VEL.out takes).
+TEST(TransformModules, ATransformerDrivesTheControllerOfItsX) {
+  Robot f(1);
+  MoverModel m;
+  m.mover = "m0";
+  m.state = "arm:STATE.x";
+  m.m = {0.1, 0.0};
+  m.r2 = {0.9, 0.9};
+  m.axes = {true, true};
+  auto m1 = m;
+  m1.mover = "m1";
+  m1.m = {0.0, 0.1};
+  f.ok(f.rt.spawn("test/arm", "arm"));
+  f.ok(f.rt.spawn("pamet/controller", "_CTRL/test",
+                  {{"models", to_hex(to_bytes(m)) + "," + to_hex(to_bytes(m1))}, {"state", "arm:STATE.x"}, {"movers", "mv/m0,mv/m1"}}));
+  f.ok(f.rt.spawn("test/probe", "probe"));
+  f.ok(f.rt.connect("_CTRL/test:ACT.0", "probe:ACT"));
+  f.ok(f.rt.connect("_CTRL/test:ACT.1", "probe:ACT"));
+  f.ok(f.rt.spawn("pamet/transformer", "_XFM/test", {{"model", arm_model_hex()}, {"x", "arm:STATE.x"}, {"find_s", "1"}}));
+  f.ok(f.rt.connect("arm:STATE.x", "_XFM/test:STATE.x"));
+  f.rt.advance(0.5, 0.005);
+  const auto reg = read_registry(f.rt);
+  ASSERT_TRUE(reg.transformers.count("_XFM/test"));
+  EXPECT_EQ(reg.transformers.at("_XFM/test").controller, "_CTRL/test");
+  // A y velocity along the image's u axis becomes joint velocities the controller turns
+  // into a mover's activation.
+  f.ok(f.rt.spawn("test/source", "ydot", {{"dim", "2"}, {"a", "20"}, {"from", "0.6"}, {"until", "1.0"}}));
+  f.ok(f.rt.connect("ydot:OUT", "_XFM/test:VEL.in"));
+  f.rt.advance(1.0, 0.005);
+  EXPECT_GT(f.seen->count["probe:1"], 10) << status_of(f.rt, "_XFM/test");
+  EXPECT_NE(status_of(f.rt, "_XFM/test").find("velocity commands to _CTRL/test"), std::string::npos)
+      << status_of(f.rt, "_XFM/test");
 }
 
 }  // namespace

@@ -27,7 +27,7 @@ struct TransformModellerParams {
   std::size_t max_samples = 2000; // the newest pairs analysed, ≥ batch
   std::size_t hold_out = 5;       // every hold_out-th pair is held out for good_enough, ≥ 2
   int max_batches = 10;           // batches without a model before giving up, ≥ 1
-  int refine_steps = 3;           // EM steps per batch once a model exists, ≥ 0
+  int refine_steps = 20;          // most EM steps per batch once a model exists (to convergence), ≥ 0
   double linger_s = 10;           // a modeller that gave up stays this long (s), ≥ 0
 };
 
