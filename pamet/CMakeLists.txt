@@ -19,10 +19,11 @@ cog_test(pamet_arm_movers_test SOURCES arm_movers_test.cpp DEPS cog_pamet)
 cog_bench(pamet_bench SOURCES pamet_bench.cpp DEPS cog_pamet)
 
 # The transform experiments on the simulated Cog (devices/ CogSim, no actors).
-cog_library(cog_pamet_experiments SOURCES eye_arm_recording.cpp transform_noise.cpp
+cog_library(cog_pamet_experiments SOURCES eye_arm_recording.cpp eye_arm_rig.cpp transform_noise.cpp reach.cpp
   DEPS cog_pamet cog_devices nlohmann_json::nlohmann_json)
 cog_test(pamet_transform_noise_test SOURCES eye_arm_recording_test.cpp transform_noise_test.cpp
   DEPS cog_pamet_experiments)
+cog_test(pamet_reach_test SOURCES reach_test.cpp DEPS cog_pamet_experiments)
 
 # Actor modules, the scenario runner and chapter 7's experiments (they need cog_actors,
 # declared later in the top-level folder order; CMake resolves targets at generate time).

@@ -8,29 +8,18 @@
 #include "devices/cog_sim.hpp"
 #include "devices/renderer.hpp"
 #include "devices/vocabulary.hpp"
+#include "pamet/eye_arm_rig.hpp"
 
 namespace cog::pamet {
 
 namespace {
-
-/// PD gains holding a torque joint (N·m/rad, N·m·s/rad), on top of gravity compensation.
-std::array<double, 2> gains(std::string_view joint) {
-  if (joint == "hip_a" || joint == "hip_b") return {400, 40};
-  if (joint == "yoke") return {100, 10};
-  if (joint == "r_thumb" || joint == "r_paddle") return {0.5, 0.02};
-  if (joint.find("wr_") != std::string_view::npos) return {6, 0.3};
-  if (joint.find("elbow") != std::string_view::npos || joint.find("sh_c") != std::string_view::npos) return {20, 1.5};
-  return {50, 4};
-}
-
-double min_jerk(double s) { return s * s * s * (10 - 15 * s + 6 * s * s); }
 
 // The babble: smooth moves between random targets in the joints' ranges.
 struct Babble {
   std::array<double, 4> from{}, to{};
   double t0 = 0, dur = 1;
   std::array<double, 4> at(double t) const {
-    const double s = min_jerk(std::clamp((t - t0) / dur, 0.0, 1.0));
+    const double s = eye_arm::min_jerk(std::clamp((t - t0) / dur, 0.0, 1.0));
     std::array<double, 4> q{};
     for (std::size_t k = 0; k < 4; ++k) q[k] = from[k] + s * (to[k] - from[k]);
     return q;
@@ -43,56 +32,7 @@ struct Babble {
   }
 };
 
-struct Rig {
-  std::unique_ptr<devices::CogSim> sim;
-  std::array<double, devices::kTorqueJoints.size()> target{};
-  std::array<int, devices::kTorqueJoints.size()> dof{};
-  std::array<std::size_t, 4> arm{};  // kTorqueJoints index of each babbling joint
-  int palm = -1;
-
-  explicit Rig(const EyeArmParams& p) {
-    devices::CogSimParams sp;
-    sp.seed = p.seed;
-    sp.timestep_s = p.timestep_s;
-    sim = devices::make_cog_sim(sp);
-    for (std::size_t i = 0; i < target.size(); ++i) {
-      target[i] = devices::joint_angle(*sim, devices::kTorqueJoints[i]);
-      dof[i] = sim->model->jnt_dofadr[sim->torque_joint_id[i]];
-    }
-    for (std::size_t k = 0; k < 4; ++k) {
-      arm[k] = devices::torque_joint_index(p.joints[k]);
-      target[arm[k]] = std::clamp(0.5 * (p.lo[k] + p.hi[k]), p.lo[k], p.hi[k]);
-    }
-    palm = devices::require_id(*sim, mjOBJ_GEOM, "r_palm");
-    devices::set_head_position(*sim, "neck_pan", p.neck_pan);
-    devices::set_head_position(*sim, "neck_tilt", p.neck_tilt);
-    devices::set_head_position(*sim, "eye_tilt", p.eye_tilt);
-  }
-  // One physics step with PD + gravity compensation toward the targets.
-  void step() {
-    std::vector<double> tau(target.size());
-    for (std::size_t i = 0; i < tau.size(); ++i) {
-      const auto j = devices::kTorqueJoints[i];
-      const auto [kp, kd] = gains(j);
-      tau[i] = kp * (target[i] - devices::joint_angle(*sim, j)) - kd * devices::joint_velocity(*sim, j) +
-               sim->data->qfrc_bias[dof[i]];
-      const double lim = devices::torque_limit(*sim, j);
-      tau[i] = std::clamp(tau[i], -lim, lim);
-    }
-    devices::set_torques(*sim, tau);
-    devices::step(*sim, 1);
-  }
-  // The palm's centre plus an offset in the hand's frame (world, m), at the current state.
-  std::array<double, 3> spot(const std::array<double, 3>& off) {
-    mj_kinematics(sim->model.get(), sim->data.get());
-    mj_camlight(sim->model.get(), sim->data.get());
-    const double* c = sim->data->geom_xpos + 3 * palm;
-    const double* r = sim->data->geom_xmat + 9 * palm;
-    std::array<double, 3> w{};
-    for (int i = 0; i < 3; ++i) w[i] = c[i] + r[3 * i] * off[0] + r[3 * i + 1] * off[1] + r[3 * i + 2] * off[2];
-    return w;
-  }
-};
+using eye_arm::Rig;
 
 }  // namespace
 
@@ -155,7 +95,12 @@ EyeArmRecording record_eye_arm(const EyeArmParams& p) {
     COG_REQUIRE(frames < 200 || rec.pairs.size() * 20 >= static_cast<std::size_t>(frames),
                 "eye-arm recording: the hand is in view in fewer than 1 frame in 20");
     if (!px.in_view || px.depth < p.min_depth_m) continue;
-    add_sample(rec.pairs, x, {px.x, px.y});
+    if (p.eye_point) {
+      const auto e = eye_arm::eye_frame_point(*rig.sim, p.camera, rig.spot(off));
+      add_sample(rec.pairs, x, {e[0], e[1], e[2]});
+    } else {
+      add_sample(rec.pairs, x, {px.x, px.y});
+    }
     rec.t.push_back(now);
   }
   for (std::size_t r = 0; r <= p.recordings; ++r) rec.start.push_back(r * p.samples);

@@ -33,13 +33,15 @@ struct EyeArmParams {
   double spot_hold_s = 0.5;            // mean time the tracker holds one spot (s)
   double min_depth_m = 0.12;           // nearer than this the tracker cannot lock (m)
   double settle_s = 1.5;               // the head and arm settle before recording (s)
+  bool eye_point = false;              // y: the spot in the camera's frame (m: right, up, forward; what the
+                                       // eyes' vergence on it reports) instead of its pixels
 };
 /// Throws cog::InputError unless usable.
 void validate(const EyeArmParams& p);
 
 /// A recorded session.
 struct EyeArmRecording {
-  SampleSet pairs;                  // x: joint angles (rad), y: image position (px), in time order
+  SampleSet pairs;                  // x: joint angles (rad), y: image position (px) or eye-frame point (m), in time order
   std::vector<double> t;            // robot time of each pair (s)
   std::vector<std::size_t> start;   // first pair of each recording (recordings + 1 entries, the last = N)
   std::vector<std::array<double, 3>> axes;  // the body plan: each joint's axis in its parent link's frame

@@ -1,5 +1,7 @@
 #include "pamet/transform_noise.hpp"
 
+#include "pamet/reach.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -260,6 +262,10 @@ void register_transform_experiments(ExperimentRegistry& reg) {
                      "Figs. 7-21, 7-22: the eye-hand-arm transform learned through 0-90 % tracker junk, per approximator "
                      "(10-fold cross-validation on recordings from the simulated Cog)",
                      transform_noise_experiment});
+  reg.add(Experiment{"reach",
+                     "§5.3.5/§7.4: the arm-to-gaze transform learned without labels from babbling, then reaching to "
+                     "where the eyes look (the ball at 20 places; baseline: labelled data)",
+                     reach_experiment});
 }
 
 }  // namespace cog::pamet

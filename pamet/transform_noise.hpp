@@ -44,7 +44,7 @@ nlohmann::json run_transform_noise(const TransformNoiseParams& p, const std::str
                                    std::ostream* progress = nullptr);
 /// The registered experiment (ctx: seed, fast, out_dir).
 nlohmann::json transform_noise_experiment(const ExperimentContext& ctx);
-/// Adds `transform-noise` to the registry.
+/// Adds `transform-noise` and `reach` (reach.hpp) to the registry.
 void register_transform_experiments(ExperimentRegistry& reg);
 
 }  // namespace cog::pamet
