@@ -124,6 +124,9 @@ std::vector<Showing> reach_with(const ReachParams& p, const Approximator& f, std
       const auto px = devices::project_point(*rig.sim, rp.camera, ball);
       if (px.in_view && px.depth >= rp.min_depth_m) break;
     }
+    // Between showings the arm goes back to rest (the middle of its ranges) for rest_s.
+    for (std::size_t k = 0; k < 4; ++k) rig.target[rig.arm[k]] = 0.5 * (rp.lo[k] + rp.hi[k]);
+    for (const double t1 = devices::sim_time(*rig.sim); devices::sim_time(*rig.sim) - t1 < p.rest_s;) rig.step();
     const auto e = eye_arm::eye_frame_point(*rig.sim, rp.camera, ball);
     const std::vector<double> goal{e[0], e[1], e[2]};
     Showing sh;
@@ -179,6 +182,7 @@ void validate(const ReachParams& p) {
               kName << ": junk_hold_s, reach_s, success_m and control_hz must be > 0");
   COG_REQUIRE(p.showings >= 1, kName << ": needs >= 1 showing");
   COG_REQUIRE(p.inner >= 0 && p.inner < 0.5, kName << ": inner must be in [0, 0.5)");
+  COG_REQUIRE(p.rest_s >= 0, kName << ": rest_s must be >= 0");
   COG_REQUIRE(!p.seeds.empty(), kName << ": needs >= 1 seed");
   validate(p.em);
   validate(p.control);

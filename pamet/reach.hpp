@@ -30,6 +30,7 @@ struct ReachParams {
   double junk_hold_s = 0.5;        // mean time the eyes hold one junk target (s), > 0
   std::size_t showings = 20;       // ball placements, ≥ 1
   double reach_s = 4;              // time allowed per showing (s), > 0
+  double rest_s = 1;               // the arm rests at the middle of its ranges before each showing (s), ≥ 0
   double success_m = 0.05;         // hand within this of the ball: a success (m), > 0
   double control_hz = 50;          // the controller's rate (Hz), > 0
   double inner = 0.15;             // the ball's poses avoid this share of each joint's range at each end, [0, 0.5)
