@@ -82,7 +82,8 @@ std::vector<StageSpec> stage_table(bool with_cog) {
          {"pointing (Cog, fast)", "pointing", true, true, 65},
          {"postures (Cog, fast)", "postures", true, true, 39},
          {"visual-triggers (Cog, fast)", "visual-triggers", true, true, 391},
-         {"shaping (Cog, fast)", "shaping", true, true, 425}};
+         {"shaping (Cog, fast)", "shaping", true, true, 425},
+         {"reach (Cog, fast)", "reach", true, true, 7}};
   for (auto& st : curriculum_stages()) t.push_back(st);
   return t;
 }

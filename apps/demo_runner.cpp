@@ -110,7 +110,7 @@ void say_end(std::ostream& out, const ChildStage& st, const StageOutcome& o) {
 std::string metrics_of(const nlohmann::json& st) {
   std::string metrics;
   for (const char* k : {"precision", "recall", "elbow_r2", "thumb_r2", "hit_rate", "false_rate", "correct_rate",
-                        "wrong_rate", "raise_rad", "triggered"})
+                        "wrong_rate", "raise_rad", "triggered", "reach_success", "reach_time_s"})
     if (st.contains(k) && st[k].is_number()) {
       char buf[48];
       std::snprintf(buf, sizeof buf, "%s%s=%.3g", metrics.empty() ? "" : " ", k, st[k].get<double>());

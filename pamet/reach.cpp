@@ -238,6 +238,13 @@ nlohmann::json run_reach(const ReachParams& p, const std::string& out_dir, std::
                    {"median_miss_cm", base["median_miss_cm"]}, {"rms_cm", 100 * first.labelled_rms_m}};
   j["goals"] = {{"reach_success_min", 0.9}, {"converged_seeds_of", p.seeds.size()},
                 {"met", em["reach_success"].get<double>() >= 0.9 && converged == static_cast<int>(p.seeds.size())}};
+  // What `cog demo`'s table reads: the body, robot time, the criteria.
+  j["body"] = "cog";
+  double robot_s = 2 * static_cast<double>(p.showings) * (p.reach_s + p.rest_s);
+  for (const auto& r : runs) robot_s += r.robot_s;
+  j["robot_time_s"] = robot_s;
+  j["criteria"] = {{"reach_success >= 0.9", em["reach_success"].get<double>() >= 0.9},
+                   {"converged in every seed", converged == static_cast<int>(p.seeds.size())}};
   const std::string dir = out_dir + "/" + kName;
   std::filesystem::create_directories(dir);
   SvgChart chart("reach: the hand's distance from the ball after each showing", "showing", "miss (cm)");
