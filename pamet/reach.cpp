@@ -184,6 +184,7 @@ void validate(const ReachParams& p) {
   COG_REQUIRE(p.inner >= 0 && p.inner < 0.5, kName << ": inner must be in [0, 0.5)");
   COG_REQUIRE(p.rest_s >= 0, kName << ": rest_s must be >= 0");
   COG_REQUIRE(!p.seeds.empty(), kName << ": needs >= 1 seed");
+  for (double m : p.more_junk) COG_REQUIRE(m >= 0 && m <= 0.95, kName << ": more_junk shares must be in [0, 0.95]");
   validate(p.em);
   validate(p.control);
 }
@@ -195,9 +196,11 @@ ReachParams reach_params(bool fast, std::uint64_t seed) {
   p.recording.frame_stride = 2;  // 15 Hz
   p.recording.samples = fast ? 900 : 3000;
   p.seeds = {seed};
-  if (!fast)
+  if (!fast) {
     for (std::uint64_t s = 1; s <= 5; ++s)
       if (s != seed) p.seeds.push_back(s);
+    p.more_junk = {0.8};
+  }
   return p;
 }
 
@@ -238,9 +241,28 @@ nlohmann::json run_reach(const ReachParams& p, const std::string& out_dir, std::
                    {"median_miss_cm", base["median_miss_cm"]}, {"rms_cm", 100 * first.labelled_rms_m}};
   j["goals"] = {{"reach_success_min", 0.9}, {"converged_seeds_of", p.seeds.size()},
                 {"met", em["reach_success"].get<double>() >= 0.9 && converged == static_cast<int>(p.seeds.size())}};
+  // The same at further junk shares (learning and reaching; the baseline is the same data's tracking pairs).
+  double more_robot_s = 0;
+  for (double share : p.more_junk) {
+    auto q = p;
+    q.junk_share = share;
+    int conv = 0;
+    std::vector<Learned> more;
+    for (auto s : q.seeds) {
+      more.push_back(learn(q, s, progress));
+      conv += more.back().converged;
+      more_robot_s += more.back().robot_s + 2 * static_cast<double>(q.showings) * (q.reach_s + q.rest_s) / static_cast<double>(q.seeds.size());
+    }
+    const auto e = score(q, reach_with(q, more.front().em.f, q.seeds.front()));
+    const auto b = score(q, reach_with(q, more.front().labelled, q.seeds.front()));
+    j["at_junk"].push_back({{"junk_share", share}, {"reach_success", e["reach_success"]}, {"reach_time_s", e["reach_time_s"]},
+                            {"median_miss_cm", e["median_miss_cm"]}, {"converged_seeds", conv},
+                            {"model_rms_cm", 100 * more.front().em_rms_m}, {"share", more.front().em.share},
+                            {"baseline", {{"reach_success", b["reach_success"]}, {"median_miss_cm", b["median_miss_cm"]}}}});
+  }
   // What `cog demo`'s table reads: the body, robot time, the criteria.
   j["body"] = "cog";
-  double robot_s = 2 * static_cast<double>(p.showings) * (p.reach_s + p.rest_s);
+  double robot_s = 2 * static_cast<double>(p.showings) * (p.reach_s + p.rest_s) + more_robot_s;
   for (const auto& r : runs) robot_s += r.robot_s;
   j["robot_time_s"] = robot_s;
   j["criteria"] = {{"reach_success >= 0.9", em["reach_success"].get<double>() >= 0.9},

@@ -37,10 +37,12 @@ struct ReachParams {
   TransformEmParams em;
   TransformControlParams control;
   std::vector<std::uint64_t> seeds;  // the seeds converged_seeds counts over (the first is the reach run's)
+  std::vector<double> more_junk;     // further junk shares run the same way, reported under "at_junk" (full: 0.8)
 };
 /// Throws cog::InputError unless usable.
 void validate(const ReachParams& p);
-/// Full: 3000 pairs at 15 Hz, seeds 1–5; fast: 900 pairs at 15 Hz, the one seed.
+/// Full: 3000 pairs at 15 Hz, seeds 1–5, and again at 80 % junk; fast: 900 pairs at 15 Hz,
+/// the one seed, 50 % junk only.
 ReachParams reach_params(bool fast, std::uint64_t seed);
 /// Runs it; a figure under out_dir/reach/, lines on `progress` (if given). The JSON.
 nlohmann::json run_reach(const ReachParams& p, const std::string& out_dir, std::ostream* progress = nullptr);
