@@ -42,6 +42,7 @@ set(COG_FOLDERS
   messages common                             # layer 0-1: schemas, utilities
   meso perception pamet devices persistence   # layer 2: pure models (no CAF)
   actors supervision                          # layer 3-4: module runtime and above
+  web                                         # layer 5: the page (HTTP server, API, bundled page)
   apps tests)                                 # layer 6: command line, cross-cutting tests
 foreach(f ${COG_FOLDERS})
   if(NOT f IN_LIST COG_SKIP)

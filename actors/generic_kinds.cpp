@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <fstream>
@@ -176,6 +177,55 @@ ModuleDecl declare_activator(const msg::ModuleSpec& s) {
               s.name() << ": level, from and for_s must be finite, for_s >= 0");
   ModuleDecl d;
   d.ports.push_back(outport("AOUT.out", type_of("cog.msg.Activation")));
+  d.rate_hz = 50;
+  return d;
+}
+
+// ------------------------------------------------------------------- pulse
+// A person's touch from the page (web/): `values` (comma-separated) at 50 Hz for for_s
+// robot seconds from its first tick, then one vector of zeros, then silence.
+std::vector<double> pulse_values(const msg::ModuleSpec& s) {
+  const auto text = param_string(s, "values", "");
+  std::vector<double> v;
+  std::size_t pos = 0;
+  while (pos <= text.size() && !text.empty()) {
+    const auto comma = std::min(text.find(',', pos), text.size());
+    const auto word = text.substr(pos, comma - pos);
+    char* end = nullptr;
+    const double x = std::strtod(word.c_str(), &end);
+    COG_REQUIRE(!word.empty() && end == word.c_str() + word.size() && std::isfinite(x),
+                s.name() << ": values is a comma-separated list of numbers, got '" << text << "'");
+    v.push_back(x);
+    pos = comma + 1;
+  }
+  COG_REQUIRE(!v.empty() && v.size() <= 4096, s.name() << ": values holds 1..4096 numbers");
+  return v;
+}
+
+class PulseBody : public Body {
+ public:
+  explicit PulseBody(const msg::ModuleSpec& s)
+      : v_(pulse_values(s)), ticks_(std::max(1L, std::lround(param_double(s, "for_s", 0.5) * kPulseHz))) {}
+  void start(BodyContext& ctx) override { out_ = ctx.port("STATE.out"); }
+  void on_tick(BodyContext& ctx) override {
+    if (sent_ > ticks_) return;
+    const bool on = sent_++ < ticks_;
+    ctx.emit(out_, make_payload(make_vector(ctx.now(), on ? v_ : std::vector<double>(v_.size(), 0.0))));
+  }
+
+ private:
+  static constexpr double kPulseHz = 50;
+  std::vector<double> v_;
+  long ticks_, sent_ = 0;
+  std::size_t out_ = 0;
+};
+
+ModuleDecl declare_pulse(const msg::ModuleSpec& s) {
+  const auto v = pulse_values(s);
+  const double dur = param_double(s, "for_s", 0.5);
+  COG_REQUIRE(std::isfinite(dur) && dur > 0 && dur <= 60, s.name() << ": for_s is 0..60 s, got " << dur);
+  ModuleDecl d;
+  d.ports.push_back(outport("STATE.out", vector_type(static_cast<std::uint32_t>(v.size()))));
   d.rate_hz = 50;
   return d;
 }
@@ -448,6 +498,7 @@ void register_generic_kinds(KindRegistry& reg) {
   reg.add(kind<RelayBody>("relay", "passes STATE.in to STATE.out unchanged (type=MESSAGE)", declare_relay));
   reg.add(kind<LagBody>("lag", "arrival rate and age of a stream's messages (type=MESSAGE)", declare_lag));
   reg.add(kind<ActivatorBody>("activator", "a 50 Hz Activation while on (drive an actor's ACT.in by hand)", declare_activator));
+  reg.add(kind<PulseBody>("pulse", "values for for_s seconds, then zeros (a touch from the page)", declare_pulse));
   reg.add(kind<SequenceBody>("sequence", "numbers 0, 1, 2, ... at a fixed rate (loss accounting)", declare_sequence));
   reg.add(kind<SequenceCheckBody>("sequence_check", "counts received, lost, duplicated, reordered numbers",
                                   declare_sequence_check));

@@ -54,3 +54,23 @@ TEST(SequenceKinds, GapsAndForeignValuesAreCountedNotTrusted) {
 
 }  // namespace
 }  // namespace cog::actors
+
+namespace cog::actors {
+namespace {
+
+TEST(PulseKind, SendsItsValuesForItsDurationThenZerosThenNothing) {
+  Runtime rt(test::deterministic(), test::generic_kinds());
+  ASSERT_TRUE(rt.spawn("pulse", "touch", {{"values", "1,0,0.5"}, {"for_s", "0.1"}}).ok());
+  ASSERT_TRUE(rt.spawn("accumulator", "acc").ok());
+  ASSERT_TRUE(rt.connect("touch:STATE.out", "acc:STATE.in").ok());
+  rt.advance(1.0);
+  // 50 Hz for 0.1 s: five vectors of values (then the zeros add nothing).
+  const auto ls = rt.ls();
+  for (const auto& m : ls.modules())
+    if (m.spec().name() == "acc") EXPECT_DOUBLE_EQ(std::stod(m.status().substr(m.status().find('=') + 1)), 5.0) << m.status();
+  for (const auto* bad : {"", "1,,2", "1,x", "nan"}) EXPECT_FALSE(rt.spawn("pulse", "bad", {{"values", bad}}).ok()) << bad;
+  EXPECT_FALSE(rt.spawn("pulse", "bad", {{"values", "1"}, {"for_s", "0"}}).ok());
+}
+
+}  // namespace
+}  // namespace cog::actors

@@ -6,6 +6,9 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <tuple>
 #include <iostream>
 #include <thread>
 
@@ -19,6 +22,7 @@
 #include "common/check.hpp"
 #include "devices/cog_sim.hpp"
 #include "devices/modules/sim_world.hpp"
+#include "web/server.hpp"
 
 namespace cog::apps {
 
@@ -52,13 +56,36 @@ void watch_time_scale(actors::Runtime& rt, double asked, std::atomic<bool>& stop
   }
 }
 
+// --http HOST:PORT: the page (web/server.hpp) on this node; its files from --http-assets
+// or build/web/page beside build/bin/cog; the access token from --http-token or
+// $COG_HTTP_TOKEN.
+std::unique_ptr<web::WebServer> serve_page(const Args& args, actors::Runtime& rt) {
+  if (!args.has("http")) {
+    COG_REQUIRE(!args.has("http-token") && !args.has("http-assets"), "--http-token and --http-assets need --http HOST:PORT");
+    return nullptr;
+  }
+  web::ServerOptions o;
+  std::tie(o.host, o.port) = parse_host_port(args.get("http", ""));
+  const char* env = std::getenv("COG_HTTP_TOKEN");
+  o.token = args.get("http-token", env ? env : "");
+  COG_REQUIRE(o.token.empty() || o.token.size() >= 16, "--http-token: an access token has at least 16 characters");
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  o.assets = args.get("http-assets", ec ? "" : (exe.parent_path().parent_path() / "web" / "page").string());
+  const auto warning = web::start_warning({o.host, o.port, o.token});
+  if (!warning.empty()) std::cerr << "cog node: " << warning << std::endl;
+  auto server = std::make_unique<web::WebServer>(rt.system(), rt.node(), o);
+  std::cout << "page on " << server->url() << std::endl;
+  return server;
+}
+
 }  // namespace
 
 int cmd_node(int argc, char** argv) {
   auto flags = robot_flags();
   flags.insert({"example", "restore", "insecure", "caf-defaults"});
   auto options = robot_options();
-  options.insert({"name", "listen", "seed", "threads", "db", "checkpoint-every", "rack", "certs", "time-scale"});
+  options.insert({"http", "http-token", "http-assets", "name", "listen", "seed", "threads", "db", "checkpoint-every", "rack", "certs", "time-scale"});
   Args args(argc, argv, 2, flags, options);
   // Only cluster members get in: TLS with the node's certificate, or an explicit --insecure.
   COG_REQUIRE(!(args.has("certs") && args.flag("insecure")), "--certs and --insecure exclude each other");
@@ -109,6 +136,7 @@ int cmd_node(int argc, char** argv) {
   actors::Runtime rt(opts, kinds);
   auto bound = actors::publish_node(rt.system(), rt.node(), host, port);
   COG_REQUIRE(bound, "cannot listen on " << host << ":" << port << ": " << rt.system().render(bound.error()));
+  const auto page = serve_page(args, rt);
   if (args.flag("example")) {
     rt.build(actors::example_network_modules(), actors::example_network_connections());
   }

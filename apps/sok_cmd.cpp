@@ -11,6 +11,7 @@
 #include "apps/cli_args.hpp"
 #include "apps/commands.hpp"
 #include "apps/tool_client.hpp"
+#include "apps/sok_json.hpp"
 #include "apps/sok_request.hpp"
 #include "common/check.hpp"
 #include "pamet/modules/registry.hpp"
@@ -28,32 +29,6 @@ struct Client {
   Client(const std::string& where, const actors::NetOptions& net) : tool(net), node(tool.reach(where)), sys(&tool.system()) {}
   msg::ControlReply call(const msg::ControlRequest& req) { return tool.call(node, req); }
 };
-
-nlohmann::json to_json(const msg::ModuleInfo& m) {
-  nlohmann::json j;
-  j["name"] = m.spec().name();
-  j["kind"] = m.spec().kind();
-  j["node"] = m.spec().node();
-  j["state"] = m.state();
-  j["restarts"] = m.restarts();
-  j["status"] = m.status();
-  j["param_bytes"] = m.param_bytes();
-  j["refused"] = m.refused();
-  j["last_exit"] = m.last_exit();
-  j["params"] = nlohmann::json::object();
-  for (auto& [k, v] : m.spec().params()) j["params"][k] = v;
-  j["ports"] = nlohmann::json::array();
-  for (auto& p : m.ports())
-    j["ports"].push_back({{"name", p.name()},
-                          {"direction", p.inport() ? "in" : "out"},
-                          {"type", actors::describe_type(p.type())},
-                          {"arbitrator", p.arbitrator()}});
-  j["connections"] = nlohmann::json::array();
-  for (auto& c : m.connections())
-    j["connections"].push_back(
-        {{"src", c.src_module() + ":" + c.src_port()}, {"dst", c.dst_module() + ":" + c.dst_port()}});
-  return j;
-}
 
 void print_ls(const msg::ControlReply& r) {
   for (const auto& m : r.modules()) {
@@ -104,26 +79,7 @@ int echo(Client& client, const std::string& ref, long count) {
 int registry(Client& client, bool json) {
   const auto reply = client.call(pamet::find_request());
   if (!reply.ok()) throw InputError(reply.error());
-  std::vector<std::string> problems;
-  const auto reg = pamet::registry_of(reply, &problems);
-  nlohmann::json j;
-  j["movers"] = nlohmann::json::array();
-  for (const auto& [n, m] : reg.movers)
-    j["movers"].push_back({{"name", n}, {"mover", m.model.mover}, {"module", m.mover_module}, {"state", m.state_ref},
-                           {"axes", pamet::claimed_axes(m.model.axes)}, {"m", m.model.m}, {"r2", m.model.r2}});
-  j["controllers"] = nlohmann::json::array();
-  for (const auto& [n, c] : reg.controllers)
-    j["controllers"].push_back({{"name", n}, {"state", c.state_ref}, {"movers", c.movers}, {"axes", pamet::claimed_axes(c.axes)}});
-  j["actors"] = nlohmann::json::array();
-  for (const auto& [n, a] : reg.actors)
-    j["actors"].push_back({{"name", n}, {"state", a.state_ref}, {"goal_state", a.goal_ref}, {"controller", a.controller},
-                           {"axes", pamet::claimed_axes(a.model.axes)}, {"goal", pamet::goal_offset(a.model)},
-                           {"active", a.active}, {"activations", a.activations}, {"merges", a.model.merges}});
-  j["triggers"] = nlohmann::json::array();
-  for (const auto& [n, t] : reg.triggers)
-    j["triggers"].push_back({{"name", n}, {"stimulus", t.stimulus_ref}, {"actor", t.actor},
-                             {"axes", pamet::claimed_axes(t.model.axes)}, {"lag_s", t.model.lag_s}, {"firings", t.firings}});
-  j["problems"] = problems;
+  const auto j = registry_json(reply);
   if (json) {
     std::cout << j.dump(2) << std::endl;
     return 0;
@@ -137,7 +93,7 @@ int registry(Client& client, bool json) {
       std::cout << "\n";
     }
   }
-  for (const auto& p : problems) std::cout << "unreadable: " << p << "\n";
+  for (const auto& p : j["problems"]) std::cout << "unreadable: " << p.get<std::string>() << "\n";
   return 0;
 }
 
@@ -166,7 +122,7 @@ int cmd_sok(int argc, char** argv) {
   if (verb == "ls") {
     if (args.flag("json")) {
       nlohmann::json j = nlohmann::json::array();
-      for (const auto& m : reply.modules()) j.push_back(to_json(m));
+      for (const auto& m : reply.modules()) j.push_back(module_json(m));
       std::cout << j.dump(2) << std::endl;
     } else {
       print_ls(reply);

@@ -1,0 +1,58 @@
+#include "apps/sok_json.hpp"
+
+#include "actors/body.hpp"
+#include "pamet/modules/registry.hpp"
+
+namespace cog::apps {
+
+nlohmann::json module_json(const msg::ModuleInfo& m) {
+  nlohmann::json j;
+  j["name"] = m.spec().name();
+  j["kind"] = m.spec().kind();
+  j["node"] = m.spec().node();
+  j["state"] = m.state();
+  j["restarts"] = m.restarts();
+  j["status"] = m.status();
+  j["param_bytes"] = m.param_bytes();
+  j["refused"] = m.refused();
+  j["last_exit"] = m.last_exit();
+  j["params"] = nlohmann::json::object();
+  for (auto& [k, v] : m.spec().params()) j["params"][k] = v;
+  j["ports"] = nlohmann::json::array();
+  for (auto& p : m.ports())
+    j["ports"].push_back({{"name", p.name()},
+                          {"direction", p.inport() ? "in" : "out"},
+                          {"type", actors::describe_type(p.type())},
+                          {"arbitrator", p.arbitrator()}});
+  j["connections"] = nlohmann::json::array();
+  for (auto& c : m.connections())
+    j["connections"].push_back(
+        {{"src", c.src_module() + ":" + c.src_port()}, {"dst", c.dst_module() + ":" + c.dst_port()}});
+  return j;
+}
+
+nlohmann::json registry_json(const msg::ControlReply& find_reply) {
+  std::vector<std::string> problems;
+  const auto reg = pamet::registry_of(find_reply, &problems);
+  nlohmann::json j;
+  j["movers"] = nlohmann::json::array();
+  for (const auto& [n, m] : reg.movers)
+    j["movers"].push_back({{"name", n}, {"mover", m.model.mover}, {"module", m.mover_module}, {"state", m.state_ref},
+                           {"axes", pamet::claimed_axes(m.model.axes)}, {"m", m.model.m}, {"r2", m.model.r2}});
+  j["controllers"] = nlohmann::json::array();
+  for (const auto& [n, c] : reg.controllers)
+    j["controllers"].push_back({{"name", n}, {"state", c.state_ref}, {"movers", c.movers}, {"axes", pamet::claimed_axes(c.axes)}});
+  j["actors"] = nlohmann::json::array();
+  for (const auto& [n, a] : reg.actors)
+    j["actors"].push_back({{"name", n}, {"state", a.state_ref}, {"goal_state", a.goal_ref}, {"controller", a.controller},
+                           {"axes", pamet::claimed_axes(a.model.axes)}, {"goal", pamet::goal_offset(a.model)},
+                           {"active", a.active}, {"activations", a.activations}, {"merges", a.model.merges}});
+  j["triggers"] = nlohmann::json::array();
+  for (const auto& [n, t] : reg.triggers)
+    j["triggers"].push_back({{"name", n}, {"stimulus", t.stimulus_ref}, {"actor", t.actor},
+                             {"axes", pamet::claimed_axes(t.model.axes)}, {"lag_s", t.model.lag_s}, {"firings", t.firings}});
+  j["problems"] = problems;
+  return j;
+}
+
+}  // namespace cog::apps

@@ -1,0 +1,148 @@
+// The page in a real browser: Debian's chromium, headless, driven by playwright-core,
+// against a real `cog node --example --http` process. It sees the modules, plots a
+// stream, kills a module and watches it restart, and is refused a mismatched connection.
+// Screenshots of each view go to build/web/screenshots (to docs/ with COG_UPDATE_DOCS=1).
+// Environment (set by ctest): COG_BIN, CHROMIUM, NODE_MODULES, COG_DOCS.
+import { spawn } from 'node:child_process';
+import { createRequire } from 'node:module';
+import { mkdirSync } from 'node:fs';
+import { join } from 'node:path';
+import assert from 'node:assert/strict';
+
+const env = (k) => { if (!process.env[k]) throw new Error(`${k} is not set (run through ctest)`); return process.env[k]; };
+const require = createRequire(join(env('NODE_MODULES'), 'noop.js'));
+const { chromium } = require('playwright-core');
+const shots = process.env.COG_UPDATE_DOCS === '1' ? env('COG_DOCS') : join(process.cwd(), 'web', 'screenshots');
+mkdirSync(shots, { recursive: true });
+
+// Starts a node and resolves to { proc, url } once it prints where its page is.
+function startNode(args) {
+  return new Promise((resolve, reject) => {
+    const proc = spawn(env('COG_BIN'), ['node', '--insecure', '--listen', '127.0.0.1:0', '--http', '127.0.0.1:0', ...args],
+      { stdio: ['ignore', 'pipe', 'pipe'] });
+    let out = '';
+    const timer = setTimeout(() => reject(new Error('the node did not start:\n' + out)), 20000);
+    proc.stdout.on('data', (d) => {
+      out += d;
+      const m = out.match(/page on (http:\/\/\S+)/);
+      if (m) { clearTimeout(timer); resolve({ proc, url: m[1] }); }
+    });
+    proc.stderr.on('data', (d) => { out += d; });
+    proc.on('exit', (code) => reject(new Error(`the node exited (${code}):\n${out}`)));
+  });
+}
+
+let failed = 0, passed = 0;
+async function check(name, f) {
+  const t0 = Date.now();
+  try {
+    await f();
+    passed++;
+    console.log(`ok   ${name} (${Date.now() - t0} ms)`);
+  } catch (e) {
+    failed++;
+    console.log(`FAIL ${name}: ${e.stack || e}`);
+  }
+}
+
+const node = await startNode(['--example']);
+const browser = await chromium.launch({ executablePath: env('CHROMIUM'), headless: true, args: ['--no-sandbox'] });
+try {
+  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  page.on('request', (r) => { if (!r.url().startsWith(node.url)) errors.push('fetched from outside: ' + r.url()); });
+  page.on('requestfailed', (r) => { if (!r.url().includes('/api/stream')) errors.push('request failed: ' + r.url()); });
+  await page.goto(node.url);
+
+  await check('the page shows sok space: every module of the example network in the graph', async () => {
+    await page.waitForFunction(() => window.cogPage && window.cogPage.graph.cy.nodes().length >= 5, null, { timeout: 10000 });
+    const ids = await page.evaluate(() => window.cogPage.graph.cy.nodes().map((n) => n.id()));
+    for (const m of ['example/sine', 'example/noise', 'example/smooth', 'example/sum', 'age', 'sub:example']) assert.ok(ids.includes(m), `${m} in ${ids}`);
+    assert.match(await page.textContent('#summary'), /5 modules · 5 running/);
+    const edges = await page.evaluate(() => window.cogPage.graph.cy.edges().length);
+    assert.ok(edges >= 3, `${edges} connections drawn`);
+    await page.screenshot({ path: join(shots, 'page-graph.png') });
+  });
+
+  await check('a click on a module opens its panel: ports, types, parameter memory', async () => {
+    const at = await page.evaluate(() => {
+      const n = window.cogPage.graph.cy.getElementById('example/sine');
+      const box = document.getElementById('graph').getBoundingClientRect();
+      const p = n.renderedPosition();
+      return { x: box.left + p.x, y: box.top + p.y };
+    });
+    await page.mouse.click(at.x, at.y);
+    await page.waitForSelector('#panel-name:text("example/sine")', { timeout: 5000 });
+    const panel = await page.textContent('#panel');
+    assert.match(panel, /STATE\.out/);
+    assert.match(panel, /cog\.msg\.Vector\[2\]/);
+    assert.match(panel, /parameter memory/);
+  });
+
+  await check('a port stream is plotted live', async () => {
+    await page.click('button.plot-port[data-port="example/sine:STATE.out"]');
+    await page.waitForFunction(() => Number(document.querySelector('.plot[data-port="example/sine:STATE.out"] .count')?.textContent) > 25,
+      null, { timeout: 10000 });
+    assert.ok(await page.$('.plot[data-port="example/sine:STATE.out"] canvas'), 'a uPlot canvas');
+    await page.screenshot({ path: join(shots, 'page-plot.png') });
+  });
+
+  await check('a killed module restarts, and its panel shows the restart', async () => {
+    await page.click('.lesion button[data-verb="kill"]:not([data-flag])');
+    await page.waitForSelector('#result.ok:text("killed example/sine")', { timeout: 5000 });
+    await page.waitForSelector('#panel-restarts:text("1")', { timeout: 10000 });
+    await page.waitForSelector('#panel-state:text("running")', { timeout: 10000 });
+    const label = await page.evaluate(() => window.cogPage.graph.cy.getElementById('example/sine').data('label'));
+    assert.match(label, /↻1/);
+    await page.screenshot({ path: join(shots, 'page-module.png') });
+  });
+
+  await check('a connection of mismatched types is refused naming both, and nothing is connected', async () => {
+    const before = await page.evaluate(() => window.cogPage.graph.cy.edges().length);
+    await page.fill('#conn-src', 'example/sine:STATE.out');
+    await page.fill('#conn-dst', 'age:CTL.adjust');
+    await page.click('#connect');
+    await page.waitForSelector('#result.error', { timeout: 5000 });
+    const text = await page.textContent('#result');
+    assert.match(text, /Vector\[2\]/);
+    assert.match(text, /Vector\[1\]/);
+    const ls = await (await fetch(node.url + 'api/ls')).json();
+    assert.ok(!JSON.stringify(ls).includes('"dst":"age:CTL.adjust"'), 'no connection to age:CTL.adjust');
+    assert.equal(await page.evaluate(() => window.cogPage.graph.cy.edges().length), before);
+  });
+
+  await check('the page loaded nothing from outside and threw nothing', async () => {
+    assert.deepEqual(errors, []);
+  });
+
+  // The training controls on pamet's stand-in robot: a squeeze from the page reaches the
+  // body's CTL.touch as a trainer's would, and comes out on its STATE.tactile.
+  const robot = await startNode(['--robot', '--body', 'kinematic', '--time-scale', '2']);
+  try {
+    await check('a squeeze from the page reaches the stand-in body\'s touch', async () => {
+      await page.goto(robot.url);
+      await page.waitForSelector('#train [data-body="body"] button.squeeze', { timeout: 15000 });
+      await page.evaluate(() => window.cogPage.plot('body:STATE.tactile'));
+      await page.click('#train [data-body="body"] button.squeeze');
+      await page.waitForSelector('#result.ok:text("touching body")', { timeout: 5000 });
+      // The pulse module is in sok space while it acts.
+      await page.waitForFunction(() => window.cogPage.graph.cy.nodes().some((n) => n.id().startsWith('page/touch-')), null, { timeout: 5000 });
+      const peak = await page.waitForFunction(() => {
+        const p = document.querySelector('.plot[data-port="body:STATE.tactile"]');
+        return p && p.dataset.peak && Number(p.dataset.peak) >= 1.0 ? Number(p.dataset.peak) : false;
+      }, null, { timeout: 10000 });
+      assert.equal(await peak.jsonValue(), 1);
+      await page.screenshot({ path: join(shots, 'page-train.png') });
+      // And it is gone once the gesture is over.
+      await page.waitForFunction(() => !window.cogPage.graph.cy.nodes().some((n) => n.id().startsWith('page/touch-')), null, { timeout: 10000 });
+    });
+  } finally {
+    robot.proc.kill('SIGTERM');
+  }
+} finally {
+  await browser.close();
+  node.proc.kill('SIGTERM');
+}
+console.log(`${passed} passed, ${failed} failed`);
+process.exit(failed ? 1 : 0);
