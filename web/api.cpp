@@ -18,6 +18,12 @@ bool refused(const msg::ControlReply& r, ApiReply& out) {
   return true;
 }
 
+msg::ControlRequest request(msg::ControlRequest::Op op) {
+  msg::ControlRequest req;
+  req.set_op(op);
+  return req;
+}
+
 std::vector<std::string> words_of(const std::string& body) {
   const auto j = nlohmann::json::parse(body, nullptr, false);
   COG_REQUIRE(!j.is_discarded(), "the body is not JSON");
@@ -44,10 +50,8 @@ std::vector<std::string> words_of(const std::string& body) {
 ApiReply api_error(int status, const std::string& what) { return {status, {{"error", what}}}; }
 
 ApiReply api_ls(const ControlCall& call) {
-  msg::ControlRequest req;
-  req.set_op(msg::ControlRequest::LS);
   ApiReply out;
-  const auto r = call(req);
+  const auto r = call(request(msg::ControlRequest::LS));
   if (refused(r, out)) return out;
   out.body["modules"] = nlohmann::json::array();
   for (const auto& m : r.modules()) out.body["modules"].push_back(apps::module_json(m));
@@ -63,10 +67,8 @@ ApiReply api_registry(const ControlCall& call) {
 }
 
 ApiReply api_tree(const ControlCall& call) {
-  msg::ControlRequest req;
-  req.set_op(msg::ControlRequest::TREE);
   ApiReply out;
-  const auto r = call(req);
+  const auto r = call(request(msg::ControlRequest::TREE));
   if (refused(r, out)) return out;
   out.body["text"] = r.text();
   return out;
@@ -74,16 +76,13 @@ ApiReply api_tree(const ControlCall& call) {
 
 ApiReply api_module(const ControlCall& call, const std::string& name) {
   if (name.empty()) return api_error(400, "name the module: /api/module?name=MODULE");
-  msg::ControlRequest find;
-  find.set_op(msg::ControlRequest::FIND);
+  auto find = request(msg::ControlRequest::FIND);
   find.set_module(name);  // a prefix: the exact name is picked below
   find.set_with_params(true);
-  msg::ControlRequest ls;
-  ls.set_op(msg::ControlRequest::LS);
   ApiReply out;
   const auto f = call(find);
   if (refused(f, out)) return out;
-  const auto l = call(ls);  // ports, state and status are LS's (FIND reads only the node's table)
+  const auto l = call(request(msg::ControlRequest::LS));  // ports, state and status are LS's (FIND reads only the node's table)
   if (refused(l, out)) return out;
   for (const auto& m : l.modules()) {
     if (m.spec().name() != name) continue;

@@ -57,7 +57,7 @@ async function showPanel() {
   const conns = (p) => m.connections.filter((c) => (p.direction === 'in' ? c.dst : c.src) === `${m.name}:${p.name}`)
     .map((c) => (p.direction === 'in' ? '← ' + c.src : '→ ' + c.dst)).join('<br>');
   const ports = m.ports.map((p) => `<tr><td>${p.direction}</td><td>${esc(p.name)}</td><td>${esc(p.type)}${p.arbitrator ? ' [' + esc(p.arbitrator) + ']' : ''}</td>
-    <td>${conns(p)}</td><td><button class="plot-port" data-port="${esc(m.name + ':' + p.name)}" title="plot this port's stream">▶</button></td></tr>`).join('');
+    <td class="conns">${conns(p)}</td><td><button class="plot-port" data-port="${esc(m.name + ':' + p.name)}" title="plot this port's stream">▶</button></td></tr>`).join('');
   const params = Object.entries(m.params).map(([k, v]) => `${esc(k)}=${esc(String(v).slice(0, 80))}`).join(' ');
   const pm = m.param_memory == null ? '(empty)' : JSON.stringify(m.param_memory, null, 1).slice(0, 4000);
   const key = JSON.stringify([m, registryEntries(m.name)]);
