@@ -33,7 +33,7 @@ if(NPM_PROGRAM AND NODE_PROGRAM)
       COMMAND ${NODE_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/tests/page_test.mjs
       WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
     set_tests_properties(page_browser_test PROPERTIES TIMEOUT 120
-      ENVIRONMENT "COG_BIN=${PROJECT_BINARY_DIR}/bin/cog;NODE_MODULES=${COG_NPM_DIR}/node_modules;CHROMIUM=${CHROMIUM_PROGRAM};COG_DOCS=${PROJECT_SOURCE_DIR}/docs")
+      ENVIRONMENT "COG_BIN=${PROJECT_BINARY_DIR}/bin/cog;NODE_MODULES=${COG_NPM_DIR}/node_modules;CHROMIUM=${CHROMIUM_PROGRAM};COG_DOCS=${PROJECT_SOURCE_DIR}/docs;COG_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   else()
     message(STATUS "chromium not found: the page's browser tests are left out (scripts/deps.sh installs it)")
   endif()

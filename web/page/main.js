@@ -107,12 +107,29 @@ export async function refresh() {
     graph.update(modules);
     renderList();
     renderTrain($('train'), modules);
+    await renderLesson();
     if (selected) await showPanel();
   } catch (e) {
     $('summary').textContent = 'the node does not answer: ' + e.message;
   } finally {
     busy = false;
   }
+}
+
+// A trainer module playing a lesson: its progress (parameter memory) under Train.
+async function renderLesson() {
+  const trainers = modules.filter((m) => m.kind === 'trainer');
+  const box = $('lesson');
+  if (!trainers.length) { box.textContent = ''; return; }
+  const parts = [];
+  for (const t of trainers) {
+    try {
+      const m = await get('/api/module?name=' + encodeURIComponent(t.name));
+      const pm = m.param_memory || {};
+      parts.push(`${t.name}: ` + JSON.stringify(pm.result ? { done: pm.result } : pm.progress || {}).slice(0, 600));
+    } catch (e) { parts.push(`${t.name}: ${e.message}`); }
+  }
+  box.textContent = parts.join('\n');
 }
 
 async function refreshRegistry() {
@@ -141,5 +158,7 @@ window.cogPage = { select, plot: (ref) => plot($('plots'), ref), graph };
 access();
 refresh();
 refreshRegistry();
-setInterval(refresh, 1000);
-setInterval(refreshRegistry, 2000);
+// Reading costs the node: LS once a second, the registry (FIND with parameter memory)
+// every 5 s, nothing while the tab is hidden.
+setInterval(() => { if (!document.hidden) refresh(); }, 1000);
+setInterval(() => { if (!document.hidden) refreshRegistry(); }, 5000);

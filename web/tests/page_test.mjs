@@ -2,7 +2,7 @@
 // against a real `cog node --example --http` process. It sees the modules, plots a
 // stream, kills a module and watches it restart, and is refused a mismatched connection.
 // Screenshots of each view go to build/web/screenshots (to docs/ with COG_UPDATE_DOCS=1).
-// Environment (set by ctest): COG_BIN, CHROMIUM, NODE_MODULES, COG_DOCS.
+// Environment (set by ctest): COG_BIN, CHROMIUM, NODE_MODULES, COG_DOCS, COG_SOURCE_DIR.
 import { spawn } from 'node:child_process';
 import { createRequire } from 'node:module';
 import { mkdirSync } from 'node:fs';
@@ -118,11 +118,14 @@ try {
 
   // The training controls on pamet's stand-in robot: a squeeze from the page reaches the
   // body's CTL.touch as a trainer's would, and comes out on its STATE.tactile.
-  const robot = await startNode(['--robot', '--body', 'kinematic', '--time-scale', '2']);
+  const lesson = join(env('COG_SOURCE_DIR'), 'tests', 'lessons', 'point-learn.textproto');
+  const robot = await startNode(['--robot', '--body', 'kinematic', '--lesson', lesson, '--fast', '--time-scale', '2']);
   try {
     await check('a squeeze from the page reaches the stand-in body\'s touch', async () => {
       await page.goto(robot.url);
       await page.waitForSelector('#train [data-body="body"] button.squeeze', { timeout: 15000 });
+      // The trainer playing its lesson shows its progress (it is still exploring: no touch of its own yet).
+      await page.waitForSelector('#lesson:text("trainer")', { timeout: 15000 });
       await page.evaluate(() => window.cogPage.plot('body:STATE.tactile'));
       await page.click('#train [data-body="body"] button.squeeze');
       await page.waitForSelector('#result.ok:text("touching body")', { timeout: 5000 });
