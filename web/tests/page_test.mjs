@@ -5,7 +5,8 @@
 // Environment (set by ctest): COG_BIN, CHROMIUM, NODE_MODULES, COG_DOCS, COG_SOURCE_DIR.
 import { spawn } from 'node:child_process';
 import { createRequire } from 'node:module';
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import assert from 'node:assert/strict';
 
@@ -45,7 +46,8 @@ async function check(name, f) {
   }
 }
 
-const node = await startNode(['--example']);
+const db = mkdtempSync(join(tmpdir(), 'cog-page-'));
+const node = await startNode(['--example', '--db', db]);
 const browser = await chromium.launch({ executablePath: env('CHROMIUM'), headless: true, args: ['--no-sandbox'] });
 try {
   const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
@@ -98,6 +100,24 @@ try {
     await page.screenshot({ path: join(shots, 'page-module.png') });
   });
 
+  await check('kill and hold keeps a module down until it is resumed', async () => {
+    await page.click('.lesion button[data-verb="kill"][data-flag="--hold"]');
+    await page.waitForSelector('#panel-state:text("held")', { timeout: 10000 });
+    await page.waitForFunction(() => window.cogPage.graph.cy.getElementById('example/sine').hasClass('held'), null, { timeout: 5000 });
+    await page.click('.lesion button[data-verb="resume"]');
+    await page.waitForSelector('#panel-state:text("running")', { timeout: 10000 });
+  });
+
+  await check('a checkpoint is dumped from the page and restored', async () => {
+    await page.click('#dump');
+    await page.waitForSelector('#result.ok:text("checkpoint")', { timeout: 20000 });
+    const id = (await page.textContent('#result')).match(/checkpoint (\d+)/)[1];
+    await page.fill('#ckpt-id', id);
+    await page.click('#restore');
+    await page.waitForSelector('#result.ok', { timeout: 20000 });
+    await page.waitForFunction(() => document.getElementById('summary').textContent.startsWith('5 modules · 5 running'), null, { timeout: 10000 });
+  });
+
   await check('a connection of mismatched types is refused naming both, and nothing is connected', async () => {
     const before = await page.evaluate(() => window.cogPage.graph.cy.edges().length);
     await page.fill('#conn-src', 'example/sine:STATE.out');
@@ -146,6 +166,7 @@ try {
 } finally {
   await browser.close();
   node.proc.kill('SIGTERM');
+  rmSync(db, { recursive: true, force: true });
 }
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed ? 1 : 0);
