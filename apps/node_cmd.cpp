@@ -58,8 +58,8 @@ void watch_time_scale(actors::Runtime& rt, double asked, std::atomic<bool>& stop
 
 // --http HOST:PORT: the page (web/server.hpp) on this node; its files from --http-assets
 // or build/web/page beside build/bin/cog; the access token from --http-token or
-// $COG_HTTP_TOKEN.
-std::unique_ptr<web::WebServer> serve_page(const Args& args, actors::Runtime& rt) {
+// $COG_HTTP_TOKEN; with --certs it is HTTPS and asks for the cluster's client certificates.
+std::unique_ptr<web::WebServer> serve_page(const Args& args, actors::Runtime& rt, const actors::NetOptions& net) {
   if (!args.has("http")) {
     COG_REQUIRE(!args.has("http-token") && !args.has("http-assets"), "--http-token and --http-assets need --http HOST:PORT");
     return nullptr;
@@ -72,7 +72,8 @@ std::unique_ptr<web::WebServer> serve_page(const Args& args, actors::Runtime& rt
   std::error_code ec;
   const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   o.assets = args.get("http-assets", ec ? "" : (exe.parent_path().parent_path() / "web" / "page").string());
-  const auto warning = web::start_warning({o.host, o.port, o.token});
+  o.tls = net.tls;  // --certs: HTTPS with the node's certificate, a client certificate of the cluster required
+  const auto warning = web::start_warning({o.host, o.port, o.token, o.tls.has_value()});
   if (!warning.empty()) std::cerr << "cog node: " << warning << std::endl;
   auto server = std::make_unique<web::WebServer>(rt.system(), rt.node(), o);
   std::cout << "page on " << server->url() << std::endl;
@@ -136,7 +137,7 @@ int cmd_node(int argc, char** argv) {
   actors::Runtime rt(opts, kinds);
   auto bound = actors::publish_node(rt.system(), rt.node(), host, port);
   COG_REQUIRE(bound, "cannot listen on " << host << ":" << port << ": " << rt.system().render(bound.error()));
-  const auto page = serve_page(args, rt);
+  const auto page = serve_page(args, rt, net);
   if (args.flag("example")) {
     rt.build(actors::example_network_modules(), actors::example_network_connections());
   }

@@ -5,6 +5,7 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 cog_library(cog_web SOURCES access.cpp api.cpp stream.cpp server.cpp
   DEPS cog_sok_json cog_cli cog_actors PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 cog_test(web_test SOURCES access_test.cpp server_test.cpp DEPS cog_web TIMEOUT 120)
+add_dependencies(web_test cog)  # `cog cluster init` makes the certificates of the TLS test
 
 # The page: `npm ci` (package-lock.json) into build/web/npm and esbuild into
 # build/web/page, served by the node from there (offline: nothing fetched at run time).

@@ -40,13 +40,15 @@ bool is_loopback(const std::string& host) {
 }
 
 std::string start_warning(const AccessRules& server) {
-  if (is_loopback(server.bind_host) || !server.token.empty()) return "";
-  return "the page on " + server.bind_host + " has no access token (--http-token or $COG_HTTP_TOKEN): it shows sok "
-         "space to anyone who reaches it and refuses every change";
+  if (is_loopback(server.bind_host) || !server.token.empty() || server.mutual_tls) return "";
+  return "the page on " + server.bind_host + " has no access token (--http-token or $COG_HTTP_TOKEN) and no TLS "
+         "(--certs): it shows sok space to anyone who reaches it and refuses every change";
 }
 
 std::string refuse_change(const AccessRules& server, const RequestFacts& req) {
-  if (!server.token.empty()) {
+  if (server.mutual_tls) {
+    // the TLS handshake checked the client's certificate
+  } else if (!server.token.empty()) {
     const std::string bearer = "Bearer ";
     if (req.authorization.compare(0, bearer.size(), bearer) != 0 ||
         !same_secret(req.authorization.substr(bearer.size()), server.token))
@@ -59,7 +61,7 @@ std::string refuse_change(const AccessRules& server, const RequestFacts& req) {
   // A browser lets any site POST here: refuse what a form or a foreign page could send.
   if (lower(req.content_type).compare(0, 16, "application/json") != 0) return "a change is a JSON body (Content-Type: application/json)";
   const auto host = host_of(req.host);
-  if (server.token.empty() && !is_loopback(host)) return "Host '" + req.host + "' is not this loopback server";
+  if (server.token.empty() && !server.mutual_tls && !is_loopback(host)) return "Host '" + req.host + "' is not this loopback server";
   if (!req.origin.empty()) {
     const auto scheme = req.origin.find("://");
     if (scheme == std::string::npos || req.origin.substr(scheme + 3) != req.host)

@@ -1,8 +1,10 @@
 #pragma once
 // Who may change sok space through the page's HTTP API (docs/page.md "Security"): pure
 // rules, no HTTP library. Reading is open to whoever reaches the server; a change (any
-// POST) needs, with an access token configured, "Authorization: Bearer TOKEN", and without
-// one a server bound to loopback and a request from loopback. Against other sites' pages
+// POST) needs, on a server with the cluster's mutual TLS, nothing more (every client has
+// shown a certificate the cluster CA signed); else, with an access token configured,
+// "Authorization: Bearer TOKEN", and without one a server bound to loopback and a request
+// from loopback. Against other sites' pages
 // in the same browser (CSRF, DNS rebinding) a change also needs a JSON body and an Origin
 // and Host naming this server.
 #include <cstdint>
@@ -18,6 +20,7 @@ struct AccessRules {
   std::string bind_host;  // the address it listens on
   std::uint16_t port = 0;
   std::string token;      // the access token ("" = none)
+  bool mutual_tls = false;  // HTTPS that requires a client certificate of the cluster
 };
 
 /// What a request says about itself (header values "" when absent).

@@ -52,6 +52,19 @@ TEST(Access, ATokenIsNeededWhenConfigured) {
   EXPECT_NE(refuse_change(r, local()), "");
 }
 
+TEST(Access, TheClustersMutualTlsIsEnough) {
+  AccessRules r{"0.0.0.0", 8443, ""};
+  r.mutual_tls = true;
+  EXPECT_EQ(start_warning(r), "");
+  auto f = local();
+  f.remote_addr = "10.1.2.3";
+  f.host = "10.0.0.5:8443";
+  f.origin = "https://10.0.0.5:8443";
+  EXPECT_EQ(refuse_change(r, f), "");
+  f.content_type = "text/plain";  // still a JSON body only
+  EXPECT_NE(refuse_change(r, f), "");
+}
+
 TEST(Access, WhatAnotherSitesPageCouldSendIsRefused) {
   const AccessRules r{"127.0.0.1", 8080, ""};
   auto form = local();

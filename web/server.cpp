@@ -38,8 +38,15 @@ const char* status_line(int status) {
 }  // namespace
 
 WebServer::WebServer(caf::actor_system& sys, caf::actor node, ServerOptions opts)
-    : sys_(sys), node_(std::move(node)), opts_(std::move(opts)), http_(std::make_unique<httplib::Server>()) {
-  rules_ = {opts_.host, 0, opts_.token};
+    : sys_(sys), node_(std::move(node)), opts_(std::move(opts)) {
+  if (opts_.tls) {
+    auto ssl = std::make_unique<httplib::SSLServer>(opts_.tls->cert.c_str(), opts_.tls->key.c_str(), opts_.tls->ca.c_str());
+    COG_REQUIRE(ssl->is_valid(), "--http: cannot serve TLS with " << opts_.tls->cert << " and " << opts_.tls->key);
+    http_ = std::move(ssl);
+  } else {
+    http_ = std::make_unique<httplib::Server>();
+  }
+  rules_ = {opts_.host, 0, opts_.token, opts_.tls.has_value()};
   const int threads = opts_.max_streams + 8;  // each open stream holds a thread
   http_->new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<std::size_t>(threads)); };
   http_->set_payload_max_length(opts_.max_body);
@@ -61,7 +68,7 @@ WebServer::~WebServer() {
 
 std::string WebServer::url() const {
   const bool v6 = opts_.host.find(':') != std::string::npos;
-  return "http://" + (v6 ? "[" + opts_.host + "]" : opts_.host) + ":" + std::to_string(port_) + "/";
+  return std::string(opts_.tls ? "https://" : "http://") + (v6 ? "[" + opts_.host + "]" : opts_.host) + ":" + std::to_string(port_) + "/";
 }
 
 void WebServer::routes() {

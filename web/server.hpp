@@ -7,9 +7,11 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 
+#include "actors/tls.hpp"
 #include "web/access.hpp"
 
 namespace httplib {
@@ -25,6 +27,7 @@ struct ServerOptions {
   std::string assets;            // folder of the built page ("" or missing: a note instead)
   std::size_t max_body = 64 * 1024;  // bytes; larger bodies are refused (413)
   int max_streams = 32;          // open port streams at once; more are refused (503)
+  std::optional<actors::TlsFiles> tls;  // HTTPS with these files, a client certificate of their CA required
 };
 
 class WebServer {
@@ -39,7 +42,7 @@ class WebServer {
 
   /// The port it listens on.
   std::uint16_t port() const { return port_; }
-  /// The URL to open ("http://HOST:PORT/").
+  /// The URL to open ("http://HOST:PORT/", https with TLS).
   std::string url() const;
 
  private:

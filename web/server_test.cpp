@@ -9,6 +9,9 @@
 #include <netinet/in.h>
 
 #include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -247,6 +250,41 @@ TEST_F(Page, StreamsAPortAsServerSentEvents) {
   auto malformed = client().Get("/api/stream?port=nocolon");
   ASSERT_TRUE(malformed);
   EXPECT_EQ(malformed->status, 400);
+}
+
+}  // namespace
+}  // namespace cog::web
+
+namespace cog::web {
+namespace {
+
+// With the cluster's certificates the page is HTTPS and wants a client certificate the
+// cluster CA signed: a tool with one may change sok space, a client without one is not
+// served at all.
+TEST_F(Page, WithTheClustersCertificatesOnlyItsMembersAreServed) {
+  const auto dir = std::filesystem::temp_directory_path() / ("cog-web-certs-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const char* bin = std::getenv("COG_BINARY_DIR");
+  ASSERT_NE(bin, nullptr) << "run through ctest";
+  const auto cmd = std::string(bin) + "/bin/cog cluster init " + dir.string() + " >/dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  ServerOptions o;
+  o.tls = actors::load_tls(dir.string(), "node");
+  start(o);
+  EXPECT_EQ(server->url().rfind("https://", 0), 0u);
+  const auto member = actors::load_tls(dir.string(), "client");
+  httplib::SSLClient c("127.0.0.1", server->port(), member.cert, member.key);
+  c.enable_server_certificate_verification(false);  // cluster certificates name no host
+  auto r = c.Post("/api/sok", R"({"args": ["suspend", "src"]})", "application/json");
+  ASSERT_TRUE(r) << httplib::to_string(r.error());
+  EXPECT_EQ(r->status, 200) << r->body;
+  httplib::SSLClient stranger("127.0.0.1", server->port());
+  stranger.enable_server_certificate_verification(false);
+  EXPECT_FALSE(stranger.Get("/api/ls"));  // the handshake fails: no certificate
+  httplib::Client plain("127.0.0.1", server->port());
+  auto p = plain.Post("/api/sok", R"({"args": ["kill", "src"]})", "application/json");
+  EXPECT_TRUE(!p || p->status >= 400);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
