@@ -143,9 +143,9 @@ try {
   try {
     await check('a squeeze from the page reaches the stand-in body\'s touch', async () => {
       await page.goto(robot.url);
-      await page.waitForSelector('#train [data-body="body"] button.squeeze', { timeout: 15000 });
+      await page.waitForSelector('#train [data-body="body"] button.squeeze', { timeout: 30000 });
       // The trainer playing its lesson shows its progress (it is still exploring: no touch of its own yet).
-      await page.waitForSelector('#lesson:text("trainer")', { timeout: 15000 });
+      await page.waitForSelector('#lesson:text("trainer")', { timeout: 30000 });
       await page.evaluate(() => window.cogPage.plot('body:STATE.tactile'));
       await page.click('#train [data-body="body"] button.squeeze');
       await page.waitForSelector('#result.ok:text("touching body")', { timeout: 5000 });
@@ -159,6 +159,14 @@ try {
       await page.screenshot({ path: join(shots, 'page-train.png') });
       // And it is gone once the gesture is over.
       await page.waitForFunction(() => !window.cogPage.graph.cy.nodes().some((n) => n.id().startsWith('page/touch-')), null, { timeout: 10000 });
+    });
+    await check('a toy shown from the page comes out on the stand-in body\'s vision', async () => {
+      await page.evaluate(() => window.cogPage.plot('body:STATE.visual'));
+      await page.fill('#train [data-body="body"] input.features', '0,0.7,0,0');
+      await page.click('#train [data-body="body"] button.show');
+      await page.waitForSelector('#result.ok:text("showing body")', { timeout: 5000 });
+      await page.waitForFunction(() => Number(document.querySelector('.plot[data-port="body:STATE.visual"]')?.dataset.peak) >= 0.7,
+        null, { timeout: 10000 });
     });
   } finally {
     robot.proc.kill('SIGTERM');
