@@ -51,7 +51,8 @@ export function makeGraph(container, onSelect) {
         cy.elements().remove();
         cy.add(els);
         for (const id of selected) cy.getElementById(id).select();
-        cy.layout({ name: 'cose', animate: false, nodeDimensionsIncludeLabels: true, randomize: false }).run();
+        // Laid out afresh (cose from the last places spreads the graph wider at each change).
+        cy.layout({ name: 'cose', animate: false, nodeDimensionsIncludeLabels: true, randomize: true }).run();
       } else {
         for (const e of els) if (e.group === 'nodes') {
           const n = cy.getElementById(e.data.id);

@@ -35,6 +35,7 @@ export function plot(container, ref) {
       s.v.forEach((x, i) => p.v[i].push(x));
       const peak = Math.max(...s.v);
       if (!(Number(box.dataset.peak) >= peak)) box.dataset.peak = peak;  // the largest value seen (tests read it)
+      box.dataset.last = JSON.stringify(s.v);
       while (p.t.length && p.t[0] < s.t - WINDOW_S) { p.t.shift(); p.v.forEach((a) => a.shift()); }
       if (!p.dirty) { p.dirty = true; requestAnimationFrame(draw); }
     } else {

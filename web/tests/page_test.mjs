@@ -13,6 +13,11 @@ import assert from 'node:assert/strict';
 const env = (k) => { if (!process.env[k]) throw new Error(`${k} is not set (run through ctest)`); return process.env[k]; };
 const require = createRequire(join(env('NODE_MODULES'), 'noop.js'));
 const { chromium } = require('playwright-core');
+// Screenshots after two frames: the graph's canvas is drawn on the next animation frame.
+async function shoot(page, name) {
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await page.screenshot({ path: join(shots, name) });
+}
 const shots = process.env.COG_UPDATE_DOCS === '1' ? env('COG_DOCS') : join(process.cwd(), 'web', 'screenshots');
 mkdirSync(shots, { recursive: true });
 
@@ -56,6 +61,8 @@ try {
   page.on('request', (r) => { if (!r.url().startsWith(node.url)) errors.push('fetched from outside: ' + r.url()); });
   page.on('requestfailed', (r) => { if (!r.url().includes('/api/stream')) errors.push('request failed: ' + r.url()); });
   await page.goto(node.url);
+  // The result line of the last action, emptied before the next (so a wait sees the new one).
+  const clearResult = () => page.evaluate(() => { const r = document.getElementById('result'); r.textContent = ''; r.className = ''; });
 
   await check('the page shows sok space: every module of the example network in the graph', async () => {
     await page.waitForFunction(() => window.cogPage && window.cogPage.graph.cy.nodes().length >= 5, null, { timeout: 10000 });
@@ -64,7 +71,7 @@ try {
     assert.match(await page.textContent('#summary'), /5 modules · 5 running/);
     const edges = await page.evaluate(() => window.cogPage.graph.cy.edges().length);
     assert.ok(edges >= 3, `${edges} connections drawn`);
-    await page.screenshot({ path: join(shots, 'page-graph.png') });
+    await shoot(page, 'page-graph.png');
   });
 
   await check('a click on a module opens its panel: ports, types, parameter memory', async () => {
@@ -87,7 +94,7 @@ try {
     await page.waitForFunction(() => Number(document.querySelector('.plot[data-port="example/sine:STATE.out"] .count')?.textContent) > 25,
       null, { timeout: 10000 });
     assert.ok(await page.$('.plot[data-port="example/sine:STATE.out"] canvas'), 'a uPlot canvas');
-    await page.screenshot({ path: join(shots, 'page-plot.png') });
+    await shoot(page, 'page-plot.png');
   });
 
   await check('a killed module restarts, and its panel shows the restart', async () => {
@@ -97,7 +104,7 @@ try {
     await page.waitForSelector('#panel-state:text("running")', { timeout: 10000 });
     const label = await page.evaluate(() => window.cogPage.graph.cy.getElementById('example/sine').data('label'));
     assert.match(label, /↻1/);
-    await page.screenshot({ path: join(shots, 'page-module.png') });
+    await shoot(page, 'page-module.png');
   });
 
   await check('kill and hold keeps a module down until it is resumed', async () => {
@@ -108,13 +115,23 @@ try {
     await page.waitForSelector('#panel-state:text("running")', { timeout: 10000 });
   });
 
-  await check('a checkpoint is dumped from the page and restored', async () => {
+  await check('a checkpoint is dumped from the page, restore is refused over running modules and done once they are gone', async () => {
+    await clearResult();
     await page.click('#dump');
     await page.waitForSelector('#result.ok:text("checkpoint")', { timeout: 20000 });
     const id = (await page.textContent('#result')).match(/checkpoint (\d+)/)[1];
     await page.fill('#ckpt-id', id);
+    await clearResult();
     await page.click('#restore');
-    await page.waitForSelector('#result.ok', { timeout: 20000 });
+    await page.waitForSelector('#result.error:text("modules already running here")', { timeout: 20000 });
+    for (const m of ['example/sine', 'example/noise', 'example/smooth', 'example/sum', 'age']) {
+      const r = await fetch(node.url + 'api/sok', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify({ args: ['exit', m] }) });
+      assert.equal(r.status, 200, await r.text());
+    }
+    await page.waitForFunction(() => document.getElementById('summary').textContent.startsWith('0 modules'), null, { timeout: 10000 });
+    await clearResult();
+    await page.click('#restore');
+    await page.waitForSelector(`#result.ok:text("restored checkpoint ${id}")`, { timeout: 20000 });
     await page.waitForFunction(() => document.getElementById('summary').textContent.startsWith('5 modules · 5 running'), null, { timeout: 10000 });
   });
 
@@ -122,6 +139,7 @@ try {
     const before = await page.evaluate(() => window.cogPage.graph.cy.edges().length);
     await page.fill('#conn-src', 'example/sine:STATE.out');
     await page.fill('#conn-dst', 'age:CTL.adjust');
+    await clearResult();
     await page.click('#connect');
     await page.waitForSelector('#result.error', { timeout: 5000 });
     const text = await page.textContent('#result');
@@ -156,7 +174,7 @@ try {
         return p && p.dataset.peak && Number(p.dataset.peak) >= 1.0 ? Number(p.dataset.peak) : false;
       }, null, { timeout: 10000 });
       assert.equal(await peak.jsonValue(), 1);
-      await page.screenshot({ path: join(shots, 'page-train.png') });
+      await shoot(page, 'page-train.png');
       // And it is gone once the gesture is over.
       await page.waitForFunction(() => !window.cogPage.graph.cy.nodes().some((n) => n.id().startsWith('page/touch-')), null, { timeout: 10000 });
     });
@@ -167,6 +185,22 @@ try {
       await page.waitForSelector('#result.ok:text("showing body")', { timeout: 5000 });
       await page.waitForFunction(() => Number(document.querySelector('.plot[data-port="body:STATE.visual"]')?.dataset.peak) >= 0.7,
         null, { timeout: 10000 });
+    });
+    await check('a guiding hand from the page brings the stand-in\'s hand to a posture', async () => {
+      await page.evaluate(() => window.cogPage.plot('body:STATE.hand'));
+      const slider = async (joint, v) => page.$eval(`#train [data-body="body"] input.joint[data-joint="${joint}"]`,
+        (e, x) => { e.value = x; e.dispatchEvent(new Event('input')); }, v);
+      await slider(6, '0.25');
+      await slider(7, '-0.25');
+      await page.selectOption('#train [data-body="body"] select.group', 'hand');
+      await page.click('#train [data-body="body"] button.guide-go');
+      await page.waitForSelector('#result.ok:text("guiding body")', { timeout: 5000 });
+      await page.waitForFunction(() => {
+        const p = document.querySelector('.plot[data-port="body:STATE.hand"]');
+        const v = p && p.dataset.last ? JSON.parse(p.dataset.last) : null;
+        return v && Math.abs(v[0] - 0.25) < 0.08 && Math.abs(v[1] + 0.25) < 0.08;
+      }, null, { timeout: 10000 });
+      await shoot(page, 'page-guide.png');
     });
   } finally {
     robot.proc.kill('SIGTERM');
