@@ -47,9 +47,13 @@ std::vector<CommandDoc> make_docs() {
                         {"checkpoint-every", "MIN", "dump sok space into --db every MIN robot-minutes"},
                         {"example", "", "boot the example network (sine, accumulator, recorder)"},
                         {"time-scale", "K", "robot seconds per wall second, in (0, 100] (default 1)"},
-                        {"caf-defaults", "", "CAF's own scheduler and middleman settings (no low-latency tuning)"}},
+                        {"caf-defaults", "", "CAF's own scheduler and middleman settings (no low-latency tuning)"},
+                        {"http", "HOST:PORT", "serve the page (docs/page.md) there; loopback unless a token or --certs"},
+                        {"http-token", "T", "the bearer token a change needs (default $COG_HTTP_TOKEN)"},
+                        {"http-assets", "DIR", "serve the page from DIR (default the build's web/page)"}},
                     robot_docs()),
                {"cog node --insecure --robot --body kinematic --lesson scenarios/pointing.textproto --fast --time-scale 10",
+                "cog node --insecure --robot --body kinematic --http 127.0.0.1:8080",
                 "cog node --certs cluster --rack rack.textproto --name n1 --db n1.db"}});
   d.push_back({"sok", "VERB ...", "ask a node about its sok space, or change it", {kNode, kCerts},
                {"cog sok ls --node 127.0.0.1:4242"}});
