@@ -559,6 +559,16 @@ void do_dump(node_actor* self, const std::string& db, const std::string& note,
     }
     auto shell = e.shell;
     auto add = [=](msg::ModuleRecord rec) {
+      // Only connections to modules that exist (here, or placed on another rack node): a
+      // shell kept outgoing connections to modules that exited by themselves (pamet's
+      // mover modellers that gave up), and RESTORE refused such a checkpoint.
+      auto& known = self->state;
+      auto* conns = rec.mutable_connections();
+      conns->erase(std::remove_if(conns->begin(), conns->end(),
+                                  [&](const msg::Connection& c) {
+                                    return !known.modules.count(c.dst_module()) && !elsewhere(known, c.dst_module());
+                                  }),
+                   conns->end());
       try {
         g->builder->add_module(rec);
       } catch (const std::exception& ex) {

@@ -2,7 +2,7 @@
 # The command line's parsing alone (what the CLI fuzz target needs).
 cog_library(cog_cli SOURCES cli_args.cpp sok_request.cpp DEPS cog_actors)
 cog_library(cog_apps SOURCES tool_client.cpp robot_args.cpp demo_schedule.cpp demo_runner.cpp all_kinds.cpp node_cmd.cpp sok_cmd.cpp sim_cmd.cpp misc_cmd.cpp
-  experiment_cmd.cpp demo_cmd.cpp checkpoint_cmd.cpp boot_cmd.cpp cluster_cmd.cpp scenario_cmd.cpp DEPS cog_cli cog_actors OpenSSL::Crypto cog_meso cog_devices_modules cog_perception_modules cog_perception_experiments cog_pamet_modules cog_pamet_experiments cog_scenarios nlohmann_json::nlohmann_json)
+  experiment_cmd.cpp demo_cmd.cpp checkpoint_cmd.cpp boot_cmd.cpp cluster_cmd.cpp scenario_cmd.cpp life_cmd.cpp DEPS cog_cli cog_actors OpenSSL::Crypto cog_meso cog_devices_modules cog_perception_modules cog_perception_experiments cog_pamet_modules cog_pamet_experiments cog_scenarios nlohmann_json::nlohmann_json)
 add_executable(cog cog_main.cpp)
 target_link_libraries(cog PRIVATE cog_apps)
 cog_test(apps_test SOURCES cli_args_test.cpp sok_request_test.cpp demo_schedule_test.cpp DEPS cog_apps)

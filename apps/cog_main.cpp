@@ -23,7 +23,8 @@ void usage() {
                "  experiment NAME [--seed S] [--json]                 run a reproduction of the thesis\n"
                "  demo [--body B] [--jobs N] [--seed S] [--out DIR] [--db DIR] [--json]\n"
                "                                                      the main job, its stages in parallel lanes\n"
-               "  scenario run FILE [--seed S] [--json] [--fast] [--db DIR]  a trainer's scenario in virtual time\n";
+               "  scenario run FILE [--seed S] [--json] [--fast] [--db DIR]  a trainer's scenario in virtual time\n"
+               "  life FILE [--seed S] [--fast] [--body B] [--out DIR] [--db DIR] [--json]  one robot through a life's lessons\n";
 }
 }  // namespace
 
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
     if (cmd == "experiment") return cog::apps::cmd_experiment(argc, argv);
     if (cmd == "demo") return cog::apps::cmd_demo(argc, argv);
     if (cmd == "scenario") return cog::apps::cmd_scenario(argc, argv);
+    if (cmd == "life") return cog::apps::cmd_life(argc, argv);
     std::cerr << "cog: unknown command '" << cmd << "'\n";
     usage();
     return 2;

@@ -21,5 +21,6 @@ int cmd_kinds(int argc, char** argv);
 int cmd_experiment(int argc, char** argv);
 int cmd_demo(int argc, char** argv);
 int cmd_scenario(int argc, char** argv);
+int cmd_life(int argc, char** argv);
 
 }  // namespace cog::apps

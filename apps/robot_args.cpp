@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "common/check.hpp"
+#include "scenarios/learner.hpp"
 #include "scenarios/scenario_file.hpp"
 
 namespace cog::apps {
@@ -42,6 +43,7 @@ RobotArgs robot_args(const Args& args, std::uint64_t seed) {
     if (args.has("groups")) r.config.groups = split_list(args.get("groups", ""));
     r.config.stimuli = args.has("stimuli") ? split_list(args.get("stimuli", "")) : std::vector<std::string>{"tactile"};
     r.config.seed = seed;
+    r.config.params = pamet::learner_params(r.config.body, false);
   }
   r.config.vision = args.flag("vision");
   r.config.real_time = true;

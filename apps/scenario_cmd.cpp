@@ -1,14 +1,21 @@
-// `cog scenario run FILE [--seed S] [--json] [--fast] [--body cog|kinematic] [--db DIR] [--restore DIR] [--report FILE.html]`
+// `cog scenario run FILE [--seed S] [--json] [--fast] [--body cog|kinematic] [--db DIR] [--restore DIR] [--report FILE.html]
+//  [--groups arm,hand] [--stimuli tactile,visual] [--power-cut]`
 // Runs a trainer's scenario (scenarios/scenario.proto) in deterministic virtual time on
 // pamet's modules, with a progress line on stderr, prints the measurements, and writes
 // an HTML report with the thesis' figures next to the file (FILE without .textproto + .html,
 // in the current directory) unless --report says where. --restore starts from the robot a
 // checkpoint holds (a deterministic lesson's --db, or a live node's `cog sok dump`).
+// --groups/--stimuli boot the robot with those instead of the file's; --power-cut (cog
+// life's lessons) prints the result as one JSON line after the checkpoint, closes stdout
+// and waits to be killed, as a power cut ends a robot.
 // `cog scenario run FILE --node HOST:PORT [--certs DIR] [--fast] [--seed S] [--json]`
 // plays the lesson on a live robot instead (booted with `cog node --robot` or `cog boot
 // --rack FILE --robot`): a trainer module with the lesson is spawned on the robot (in
 // place of one that played an earlier lesson), and the tool waits for its result.
 #include <google/protobuf/text_format.h>
+#include <unistd.h>
+
+#include <cstdio>
 
 #include <chrono>
 #include <filesystem>
@@ -18,6 +25,7 @@
 #include "actors/requests.hpp"
 #include "apps/cli_args.hpp"
 #include "apps/commands.hpp"
+#include "apps/robot_args.hpp"
 #include "apps/tool_client.hpp"
 #include "common/check.hpp"
 #include "pamet/modules/registry.hpp"
@@ -94,7 +102,8 @@ nlohmann::json run_on_node(const scenario::Scenario& s, const std::string& where
 }  // namespace
 
 int cmd_scenario(int argc, char** argv) {
-  Args args(argc, argv, 2, {"json", "fast", "quiet"}, {"seed", "db", "report", "body", "node", "certs", "timeout", "restore"});
+  Args args(argc, argv, 2, {"json", "fast", "quiet", "power-cut"},
+            {"seed", "db", "report", "body", "node", "certs", "timeout", "restore", "groups", "stimuli"});
   const auto& pos = args.positional();
   COG_REQUIRE(pos.size() == 2 && pos[0] == "run",
               "usage: cog scenario run FILE [--seed S] [--json] [--fast] [--body cog|kinematic] [--db DIR] [--restore DIR] "
@@ -116,12 +125,22 @@ int cmd_scenario(int argc, char** argv) {
     o.db = args.get("db", "");
     o.body = args.get("body", "");
     o.restore = args.get("restore", "");
+    if (args.has("groups")) o.groups = split_list(args.get("groups", ""));
+    if (args.has("stimuli")) o.stimuli = split_list(args.get("stimuli", ""));
+    COG_REQUIRE(!args.flag("power-cut") || (args.has("db") && args.flag("json")),
+                "--power-cut waits for a SIGKILL after the checkpoint: it needs --db DIR and --json");
     o.report_html = args.get("report", std::filesystem::path(pos[1]).stem().string() + ".html");
     report = o.report_html;
     if (!args.flag("quiet")) o.progress = &std::cerr;
     r = pamet::run_scenario(s, o);
   }
   r.erase("samples");
+  if (args.flag("power-cut")) {  // a life's lesson: the result on one line, then the power goes (cog life's SIGKILL)
+    std::cout << r.dump() << std::endl;
+    std::fclose(stdout);
+    ::close(1);
+    for (;;) ::pause();
+  }
   if (args.flag("json")) {
     std::cout << r.dump(2) << std::endl;
     return 0;

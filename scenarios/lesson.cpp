@@ -58,8 +58,9 @@ TrainerOutput Lesson::step(const TrainerInput& in) {
 }
 
 void Lesson::observe(const ModelRegistry& now, double t) {
+  if (!before_) before_ = now;  // the robot as this lesson found it
   pamet::observe(*reg_, now, t);
-  if (phase_ >= 0 && !done_ && until_met(s_.phases(phase_).until(), *reg_)) ended_early_ = true;
+  if (phase_ >= 0 && !done_ && until_met(s_.phases(phase_).until(), *reg_, *before_)) ended_early_ = true;
 }
 
 nlohmann::json Lesson::progress(double t) const {

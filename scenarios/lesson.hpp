@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,7 +33,7 @@ class Lesson {
   /// phase's time is up, then plays the trainer's rules. Nothing happens once done().
   TrainerOutput step(const TrainerInput& in);
   /// Folds a reading of sok space into the lesson's registry at robot time t; a phase
-  /// whose `until` now holds ends here.
+  /// whose `until` now holds ends here (counting only what came after the first reading).
   void observe(const ModelRegistry& now, double t);
   /// Actor `name`'s AOUT.active was heard at robot time t (an actor is active while heard
   /// within the last 30 ms).
@@ -61,6 +62,7 @@ class Lesson {
   std::uint64_t seed_;
   std::string arm_port_, hand_port_;
   std::shared_ptr<ModelRegistry> reg_ = std::make_shared<ModelRegistry>();
+  std::optional<ModelRegistry> before_;  // the first reading: what the robot had learned before this lesson
   ScenarioTrainer trainer_;
   std::map<std::string, double> heard_;
   int phase_ = -1;

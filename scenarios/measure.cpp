@@ -10,7 +10,7 @@
 
 namespace cog::pamet {
 
-bool until_met(const std::string& u, const ModelRegistry& reg) {
+bool until_met(const std::string& u, const ModelRegistry& reg, const ModelRegistry& before) {
   if (u.empty()) return false;
   if (u == "mover_modellers_done") {
     if (reg.mover_diag.empty()) return false;
@@ -21,11 +21,16 @@ bool until_met(const std::string& u, const ModelRegistry& reg) {
   const auto ge = u.find(">=");
   const auto what = u.substr(0, ge);
   const long n = std::strtol(u.c_str() + ge + 2, nullptr, 10);
+  auto added = [](const auto& now, const auto& then) {
+    std::size_t k = 0;
+    for (const auto& [name, x] : now) k += then.count(name) ? 0 : 1;
+    return k;
+  };
   std::size_t have = 0;
-  if (what == "controllers") have = reg.controllers.size();
-  else if (what == "actors") have = reg.actors.size();
-  else if (what == "triggers") have = reg.triggers.size();
-  else if (what == "mover_models") have = reg.movers.size();
+  if (what == "controllers") have = added(reg.controllers, before.controllers);
+  else if (what == "actors") have = added(reg.actors, before.actors);
+  else if (what == "triggers") have = added(reg.triggers, before.triggers);
+  else if (what == "mover_models") have = added(reg.movers, before.movers);
   else COG_REQUIRE(false, "unknown until '" << u << "'");
   return static_cast<long>(have) >= n;
 }

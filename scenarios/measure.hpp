@@ -25,8 +25,10 @@ struct LessonLog {
 };
 
 /// Whether a phase's `until` ("mover_modellers_done", "actors>=2", ...) holds for reg;
-/// false for "". Throws cog::InputError for an unknown one.
-bool until_met(const std::string& until, const ModelRegistry& reg);
+/// false for "". The counts are of what came after `before` (the robot as the lesson
+/// found it: a restored robot's earlier models do not count). Throws cog::InputError for
+/// an unknown one.
+bool until_met(const std::string& until, const ModelRegistry& reg, const ModelRegistry& before = {});
 
 /// One measurement's value (NaN when it has none); its by-products (counts per phase,
 /// hits and n, baselines) go into `extra` as "<name>_<what>".

@@ -6,6 +6,7 @@
 
 #include "common/check.hpp"
 #include "devices/modules/robot.hpp"
+#include "scenarios/learner.hpp"
 
 namespace cog::pamet {
 namespace {
@@ -193,8 +194,14 @@ RobotPlan plan_robot(const RobotConfig& c) {
   p.spawn("pamet/proto-controller", "proto-controller", module_params(c, "proto-controller"));
   Params reward;  // the body's reward conditioning, for the modellers they spawn
   for (const auto& [k, v] : body.reward_params) reward["child." + k] = v;
-  p.spawn("pamet/proto-action-modeller", "proto-action-modeller", module_params(c, "proto-action-modeller", reward));
+  auto action = reward;  // which state is which group, for the learner's on.<group>.* settings
+  for (const auto& g : c.groups)
+    action["groups"] += (action["groups"].empty() ? "" : ",") + (g == "arm" ? body.arm : body.hand) + "=" + g;
+  p.spawn("pamet/proto-action-modeller", "proto-action-modeller", module_params(c, "proto-action-modeller", action));
   reward["stimuli"] = stimuli;
+  std::string modalities;  // what each stimulus is, for the learner's on.<modality>.* settings
+  for (const auto& st : c.stimuli) modalities += (modalities.empty() ? "" : ",") + st;
+  reward["modalities"] = modalities;
   std::vector<std::string> protos = {"proto-mover-modeller", "proto-controller", "proto-action-modeller"};
   if (!stimuli.empty()) {
     p.spawn("pamet/proto-trigger-modeller", "proto-trigger-modeller", module_params(c, "proto-trigger-modeller", reward));
@@ -239,6 +246,7 @@ RobotConfig robot_config(const scenario::Scenario& s, const std::string& body, b
   c.stimuli.assign(s.stimuli().begin(), s.stimuli().end());
   c.age_rate = s.age_rate() > 0 ? s.age_rate() : 1.0;
   c.seed = seed;
+  c.params = learner_params(c.body, fast);  // the one learner, under what the lesson sets
   for (const auto& [k, v] : s.params()) c.params[k] = v;
   if (fast)
     for (const auto& [k, v] : s.fast_params()) c.params[k] = v;

@@ -86,7 +86,9 @@ nlohmann::json run_scenario(const Scenario& file, const ScenarioOptions& o) {
       for (const auto& r : p.rules())
         COG_REQUIRE(!r.has_guide() || r.guide().posture().group() == "arm",
                     "scenario " << s.name() << ": phase '" << p.name() << "': the trainer can guide only the arm of the cog body");
-  const auto cfg = robot_config(file, body, o.fast, o.seed);
+  auto cfg = robot_config(file, body, o.fast, o.seed);
+  if (!o.groups.empty()) cfg.groups = o.groups;
+  if (!o.stimuli.empty()) cfg.stimuli = o.stimuli;
   actors::RuntimeOptions ro;
   ro.node_name = "cog";
   ro.seed = o.seed;

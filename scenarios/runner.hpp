@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -24,6 +25,8 @@ struct ScenarioOptions {
   std::string body;            // "cog" | "kinematic"; empty: the file's body (default "cog")
   std::string restore;         // start from the latest checkpoint in this CheckpointStore dir (the robot
                                // that learned before, robot time and age going on) instead of a new robot
+  std::vector<std::string> groups, stimuli;  // the robot's movers groups and stimuli instead of the file's (a life's
+                                             // robot has every group and sense from birth); empty: the file's
 };
 
 /// Runs the scenario. Returns the trainer's result (Lesson::result: "scenario", "body",

@@ -49,6 +49,15 @@ class ProtoActionModellerBody : public ProtoBody {
   void spawn(BodyContext& ctx, const std::string& name, const std::string& controller, const std::string& state,
              const std::string& goal, const std::string& reward) {
     auto params = child_params(spec_);
+    // "on.<group>.<key>" over child.* for the state the `groups` list names so ("PORT=group,…"):
+    // an actor's threshold is in its state's units, and the hand's postures span tenths of a radian.
+    for (const auto& entry : param_list(spec_, "groups", "")) {
+      const auto eq = entry.rfind('=');
+      if (eq == std::string::npos || entry.substr(0, eq) != state) continue;
+      const auto prefix = "on." + entry.substr(eq + 1) + ".";
+      for (const auto& [k, v] : spec_.params())
+        if (k.rfind(prefix, 0) == 0) params[k.substr(prefix.size())] = v;
+    }
     params["state"] = state;
     params["controller"] = controller;
     if (!goal.empty()) params["goal"] = goal;

@@ -14,18 +14,32 @@ namespace {
 using namespace kinds_detail;
 
 // ---------------------------------------------------- proto-trigger-modeller
+// Settings of one sense's modellers: "on.<modality>.<key>" (e.g. on.visual.child.bounded)
+// over the child.* ones, for the stimulus the `modalities` list names so (aligned with
+// `stimuli`): a touch and a camera's features differ in noise and in where their
+// background lies (TriggerParams::bounded).
+void modality_params(const msg::ModuleSpec& s, const std::string& modality, std::map<std::string, std::string>& out) {
+  const auto prefix = "on." + modality + ".";
+  for (const auto& [k, v] : s.params())
+    if (k.rfind(prefix, 0) == 0) out[k.substr(prefix.size())] = v;
+}
+
 class ProtoTriggerModellerBody : public ProtoBody {
  public:
   explicit ProtoTriggerModellerBody(const msg::ModuleSpec& s) : ProtoBody(s, "proto-trigger-modeller", "_P"), spec_(s) {}
   void work(BodyContext& ctx, ModelRegistry& reg) override {
     const auto reward = param_string(spec_, "reward", "emo/happy:STATE.reward");
+    const auto stimuli = param_list(spec_, "stimuli", "");
+    const auto modalities = param_list(spec_, "modalities", "");
     for (const auto& [an, a] : reg.actors) {
       if (a.expired) continue;
-      for (const auto& stim : param_list(spec_, "stimuli", "")) {
+      for (std::size_t i = 0; i < stimuli.size(); ++i) {
+        const auto& stim = stimuli[i];
         const auto key = an + "|" + stim;
         if (reg.trigger_modelled.count(key)) continue;
         const auto name = hashed_name(prefix::kPositionTriggerModeller, trigger_description(stim, an, 0));
         auto params = child_params(spec_);
+        if (i < modalities.size()) modality_params(spec_, modalities[i], params);
         params["stimulus"] = stim;
         params["actor"] = an;
         requests().spawn(ctx, "pamet/trigger-modeller", name, params);
