@@ -125,7 +125,10 @@ int cmd_life(int argc, char** argv) {
     const auto stem = std::to_string(k + 1) + "-" + st.skill;
     std::cerr << "[life] lesson " << k + 1 << "/" << loaded.steps.size() << " " << st.skill << " (" << (f ? "fast" : "full")
               << ")" << std::endl;
-    const auto lesson = run(st.path, f, static_cast<std::uint64_t>(seed) * 1000 + 2 * k, k > 0, stem);
+    // Seeds: the first lesson the life's own (as `cog scenario run --seed S` of it), then S + 1000 k,
+    // and S + 1000 k + 500 for each retention test.
+    const auto lesson_seed = static_cast<std::uint64_t>(seed) + 1000 * k;
+    const auto lesson = run(st.path, f, lesson_seed, k > 0, stem);
     std::vector<pamet::LifeStep> learned(loaded.steps.begin(), loaded.steps.begin() + static_cast<long>(k) + 1);
     const auto test = pamet::retention_scenario(life, learned, fast);
     std::string text;
@@ -133,7 +136,7 @@ int cmd_life(int argc, char** argv) {
     const auto test_file = out + "/" + stem + "-retention.textproto";
     std::ofstream(test_file) << text;
     std::cerr << "[life] retention test after " << st.skill << std::endl;
-    const auto retention = run(test_file, false, static_cast<std::uint64_t>(seed) * 1000 + 2 * k + 1, true, stem + "-retention");
+    const auto retention = run(test_file, false, lesson_seed + 500, true, stem + "-retention");
     const double t0 = robot_t;
     robot_t = retention["robot_time_s"].get<double>();
     nlohmann::json row{{"index", k},

@@ -150,6 +150,8 @@ nlohmann::json skill_row(const LifeStep& step, const nlohmann::json& measurement
       row["measurements"][it.key().substr(prefix.size())] = *it;
   for (const auto& c : step.lesson.criteria()) {
     if (!row["measurements"].contains(c.measurement())) continue;
+    // A retest without a value (a mover modeller that gave up has left, its R² with it).
+    if (!prefix.empty() && row["measurements"][c.measurement()].is_null()) continue;
     const bool ok = criterion_met(c, row["measurements"][c.measurement()]);
     row["criteria"][c.measurement() + " " + c.op() + " " + value_text(c.value())] = ok;
     pass = pass && ok;

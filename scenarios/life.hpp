@@ -42,7 +42,8 @@ bool criterion_met(const scenario::Criterion& c, const nlohmann::json& value);
 
 /// One skill's row from a measurements object: {"skill", "measurements": {name: value},
 /// "criteria": {"<m> <op> <v>": bool}, "pass"}; `prefix` is "" for the lesson itself,
-/// "<skill>/" in a retention test (criteria on measurements it lacks are left out).
+/// "<skill>/" in a retention test (criteria on measurements it lacks, or that have no value
+/// there, are left out).
 nlohmann::json skill_row(const LifeStep& step, const nlohmann::json& measurements, const std::string& prefix);
 
 /// The life's report as a text table: per lesson its robot time, rewards and learning,

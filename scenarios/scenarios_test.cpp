@@ -10,6 +10,7 @@
 
 #include "common/check.hpp"
 #include "scenarios/experiments.hpp"
+#include "scenarios/life.hpp"
 #include "scenarios/runner.hpp"
 
 namespace cog::pamet {
@@ -118,9 +119,13 @@ TEST(Scenario, BadInputIsRefusedWithAClearLine) {
     o.body = "cog";
     EXPECT_THROW(run_scenario(s, o), InputError);
   }
-  // Every shipped scenario parses.
-  for (const auto& e : std::filesystem::directory_iterator(scenarios_dir()))
-    if (e.path().extension() == ".textproto") EXPECT_NO_THROW(load_scenario(e.path().string())) << e.path();
+  // Every shipped scenario parses (and every life: *.life.textproto).
+  for (const auto& e : std::filesystem::directory_iterator(scenarios_dir())) {
+    const auto name = e.path().filename().string();
+    const bool life = name.size() > 15 && name.substr(name.size() - 15) == ".life.textproto";
+    if (life) EXPECT_NO_THROW(load_life(e.path().string())) << e.path();
+    else if (e.path().extension() == ".textproto") EXPECT_NO_THROW(load_scenario(e.path().string())) << e.path();
+  }
 }
 
 TEST(Experiments, MoversFast) {

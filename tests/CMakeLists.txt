@@ -14,6 +14,9 @@ add_dependencies(tls_process_test cog)
 # The robot on nodes: a live robot learns, is checkpointed and restored; a 3-node rack of the simulated Cog.
 cog_test(robot_process_test SOURCES robot_process_test.cpp DEPS cog_test_process nlohmann_json::nlohmann_json TIMEOUT 900)
 add_dependencies(robot_process_test cog)
+# A life: lessons in new cog processes across power cycles (SIGKILL), bit for bit by seed.
+cog_test(life_process_test SOURCES life_process_test.cpp DEPS cog_test_process nlohmann_json::nlohmann_json TIMEOUT 300)
+add_dependencies(life_process_test cog)
 cog_bench(robot_node_bench SOURCES robot_node_bench.cpp DEPS cog_test_process nlohmann_json::nlohmann_json)
 add_dependencies(robot_node_bench cog)
 cog_bench(net_roundtrip_bench SOURCES net_roundtrip_bench.cpp DEPS cog_actors)
