@@ -107,7 +107,7 @@ int cmd_scenario(int argc, char** argv) {
   const auto& pos = args.positional();
   COG_REQUIRE(pos.size() == 2 && pos[0] == "run",
               "usage: cog scenario run FILE [--seed S] [--json] [--fast] [--body cog|kinematic] [--db DIR] [--restore DIR] "
-              "[--report FILE.html] "
+              "[--report FILE.html] [--groups arm,hand] [--stimuli tactile,visual] [--power-cut] "
               "| cog scenario run FILE --node HOST:PORT [--certs DIR] [--fast] [--seed S] [--timeout S] [--json]");
   const auto s = pamet::load_scenario(pos[1]);
   const long seed = args.get_int("seed", 1);
