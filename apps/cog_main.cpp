@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
     if (cmd == "experiment") return cog::apps::cmd_experiment(argc, argv);
     if (cmd == "demo") return cog::apps::cmd_demo(argc, argv);
     if (cmd == "scenario") return cog::apps::cmd_scenario(argc, argv);
+    if (cmd == "life") return cog::apps::cmd_life(argc, argv);
     std::cerr << "cog: unknown command '" << cmd << "'" << see << "\n";
     return 2;
   } catch (const cog::InputError& e) {

@@ -123,11 +123,18 @@ std::vector<CommandDoc> make_docs() {
                 {"restore", "DIR", "start from the robot of a checkpoint"},
                 {"report", "FILE.html", "the HTML report (default the lesson's name)"},
                 {"quiet", "", "no progress lines"},
+                {"groups", "arm,hand", "the movers groups of a fresh robot (default the lesson's, else both)"},
+                {"stimuli", "tactile,visual", "what a fresh robot's trigger modellers watch"},
+                {"power-cut", "", "with --db: checkpoint at the end, print the result, then wait to be killed (cog life)"},
                 {"node", "HOST:PORT", "play it on a live robot's node instead"},
                 kCerts,
                 {"timeout", "S", "with --node: give up after S seconds of wall time"}},
                {"cog scenario run scenarios/pointing.textproto --fast --body kinematic",
                 "cog scenario run tests/lessons/point-test.textproto --node 127.0.0.1:4242"}});
+  d.push_back({"life", "FILE", "one robot through a life's lessons, each in a new process from the last checkpoint",
+               {kSeed, kJson, kFast, kBody, {"out", "DIR", "where the lessons' reports and life.json go"},
+                {"db", "DIR", "the life's checkpoint directory (default under --out)"}},
+               {"cog life scenarios/curriculum.life.textproto --fast --body kinematic"}});
   d.push_back({"completion", "bash", "print a shell completion script", {}, {"source <(cog completion bash)"}});
   return d;
 }

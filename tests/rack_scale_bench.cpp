@@ -2,7 +2,7 @@
 // (relays in chains of 10, a tenth of the chains crossing to the next node) across a
 // 3-node rack, booted from a network file by `cog boot --rack … --network …`. Counters:
 //   boot_s        cog boot's wall time (every spawn and connection a request to its node)
-//   ls_s          `cog sok ls --json` on n1 listing the whole rack (N entries checked)
+//   ls_s          `cog sok ls --json` of the three nodes at once (N modules of their own checked)
 //   dump_s        `cog sok dump` of the three nodes at once
 //   lost_s        n3 SIGKILLed → n1 logs "peer n3 lost" (the rack's detection time)
 //   restore_s     n3 started again with --restore → "restored checkpoint"
@@ -84,12 +84,18 @@ void BM_RackScale(benchmark::State& state) {
     if (boot.exit_code != 0) return state.SkipWithError(("cog boot: " + boot.err).c_str());
     state.counters["boot_s"] = since(t0);
     state.counters["rss_mb_n1"] = rss_mb(nodes[0]->pid());
-    const std::string n1 = "127.0.0.1:" + std::to_string(port(0));
+    std::vector<std::vector<std::string>> lss;
+    for (int i = 0; i < 3; ++i) lss.push_back({"sok", "ls", "--json", "--node", "127.0.0.1:" + std::to_string(port(i))});
     t0 = Clock::now();
-    const auto ls = run_cog({"sok", "ls", "--json", "--node", n1});
+    std::size_t listed = 0;  // each node's own modules (a node lists its peers' as remote)
+    for (const auto& r : run_cogs(lss)) {
+      if (r.exit_code != 0) return state.SkipWithError(("sok ls: " + r.err).c_str());
+      for (const auto& m : nlohmann::json::parse(r.out))
+        if (m["state"] != "remote" && m["state"] != "lost") ++listed;
+    }
     state.counters["ls_s"] = since(t0);
-    if (ls.exit_code != 0 || nlohmann::json::parse(ls.out).size() < static_cast<std::size_t>(n))
-      return state.SkipWithError(("sok ls: " + ls.err).c_str());
+    if (listed != static_cast<std::size_t>(n))
+      return state.SkipWithError(("sok ls listed " + std::to_string(listed) + " modules").c_str());
     std::vector<std::vector<std::string>> dumps;
     for (int i = 0; i < 3; ++i)
       dumps.push_back({"sok", "dump", "--node", "127.0.0.1:" + std::to_string(port(i)), "--db", (dir / ("db" + std::to_string(i))).string()});
