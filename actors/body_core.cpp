@@ -128,6 +128,17 @@ class BodyRuntime final : public BodyContext {
   std::vector<std::pair<caf::actor, Batch>> pending_;
 };
 
+template <class F>
+void BodyCore::run_callback(F&& f) {
+  try {
+    f();
+  } catch (...) {
+    rt_->discard();
+    throw;
+  }
+  rt_->flush();
+}
+
 BodyCore::BodyCore(caf::event_based_actor* host, NodeContextPtr ctx, const msg::ModuleSpec& spec,
                    std::shared_ptr<const ModuleDecl> decl, std::string params, RouteTablePtr routes,
                    const std::vector<Payload>& last_in, bool suspended, BodyHooks hooks, std::uint64_t incarnation)

@@ -66,15 +66,7 @@ class BodyCore {
   /// Runs one body callback: its sends are flushed after it; if it throws, they are
   /// discarded and the exception goes on to the shell (a body crash).
   template <class F>
-  void run_callback(F&& f) {
-    try {
-      f();
-    } catch (...) {
-      rt_->discard();
-      throw;
-    }
-    rt_->flush();
-  }
+  void run_callback(F&& f);  // defined in body_core.cpp, where BodyRuntime is complete
   caf::event_based_actor* host_;
   std::shared_ptr<const ModuleDecl> decl_;  // the runtime refers to it
   std::uint64_t incarnation_;

@@ -792,7 +792,7 @@ void adopt_shell(node_actor* self, const std::string& name, caf::actor shell) {
 }
 
 // A module left sok space: forget it everywhere, including its supervisor's spec.
-void forget_module(node_actor* self, const std::string& name) {
+void forget_module(node_actor* self, const std::string name) {  // a copy: callers pass keys of st.modules, erased here
   auto& st = self->state;
   auto it = st.modules.find(name);
   if (it == st.modules.end()) return;
