@@ -11,6 +11,33 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2")
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# COG_SANITIZE=address (ASan + UBSan) or thread (TSan): `make test SAN=...` builds into its
+# own folder (docs/sanitizers.md); frames kept for the reports. UBSan's checks stay
+# recoverable so that its suppression file applies; UBSAN_OPTIONS=halt_on_error=1
+# (scripts/san-env.sh, scripts/fuzz.sh) stops the program at any other report.
+set(COG_SANITIZE "" CACHE STRING "address or thread: build with sanitizers")
+if(COG_SANITIZE STREQUAL "address")
+  set(_san -fsanitize=address,undefined)
+elseif(COG_SANITIZE STREQUAL "thread")
+  set(_san -fsanitize=thread)
+elseif(NOT COG_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "COG_SANITIZE must be address or thread, not '${COG_SANITIZE}'")
+endif()
+# COG_FUZZ=ON (clang only; `make fuzz` configures build-fuzz/ so): libFuzzer's coverage
+# with ASan and UBSan on every library, and the targets of fuzz/.
+option(COG_FUZZ "build the libFuzzer targets of fuzz/ (clang)" OFF)
+if(COG_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "COG_FUZZ needs clang (CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  set(_san -fsanitize=fuzzer-no-link,address,undefined)
+endif()
+if(_san)
+  set(CMAKE_CXX_FLAGS_RELEASE "-O1 -g")
+  add_compile_options(${_san} -fno-omit-frame-pointer)
+  add_link_options(${_san})
+endif()
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
@@ -42,7 +69,7 @@ set(COG_FOLDERS
   messages common                             # layer 0-1: schemas, utilities
   meso perception pamet devices persistence   # layer 2: pure models (no CAF)
   actors supervision                          # layer 3-4: module runtime and above
-  apps tests)                                 # layer 6: command line, cross-cutting tests
+  apps tests fuzz)                            # layer 6: command line, cross-cutting tests, fuzz targets
 foreach(f ${COG_FOLDERS})
   if(NOT f IN_LIST COG_SKIP)
     add_subdirectory(${f})
