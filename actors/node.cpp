@@ -958,6 +958,11 @@ void handle_control(node_actor* self, const msg::ControlRequest& req, caf::respo
     case Op::KILL:
       if (forward_to_placement(self, req, req.module(), rp)) return;
       if (req.shell()) return kill_shell(self, req.module(), rp);
+      if (req.hold() && !(req.hold_for_s() >= 0 && req.hold_for_s() <= kMaxDelayS)) {  // NaN fails too
+        rp.deliver(reply_error("a hold's length must be 0 (until resumed) to " + std::to_string(kMaxDelayS) +
+                               " s, not " + std::to_string(req.hold_for_s())));
+        return;
+      }
       return to_shell(self, req.module(), rp, "killed " + req.module() + "'s body", kill_atom::value, req.hold(),
                       req.hold_for_s());
     case Op::SUSPEND:

@@ -3,6 +3,7 @@
 // registry, the robot-time epoch and (in deterministic mode) the delivery digest.
 #include <caf/all.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <mutex>
@@ -28,6 +29,10 @@ class DeliveryDigest {
   std::uint64_t n_ = 0;
 };
 
+/// The longest delay a module or a request can ask of the actor clock (s, about 31 years):
+/// far beyond any robot's day, well within the clock's 292 years of nanoseconds.
+inline constexpr double kMaxDelayS = 1e9;
+
 struct NodeContext {
   std::string node_name = "node";
   std::uint64_t seed = 1;
@@ -50,9 +55,12 @@ struct NodeContext {
   double robot_time(caf::actor_clock::time_point t) const {
     return std::chrono::duration<double>(t - epoch).count() * time_scale + robot_offset_s.load(std::memory_order_relaxed);
   }
-  /// The actor-clock duration of `robot_s` robot seconds (for delayed messages).
+  /// The actor-clock duration of `robot_s` robot seconds (for delayed messages); below 0
+  /// (or NaN) it is 0, beyond kMaxDelayS robot seconds it is kMaxDelayS (s), so that any
+  /// request's delay stays within the clock's range.
   caf::actor_clock::duration_type clock_duration(double robot_s) const {
-    return std::chrono::duration_cast<caf::actor_clock::duration_type>(std::chrono::duration<double>(robot_s / time_scale));
+    const double s = robot_s > 0 ? std::min(robot_s, kMaxDelayS) / time_scale : 0.0;
+    return std::chrono::duration_cast<caf::actor_clock::duration_type>(std::chrono::duration<double>(std::min(s, kMaxDelayS)));
   }
   /// Makes robot time at actor-clock time `now` at least `s` seconds (a restored robot
   /// continues its own time); robot time never runs backwards.

@@ -8,6 +8,7 @@
 
 #include "actors/atoms.hpp"
 #include "actors/generic_kinds.hpp"
+#include "actors/node_context.hpp"
 #include "actors/payload_inspect.hpp"
 #include "actors/runtime.hpp"
 #include "messages/payloads.pb.h"
@@ -443,6 +444,48 @@ TEST(Runtime, HeldBodyStaysDownUntilResumedOrTimeRunsOut) {
   EXPECT_EQ(info(rt, "src").state(), "running");
   EXPECT_DOUBLE_EQ(sum_of(rt.ls(), "acc"), 10.0);
   EXPECT_EQ(info(rt, "src").connections_size(), 1);
+}
+
+// control_fuzz found these: a hold or a period beyond the actor clock's range overflowed
+// its conversion to clock ticks (undefined; a message due in the past).
+TEST(Runtime, HoldBeyondTheClockIsRefusedAndChangesNothing) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("signal", "src", {{"shape", "constant"}, {"rate", "10"}}).ok());
+  ASSERT_TRUE(rt.spawn("accumulator", "acc").ok());
+  ASSERT_TRUE(rt.connect("src:STATE.out", "acc:STATE.in").ok());
+  for (double s : {2.5e189, -1.0, std::nan("")}) {
+    auto kill = op(msg::ControlRequest::KILL, "src");
+    kill.set_hold(true);
+    kill.set_hold_for_s(s);
+    const auto r = rt.control(kill);
+    EXPECT_FALSE(r.ok()) << s;
+    EXPECT_NE(r.error().find("hold"), std::string::npos) << r.error();
+  }
+  rt.advance(1.0);
+  EXPECT_EQ(info(rt, "src").state(), "running");
+  EXPECT_DOUBLE_EQ(sum_of(rt.ls(), "acc"), 10.0);
+}
+
+TEST(NodeContext, ClockDurationStaysWithinTheClock) {
+  NodeContext ctx;
+  using D = caf::actor_clock::duration_type;
+  EXPECT_EQ(ctx.clock_duration(1.5), std::chrono::duration_cast<D>(std::chrono::milliseconds(1500)));
+  const auto most = std::chrono::duration_cast<D>(std::chrono::duration<double>(kMaxDelayS));
+  EXPECT_EQ(ctx.clock_duration(1e300), most);
+  EXPECT_EQ(ctx.clock_duration(HUGE_VAL), most);
+  EXPECT_EQ(ctx.clock_duration(-1.0), D{0});
+  EXPECT_EQ(ctx.clock_duration(std::nan("")), D{0});
+  ctx.time_scale = 1e-12;  // a robot far slower than the clock
+  EXPECT_EQ(ctx.clock_duration(1.0), most);
+}
+
+TEST(Runtime, PeriodBeyondTheClockSaturates) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("signal", "src", {{"shape", "constant"}, {"rate", "1e-300"}}).ok());
+  ASSERT_TRUE(rt.spawn("accumulator", "acc").ok());
+  ASSERT_TRUE(rt.connect("src:STATE.out", "acc:STATE.in").ok());
+  rt.advance(1.0);
+  EXPECT_EQ(info(rt, "acc").status(), "sum=");  // its next tick is ~31 years away
 }
 
 TEST(Runtime, ExitRemovesTheModuleAndItsRoutes) {
