@@ -38,7 +38,7 @@ build: configure
 
 test: build
 	@cd $(BUILD) && $(if $(SAN),$(CURDIR)/scripts/san-env.sh $(SAN)) ctest --output-on-failure -j $(CTEST_JOBS) \
-	  --timeout $(if $(SAN),1800,600) $(if $(TESTS),-R '^($(subst $(space),|,$(strip $(TESTS))))$$')
+	  --timeout 600 $(if $(TESTS),-R '^($(subst $(space),|,$(strip $(TESTS))))$$')
 
 # deps-bench.sh adds ROS 1 (net_roundtrip_bench's baseline); cmake again to find it.
 bench: configure
@@ -49,7 +49,7 @@ bench: configure
 	@scripts/bench.sh $(BUILD)
 
 # libFuzzer targets (fuzz/, docs/fuzzing.md) in their own clang tree; FUZZ_RUNS inputs each,
-# figures in build/fuzz/summary.json.
+# figures in build/fuzz/summary.json; FUZZ_SECONDS caps each target's time (scripts/fuzz.sh).
 FUZZ_RUNS ?= 1000000
 FUZZ_BUILD ?= build-fuzz
 fuzz: deps
