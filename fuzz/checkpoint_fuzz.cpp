@@ -35,6 +35,9 @@ rocksdb::DB* db() {
     o.create_if_missing = true;
     o.paranoid_checks = true;
     o.disable_auto_compactions = true;
+    // Small memtables: each compaction starts a new one, and its arena is touched afresh.
+    o.write_buffer_size = 1 << 20;
+    o.arena_block_size = 64 << 10;
     o.stats_dump_period_sec = 0;
     o.stats_persist_period_sec = 0;
     rocksdb::DB* d = nullptr;

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Runs each libFuzzer target of fuzz/ for RUNS inputs from its seed corpus (fuzz/corpus/<t>/,
 # copied: the repository's seeds stay as they are) and writes OUT/summary.json with, per
-# target, the inputs run and the crashes, leaks and timeouts found (docs/fuzzing.md).
-# Usage: scripts/fuzz.sh FUZZ_BUILD OUT RUNS [TARGET...]
+# target, the inputs run and the crashes, leaks and timeouts found (docs/fuzzing.md); a
+# target run again replaces its own entry only.
+# Usage: scripts/fuzz.sh FUZZ_BUILD OUT RUNS [TARGET...]; FUZZ_SECONDS=S also stops each
+# target after S seconds (a slow target then reports the inputs it reached).
 set -uo pipefail
 bin="$1/fuzz"
 out="$2"
@@ -17,8 +19,6 @@ supp="$(cd "$(dirname "$0")" && pwd)/sanitizers"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$supp/ubsan.supp"
 export ASAN_OPTIONS="detect_leaks=1"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp"
-json="{"
-sep=""
 status=0
 for t in "${targets[@]}"; do
   work="$out/$t"
@@ -33,7 +33,7 @@ for t in "${targets[@]}"; do
   esac
   start=$(date +%s)
   # Stops at the first crash, leak or timeout (its input is kept in artifacts/).
-  "$bin/$t" -runs="$runs" -timeout=10 -rss_limit_mb=3072 -print_final_stats=1 $leakcheck \
+  "$bin/$t" -runs="$runs" ${FUZZ_SECONDS:+-max_total_time=$FUZZ_SECONDS} -timeout=10 -rss_limit_mb=3072 -print_final_stats=1 $leakcheck \
     -artifact_prefix="$work/artifacts/" "$work/corpus" >"$work/log" 2>&1
   rc=$?
   secs=$(( $(date +%s) - start ))
@@ -44,7 +44,14 @@ for t in "${targets[@]}"; do
   [ "$rc" -ne 0 ] && [ "$leaks$timeouts$crashes" = "000" ] && crashes=1  # died some other way
   [ "$rc" -ne 0 ] && status=1
   echo "$t: ${inputs:-0} inputs in ${secs} s, crashes $crashes, leaks $leaks, timeouts $timeouts (log: $work/log)"
-  json+="$sep\"$t\": {\"inputs\": ${inputs:-0}, \"crashes\": $crashes, \"leaks\": $leaks, \"timeouts\": $timeouts, \"seconds\": $secs}"
+  echo "\"$t\": {\"inputs\": ${inputs:-0}, \"crashes\": $crashes, \"leaks\": $leaks, \"timeouts\": $timeouts, \"seconds\": $secs}" >"$work/entry"
+done
+# The summary holds every target run into OUT so far (targets can be run one at a time).
+json="{"
+sep=""
+for e in "$out"/*/entry; do
+  [ -f "$e" ] || continue
+  json+="$sep$(cat "$e")"
   sep=", "
 done
 echo "$json}" >"$out/summary.json"
