@@ -121,11 +121,7 @@ std::vector<std::string> seeds() {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  cog::fuzz::maybe_write_seeds(seeds());
-  cog::fuzz::quiet_protobuf();
-  return 0;
-}
+COG_FUZZ_INITIALIZE(seeds)
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto bytes = cog::fuzz::text(data, size);

@@ -50,6 +50,15 @@ inline void maybe_write_seeds(const std::vector<std::string>& seeds) {
   std::exit(0);
 }
 
+/// Defines libFuzzer's LLVMFuzzerInitialize for a target with generated seeds: written on
+/// request (maybe_write_seeds), protobuf quiet.
+#define COG_FUZZ_INITIALIZE(seeds_fn)                 \
+  extern "C" int LLVMFuzzerInitialize(int*, char***) { \
+    cog::fuzz::maybe_write_seeds(seeds_fn());          \
+    cog::fuzz::quiet_protobuf();                       \
+    return 0;                                          \
+  }
+
 inline std::string text(const std::uint8_t* data, std::size_t size) {
   return std::string(reinterpret_cast<const char*>(data), size);
 }

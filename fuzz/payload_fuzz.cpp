@@ -87,11 +87,7 @@ void load(const char* data, size_t size) {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  cog::fuzz::maybe_write_seeds(seeds());
-  cog::fuzz::quiet_protobuf();
-  return 0;
-}
+COG_FUZZ_INITIALIZE(seeds)
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
