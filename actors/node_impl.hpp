@@ -117,7 +117,7 @@ void periodic_checkpoint(node_actor* self);
 void kill_shell(node_actor* self, const std::string& module, caf::response_promise rp);
 void do_tree(node_actor* self, caf::response_promise rp);
 void adopt_shell(node_actor* self, const std::string& name, caf::actor shell);
-void forget_module(node_actor* self, const std::string& name);
+void forget_module(node_actor* self, std::string name);
 void quit_node(node_actor* self, const caf::error& reason);
 void peer_up(node_actor* self, const std::string& name, caf::actor a);
 void try_peer(node_actor* self, const std::string& name);
