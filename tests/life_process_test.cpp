@@ -18,10 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string source(const std::string& rel) {
-  const char* s = std::getenv("COG_SOURCE_DIR");
-  return std::string(s ? s : ".") + "/" + rel;
-}
+std::string source(const std::string& rel) { return source_path(rel); }
 
 fs::path scratch(const std::string& name) {
   const char* b = std::getenv("COG_BINARY_DIR");

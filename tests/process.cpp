@@ -31,6 +31,11 @@ std::string read_all(int fd) {
 
 }  // namespace
 
+std::string source_path(const std::string& rel) {
+  const char* s = std::getenv("COG_SOURCE_DIR");
+  return std::string(s ? s : ".") + "/" + rel;
+}
+
 std::string scratch_dir(const std::string& name) {
   namespace fs = std::filesystem;
   const char* b = std::getenv("COG_BINARY_DIR");

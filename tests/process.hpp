@@ -10,6 +10,8 @@ std::string cog_binary();
 /// A fresh, empty folder for one test's files: $COG_BINARY_DIR/scratch/NAME_PID (else under
 /// the system's temporary folder).
 std::string scratch_dir(const std::string& name);
+/// A path in the source tree: $COG_SOURCE_DIR/REL (else ./REL).
+std::string source_path(const std::string& rel);
 
 /// Result of running a command to completion.
 struct Run {
