@@ -100,9 +100,10 @@ void do_dump(node_actor* self, const std::string& db, const std::string& note,
     }
     auto shell = e.shell;
     auto add = [=](msg::ModuleRecord rec) {
-      // Only connections to modules that exist (here, or placed on another rack node): a
-      // shell kept outgoing connections to modules that exited by themselves (pamet's
-      // mover modellers that gave up), and RESTORE refused such a checkpoint.
+      // Only connections to modules that exist (here, or placed on another rack node). The
+      // cause of such stale halves (a module exiting while a connection to it was being
+      // made: pamet's modellers that give up at once) is closed in do_connect; this stays
+      // as a net, since RESTORE refuses a checkpoint that holds one.
       auto& known = self->state;
       auto* conns = rec.mutable_connections();
       conns->erase(std::remove_if(conns->begin(), conns->end(),

@@ -8,6 +8,7 @@
 
 #include "actors/generic_kinds.hpp"
 #include "actors/runtime.hpp"
+#include "actors/atoms.hpp"
 #include "actors/shell.hpp"
 #include "persistence/checkpoint_store.hpp"
 
@@ -85,6 +86,13 @@ const msg::ModuleRecord* record(const persistence::Checkpoint& cp, const std::st
   for (const auto& r : cp.modules)
     if (r.spec().name() == name) return &r;
   return nullptr;
+}
+
+// How many connections `sok ls` lists for `name`.
+int find_connections(const msg::ControlReply& ls, const std::string& name) {
+  for (const auto& m : ls.modules())
+    if (m.spec().name() == name) return m.connections_size();
+  return -1;
 }
 
 persistence::Checkpoint load(const std::string& db, std::uint64_t id) {
@@ -292,6 +300,45 @@ TEST(CheckpointRuntime, ADumpIntoTheNodesDbRestartsThePeriod) {
   EXPECT_NEAR(metas[1].robot_time_s(), 5.0, 0.011);  // a period after it, not at 3
   EXPECT_NEAR(metas[2].robot_time_s(), 8.0, 0.011);
   EXPECT_EQ(metas[2].note(), "periodic");
+}
+
+
+// A module that exits while a connection to it is being made (pamet's modellers connect
+// and may give up at once) leaves no half behind: the source does not keep the route, so
+// a checkpoint holds no connection to a module that is gone and restores.
+TEST(CheckpointRuntime, AConnectionRacingItsDestinationsExitLeavesNoHalf) {
+  const auto db = scratch("connect_exit_race");
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("signal", "src", {{"rate", "10"}}).ok());
+  ASSERT_TRUE(rt.spawn("accumulator", "acc").ok());
+  msg::ControlRequest connect;
+  connect.set_op(msg::ControlRequest::CONNECT);
+  connect.mutable_connection()->set_src_module("src");
+  connect.mutable_connection()->set_src_port("STATE.out");
+  connect.mutable_connection()->set_dst_module("acc");
+  connect.mutable_connection()->set_dst_port("STATE.in");
+  msg::ControlRequest exit;
+  exit.set_op(msg::ControlRequest::EXIT);
+  exit.set_module("acc");
+  auto replies = std::make_shared<int>(0);
+  auto n = rt.node();
+  rt.system().spawn([=](caf::event_based_actor* self) {  // both at once, neither awaited
+    for (const auto& r : {connect, exit})
+      self->request(n, caf::infinite, control_atom::value, r.SerializeAsString())
+          .then([=](const std::string&) { ++*replies; }, [=](const caf::error&) { ++*replies; });
+  });
+  rt.advance(0.5, 0.01);
+  ASSERT_EQ(*replies, 2);
+  ASSERT_EQ(rt.ls().modules_size(), 1);
+  EXPECT_EQ(find_connections(rt.ls(), "src"), 0);
+  auto d = dump(rt, db);
+  ASSERT_TRUE(d.ok()) << d.error();
+  const auto cp = load(db, d.checkpoint_id());
+  ASSERT_NE(record(cp, "src"), nullptr);
+  EXPECT_EQ(record(cp, "src")->connections_size(), 0);
+  Runtime b(det(), kinds());
+  auto r = restore(b, db, d.checkpoint_id());
+  EXPECT_TRUE(r.ok()) << r.error();
 }
 
 }  // namespace
