@@ -1,5 +1,5 @@
-// The one-finger toy robot of thesis §5.1, built only from pamet's pure units and a tiny
-// deterministic one-joint physics: the movers explore, the mover modeller finds the
+// The one-finger toy robot of thesis §5.1, built only from pamet's pure units and its
+// deterministic one-joint model (pamet/finger.hpp): the movers explore, the mover modeller finds the
 // models, a controller is made, rewards at a posture produce an action model and an
 // actor, and a tap that precedes the reward produces a trigger that activates the actor.
 #include <gtest/gtest.h>
@@ -14,6 +14,7 @@
 #include "pamet/actor.hpp"
 #include "pamet/controller.hpp"
 #include "pamet/emotion.hpp"
+#include "pamet/finger.hpp"
 #include "pamet/figures.hpp"
 #include "pamet/mover.hpp"
 #include "pamet/mover_modeller.hpp"
@@ -24,26 +25,15 @@ namespace cog::pamet {
 namespace {
 
 constexpr double kDt = 0.02;          // 50 Hz
-constexpr double kLo = -1.5, kHi = 1.0;  // finger joint limits (rad): curled .. past pointing
 constexpr double kPoint = 0.0;        // the posture the trainer rewards (rad)
 // Tactile channel order: thumb_inner, thumb_outer, finger_inner, finger_outer, paddle_inner, paddle_outer.
 constexpr std::size_t kFingerInner = 2, kFingerOuter = 3, kThumbInner = 0;
 
-// One finger: a velocity-driven muscle set-point x pulls the joint θ (spring, 8/s);
-// without a command the muscle goes limp (x follows θ).
-struct Finger {
-  double theta = -0.5, x = -0.5;
-  void step(const MaskedMuscleCommand& c) {
-    if (c.mask & 1u) x = std::clamp(x + c.velocity[0] * kDt, kLo - 0.1, kHi + 0.1);
-    else x = theta;
-    theta = std::clamp(theta + kDt * 8.0 * (x - theta), kLo, kHi);
-  }
-};
-
 // The robot and its trainer, stepped at 50 Hz.
 struct World {
   Rng rng{2003};
-  Finger finger;
+  FingerParams finger_params;  // pamet/finger.hpp: limits -1.5..1.0 rad, spring 8/s, noise 0.01
+  FingerState finger{-0.5, -0.5};
   MoverGroupParams movers = [] {
     auto p = make_mover_group("finger", {"Finger"}, {{"curl", {-0.6}}, {"extend", {0.6}}});
     p.base_rate = 0.3;
@@ -63,10 +53,11 @@ struct World {
   // Advances one step given the movers' external activations; returns the group output.
   MoverGroupOutput step(const std::vector<std::optional<double>>& ext) {
     const auto out = step_mover_group(movers, mover_state, ext, kDt, rng);
-    finger.step(out.command);
-    for (auto& v : tactile) v = 0.01 * rng.uniform();  // sensor noise
-    if (t >= squeeze_from && t < squeeze_until) tactile[kFingerInner] = tactile[kThumbInner] = 1.0;
-    if (t >= tap_from && t < tap_until) tactile[kFingerOuter] = 0.6;
+    std::vector<double> touch(6, 0.0);  // the trainer's hands
+    if (t >= squeeze_from && t < squeeze_until) touch[kFingerInner] = touch[kThumbInner] = 1.0;
+    if (t >= tap_from && t < tap_until) touch[kFingerOuter] = 0.6;
+    const bool driven = out.command.mask & 1u;
+    tactile = step_finger(finger_params, finger, driven, driven ? out.command.velocity[0] : 0.0, NAN, touch, kDt, rng);
     while (emo_next_t <= t) {  // emo/happy runs at 40 Hz
       step_emotion(emo, happy, happy_input(tactile));
       emo_next_t += 1.0 / emo.rate_hz;

@@ -1,7 +1,7 @@
 #pragma once
 // meso's module kinds (thesis §3.3–3.5): motor/msprings and motor/jlimits.
 //
-// motor/msprings — the 500 Hz muscle loop (meso/modules/body_muscles.hpp on meso's msprings)
+// motor/msprings — the 500 Hz muscle loop (meso/body_muscles.hpp on meso's msprings)
 //   in  STATE.theta     cog.msg.Vector[14]  arm/hand pots (rad), kTorqueJoints order (glue/uei)
 //   in  STATE.torso     cog.msg.Vector[3]   torso encoders hip_a, hip_b, yoke (rad) (glue/mei)
 //   in  VEL.muscles     cog.msg.MaskedCommand, masked_merge: mask + velocity (units/s) +

@@ -4,7 +4,7 @@
 
 #include "common/check.hpp"
 #include "meso/cog_body.hpp"
-#include "meso/modules/body_muscles.hpp"
+#include "meso/body_muscles.hpp"
 #include "meso/modules/joint_input.hpp"
 #include "meso/modules/meso_kinds.hpp"
 #include "messages/payloads.pb.h"

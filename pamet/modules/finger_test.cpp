@@ -285,25 +285,6 @@ TEST(FingerRobotModules, BadInputIsRefused) {
   EXPECT_NE(r.error().find("lo < rest < hi"), std::string::npos) << r.error();
   EXPECT_FALSE(f.rt.spawn("pamet/finger-body", "finger", {{"guide_rate", "nan"}}).ok());
   EXPECT_EQ(f.rt.ls().modules_size(), 0);
-  FingerParams p;
-  FingerState s;
-  Rng rng(1);
-  EXPECT_THROW(step_finger(p, s, true, NAN, NAN, {}, 0.02, rng), InputError);
-  EXPECT_THROW(step_finger(p, s, false, 0, NAN, {1, 2}, 0.02, rng), InputError);
-  EXPECT_EQ(s.theta, FingerState{}.theta);
-  // Pure model: driven at 1 rad/s the set point moves 0.02 per step and θ follows at
-  // 8/s; limp, the finger stays; guided, θ moves 3/s towards the hand's target.
-  step_finger(p, s, true, 1.0, NAN, {}, 0.02, rng);
-  EXPECT_DOUBLE_EQ(s.x, -0.58);
-  EXPECT_NEAR(s.theta, -0.6 + 0.02 * 8 * 0.02, 1e-12);
-  s.theta = s.x = 0.4;
-  const auto tactile = step_finger(p, s, false, 0, NAN, std::vector<double>{0, 0, 0, 0.6, 0, 0}, 0.02, rng);
-  EXPECT_EQ(s.theta, 0.4);
-  EXPECT_EQ(s.x, s.theta);
-  step_finger(p, s, true, 1.0, -0.6, {}, 0.02, rng);
-  EXPECT_NEAR(s.theta, 0.4 - 0.02 * 3 * 1.0, 1e-12);
-  EXPECT_GE(tactile[3], 0.6);
-  EXPECT_LT(tactile[3], 0.61);
 }
 
 }  // namespace

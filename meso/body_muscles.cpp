@@ -1,4 +1,4 @@
-#include "meso/modules/body_muscles.hpp"
+#include "meso/body_muscles.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // body_muscles: the two-aggregate muscle set, tonic torso, hold and input checks (pure).
-#include "meso/modules/body_muscles.hpp"
+#include "meso/body_muscles.hpp"
 
 #include <gtest/gtest.h>
 
