@@ -396,6 +396,36 @@ TEST(Runtime, FindListsModulesByPrefixWithParameterMemory) {
   EXPECT_EQ(rt.control(op(msg::ControlRequest::FIND, "zz")).modules_size(), 0);
 }
 
+// FIND's known_params: memory the asker already holds (by version) is left out until the
+// module writes it again; a version it does not hold is sent whole.
+TEST(Runtime, FindLeavesOutParameterMemoryTheAskerHolds) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("signal", "src", {{"shape", "constant"}, {"rate", "10"}}).ok());
+  ASSERT_TRUE(rt.spawn("accumulator", "acc").ok());
+  ASSERT_TRUE(rt.connect("src:STATE.out", "acc:STATE.in").ok());
+  rt.advance(1.0, 0.01);
+  auto req = op(msg::ControlRequest::FIND, "acc");
+  req.set_with_params(true);
+  const auto first = rt.control(req);
+  ASSERT_EQ(first.modules_size(), 1);
+  const auto v1 = first.modules(0).param_version();
+  EXPECT_NE(v1, 0u);
+  EXPECT_FALSE(first.modules(0).param_memory().empty());
+  (*req.mutable_known_params())["acc"] = v1;
+  const auto same = rt.control(req);  // no time passed: nothing written since
+  EXPECT_TRUE(same.modules(0).param_memory_unchanged());
+  EXPECT_TRUE(same.modules(0).param_memory().empty());
+  EXPECT_EQ(same.modules(0).param_version(), v1);
+  EXPECT_EQ(same.modules(0).param_bytes(), first.modules(0).param_bytes());
+  rt.advance(1.0, 0.01);  // the accumulator saved a new sum
+  const auto later = rt.control(req);
+  EXPECT_NE(later.modules(0).param_version(), v1);
+  EXPECT_FALSE(later.modules(0).param_memory_unchanged());
+  EXPECT_NE(later.modules(0).param_memory(), first.modules(0).param_memory());
+  (*req.mutable_known_params())["acc"] = v1 + 12345;  // a version it never had
+  EXPECT_FALSE(rt.control(req).modules(0).param_memory().empty());
+}
+
 // The placement rule of a node-local device: a kind that needs a node service spawns only
 // where the service is or a module that provides it runs; the refusal says so and changes
 // nothing.

@@ -1,7 +1,9 @@
 #include "actors/shell.hpp"
 
+#include <atomic>
 #include <cstdio>
 #include <deque>
+#include <random>
 
 #include "actors/arbitrator.hpp"
 #include "actors/body_core.hpp"
@@ -13,6 +15,14 @@
 #include "supervision/supervisor.hpp"
 
 namespace cog::actors {
+
+std::uint64_t ParamCell::next_param_version() {
+  // The base keeps a FIND asker that outlives this process (a tool, a peer's trainer) from
+  // taking a restarted node's versions for ones it holds; nothing else depends on it.
+  static std::atomic<std::uint64_t> counter{std::uint64_t{std::random_device{}()} << 32};
+  return ++counter;
+}
+
 
 std::uint64_t connection_id(const msg::Connection& c) {
   return fnv1a64(c.src_module() + ":" + c.src_port() + "->" + c.dst_module() + ":" + c.dst_port());

@@ -33,10 +33,12 @@ namespace cog::actors {
 class ParamCell {
  public:
   explicit ParamCell(std::string params = {}, std::uint32_t restarts = 0)
-      : params_(std::move(params)), restarts_(restarts) {}
+      : params_(std::move(params)), restarts_(restarts), version_(next_param_version()) {}
   void set_params(const std::string& p) {
+    const auto v = next_param_version();
     std::lock_guard<std::mutex> g(m_);
     params_ = p;
+    version_ = v;
   }
   void set_restarts(std::uint32_t r) {
     std::lock_guard<std::mutex> g(m_);
@@ -46,15 +48,29 @@ class ParamCell {
     std::lock_guard<std::mutex> g(m_);
     return params_;
   }
+  /// The memory's size (bytes), without copying it.
+  std::size_t param_size() const {
+    std::lock_guard<std::mutex> g(m_);
+    return params_.size();
+  }
+  /// Identifies the memory now held: a new value at every write, unique within this
+  /// process and, with overwhelming odds, across processes (FIND's known_params).
+  std::uint64_t version() const {
+    std::lock_guard<std::mutex> g(m_);
+    return version_;
+  }
   std::uint32_t restarts() const {
     std::lock_guard<std::mutex> g(m_);
     return restarts_;
   }
 
  private:
+  /// A process-wide counter above a random 32-bit base drawn once per process.
+  static std::uint64_t next_param_version();
   mutable std::mutex m_;
   std::string params_;
   std::uint32_t restarts_ = 0;
+  std::uint64_t version_ = 0;
 };
 using ParamCellPtr = std::shared_ptr<ParamCell>;
 

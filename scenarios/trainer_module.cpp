@@ -104,7 +104,7 @@ class TrainerBody : public Body {
     if (done_ || !lesson_ || finishing_ || !in_the_room(ctx)) return;
     const double now = ctx.now();
     if (ticks_++ % kReadEvery == 0) {
-      ctx.control(find_request(), kRead);
+      ctx.control(find_request("_", cache_), kRead);
       ctx.emit(cameras_, vec(now, {lesson_->shows() || !lesson_->started() ? 1.0 : 0.0}));
     }
     const int phase = lesson_->phase();
@@ -112,7 +112,7 @@ class TrainerBody : public Body {
     const auto out = lesson_->step(in);
     if (lesson_->done()) {
       finishing_ = true;  // one last reading of sok space, then the result
-      ctx.control(find_request(), kFinalRead);
+      ctx.control(find_request("_", cache_), kFinalRead);
       return;
     }
     if (lesson_->phase() != phase || ticks_ % kProgressEvery == 0) {

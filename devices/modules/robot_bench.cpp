@@ -7,7 +7,7 @@
 #include "devices/modules/devices_kinds.hpp"
 #include "devices/modules/robot.hpp"
 #include "meso/cog_body.hpp"
-#include "meso/modules/body_muscles.hpp"
+#include "meso/body_muscles.hpp"
 #include "meso/modules/meso_kinds.hpp"
 
 namespace {

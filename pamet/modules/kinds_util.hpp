@@ -179,7 +179,8 @@ class ProtoBody : public Body {
     }
     if (asking_) return;  // the last reading is still on its way
     asking_ = true;
-    auto find = find_request(find_prefix_);
+    // Memory read before and unchanged since is left out (known_params; the cache has it).
+    auto find = with_params_ ? find_request(find_prefix_, cache_) : find_request(find_prefix_);
     find.set_with_params(with_params_);
     ctx.control(find, kFindTag);
   }

@@ -1,6 +1,7 @@
 #include "pamet/modules/registry.hpp"
 
 #include <algorithm>
+#include <set>
 
 #include "actors/module_kind.hpp"
 #include "actors/runtime.hpp"
@@ -26,11 +27,11 @@ std::shared_ptr<const R> decoded(const std::string& module, const std::string& b
   return it->second.second;
 }
 
-void read_mover_modeller(const msg::ModuleInfo& m, ModelRegistry& reg, RecordCache* cache) {
+void read_mover_modeller(const msg::ModuleInfo& m, const std::string& pm, ModelRegistry& reg, RecordCache* cache) {
   const auto& s = m.spec();
-  const auto record = m.param_memory().empty()
+  const auto record = pm.empty()
                           ? std::make_shared<const MoverModellerRecord>()
-                          : decoded(s.name(), m.param_memory(), cache ? &cache->movers : nullptr, mover_modeller_record_from_bytes);
+                          : decoded(s.name(), pm, cache ? &cache->movers : nullptr, mover_modeller_record_from_bytes);
   const auto& rec = *record;
   auto& d = reg.mover_diag[s.name()];
   d.mover = param_string(s, "mover", "");
@@ -64,11 +65,11 @@ std::string fed_by(const msg::ModuleInfo& m, const std::string& port) {
   return {};
 }
 
-void read_actor(const msg::ModuleInfo& m, ModelRegistry& reg, RecordCache* cache) {
+void read_actor(const msg::ModuleInfo& m, const std::string& pm, ModelRegistry& reg, RecordCache* cache) {
   const auto& s = m.spec();
   ModelRegistry::Actor a;
-  if (!m.param_memory().empty() && tagged(m.param_memory(), ModelTag::kActorRecord)) {
-    const auto held = decoded(s.name(), m.param_memory(), cache ? &cache->actors : nullptr, actor_record_from_bytes);
+  if (!pm.empty() && tagged(pm, ModelTag::kActorRecord)) {
+    const auto held = decoded(s.name(), pm, cache ? &cache->actors : nullptr, actor_record_from_bytes);
     const auto& rec = *held;
     a.model = rec.model;
     a.version = rec.version;
@@ -87,11 +88,11 @@ void read_actor(const msg::ModuleInfo& m, ModelRegistry& reg, RecordCache* cache
   reg.actors[s.name()] = std::move(a);
 }
 
-void read_trigger(const msg::ModuleInfo& m, ModelRegistry& reg, RecordCache* cache) {
+void read_trigger(const msg::ModuleInfo& m, const std::string& pm, ModelRegistry& reg, RecordCache* cache) {
   const auto& s = m.spec();
   ModelRegistry::Trigger t;
-  if (!m.param_memory().empty() && tagged(m.param_memory(), ModelTag::kTriggerRecord)) {
-    const auto held = decoded(s.name(), m.param_memory(), cache ? &cache->triggers : nullptr, trigger_record_from_bytes);
+  if (!pm.empty() && tagged(pm, ModelTag::kTriggerRecord)) {
+    const auto held = decoded(s.name(), pm, cache ? &cache->triggers : nullptr, trigger_record_from_bytes);
     const auto& rec = *held;
     t.model = rec.model;
     t.version = rec.version;
@@ -106,14 +107,14 @@ void read_trigger(const msg::ModuleInfo& m, ModelRegistry& reg, RecordCache* cac
   reg.triggers[s.name()] = std::move(t);
 }
 
-void read_transform_modeller(const msg::ModuleInfo& m, ModelRegistry& reg, RecordCache* cache) {
+void read_transform_modeller(const msg::ModuleInfo& m, const std::string& pm, ModelRegistry& reg, RecordCache* cache) {
   const auto& s = m.spec();
   auto& d = reg.transform_diag[s.name()];
   d.x_ref = param_string(s, "x", "");
   d.y_ref = param_string(s, "y", "");
   reg.transform_modelled.insert(d.x_ref + "|" + d.y_ref);
-  if (m.param_memory().empty() || !tagged(m.param_memory(), ModelTag::kTransformModellerRecord)) return;
-  const auto rec = decoded(s.name(), m.param_memory(), cache ? &cache->transform_modellers : nullptr,
+  if (pm.empty() || !tagged(pm, ModelTag::kTransformModellerRecord)) return;
+  const auto rec = decoded(s.name(), pm, cache ? &cache->transform_modellers : nullptr,
                            transform_modeller_record_from_bytes);
   d.batches = rec->batches;
   d.found = rec->found;
@@ -123,11 +124,11 @@ void read_transform_modeller(const msg::ModuleInfo& m, ModelRegistry& reg, Recor
   d.transformer = rec->transformer;
 }
 
-void read_transformer(const msg::ModuleInfo& m, ModelRegistry& reg, RecordCache* cache) {
+void read_transformer(const msg::ModuleInfo& m, const std::string& pm, ModelRegistry& reg, RecordCache* cache) {
   const auto& s = m.spec();
   ModelRegistry::Transformer t;
-  if (!m.param_memory().empty() && tagged(m.param_memory(), ModelTag::kTransformerRecord)) {
-    const auto rec = decoded(s.name(), m.param_memory(), cache ? &cache->transformers : nullptr, transformer_record_from_bytes);
+  if (!pm.empty() && tagged(pm, ModelTag::kTransformerRecord)) {
+    const auto rec = decoded(s.name(), pm, cache ? &cache->transformers : nullptr, transformer_record_from_bytes);
     t.model = std::shared_ptr<const TransformEmState>(rec, &rec->model);
     t.version = rec->version;
     t.found_t = rec->found_t;
@@ -151,18 +152,51 @@ msg::ControlRequest find_request(const std::string& prefix) {
   return r;
 }
 
+msg::ControlRequest find_request(const std::string& prefix, const RecordCache& cache) {
+  auto r = find_request(prefix);
+  for (const auto& [module, held] : cache.memory) (*r.mutable_known_params())[module] = held.first;
+  return r;
+}
+
+namespace {
+
+// The parameter memory of `m`: the reply's, or (left out as unchanged) the copy the cache
+// holds of that version; a changed one is kept in the cache for the next reading.
+const std::string& memory_of(const msg::ModuleInfo& m, RecordCache* cache) {
+  if (!cache) return m.param_memory();
+  const auto& name = m.spec().name();
+  if (m.param_memory_unchanged()) {
+    const auto it = cache->memory.find(name);
+    COG_REQUIRE(it != cache->memory.end() && it->second.first == m.param_version(),
+                "parameter memory left out as unchanged, but this reader holds no copy of version " << m.param_version());
+    return it->second.second;
+  }
+  if (m.param_version() == 0 || m.param_memory().empty()) {
+    cache->memory.erase(name);
+    return m.param_memory();
+  }
+  auto& held = cache->memory[name];
+  held = {m.param_version(), m.param_memory()};
+  return held.second;
+}
+
+}  // namespace
+
 ModelRegistry registry_of(const msg::ControlReply& find, std::vector<std::string>* problems, RecordCache* cache) {
   ModelRegistry reg;
+  std::set<std::string> present;
   for (const auto& m : find.modules()) {
     const auto& s = m.spec();
     const auto& kind = s.kind();
+    present.insert(s.name());
     try {
-      if (kind == "pamet/mover-modeller") read_mover_modeller(m, reg, cache);
+      const std::string& pm = memory_of(m, cache);
+      if (kind == "pamet/mover-modeller") read_mover_modeller(m, pm, reg, cache);
       else if (kind == "pamet/controller") read_controller(m, reg);
-      else if (kind == "pamet/actor") read_actor(m, reg, cache);
-      else if (kind == "pamet/trigger") read_trigger(m, reg, cache);
-      else if (kind == "pamet/transform-modeller") read_transform_modeller(m, reg, cache);
-      else if (kind == "pamet/transformer") read_transformer(m, reg, cache);
+      else if (kind == "pamet/actor") read_actor(m, pm, reg, cache);
+      else if (kind == "pamet/trigger") read_trigger(m, pm, reg, cache);
+      else if (kind == "pamet/transform-modeller") read_transform_modeller(m, pm, reg, cache);
+      else if (kind == "pamet/transformer") read_transformer(m, pm, reg, cache);
       else if (kind == "pamet/action-modeller") {
         const auto state = param_string(s, "state", ""), goal = param_string(s, "goal", "");
         if (goal.empty()) reg.action_modelled_states.insert(state);
@@ -177,6 +211,9 @@ ModelRegistry registry_of(const msg::ControlReply& find, std::vector<std::string
       if (problems) problems->push_back(s.name() + ": " + e.what());
     }
   }
+  if (cache && find.text().empty())  // a whole answer: the copies of modules that left go
+    for (auto it = cache->memory.begin(); it != cache->memory.end();)
+      it = present.count(it->first) ? std::next(it) : cache->memory.erase(it);
   return reg;
 }
 
@@ -254,7 +291,7 @@ void observe(ModelRegistry& kept, const ModelRegistry& now, double t) {
 }
 
 ModelRegistry read_registry(actors::Runtime& rt, RecordCache* cache) {
-  const auto reply = rt.control(find_request());
+  const auto reply = rt.control(cache ? find_request("_", *cache) : find_request());
   actors::require_ok(reply, "reading pamet's registry");
   return registry_of(reply, nullptr, cache);
 }

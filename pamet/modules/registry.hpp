@@ -110,11 +110,17 @@ struct RecordCache {
   Entries<TriggerRecord> triggers;
   Entries<TransformModellerRecord> transform_modellers;
   Entries<TransformerRecord> transformers;
+  /// Parameter memory by module: (param_version, bytes), for FIND's known_params.
+  std::map<std::string, std::pair<std::uint64_t, std::string>> memory;
 };
+/// find_request naming, in known_params, the memory `cache` holds: the node leaves out
+/// what has not changed since (registry_of takes it from the cache).
+msg::ControlRequest find_request(const std::string& prefix, const RecordCache& cache);
 
 /// Decodes a FIND reply into a registry (events empty). A module whose parameter memory
 /// or model does not decode is left out and named, with the reason, in `problems`.
-/// With a cache, records whose bytes it has seen are not decoded again.
+/// With a cache, records whose bytes it has seen are not decoded again, and memory the
+/// reply left out as unchanged is the cache's (no copy held: the module is a problem).
 ModelRegistry registry_of(const msg::ControlReply& find, std::vector<std::string>* problems = nullptr,
                           RecordCache* cache = nullptr);
 /// Folds a fresh reading `now` into `kept`, a registry kept over time, at robot time t:

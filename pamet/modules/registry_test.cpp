@@ -147,5 +147,32 @@ TEST(Registry, TheCacheDecodesOnlyRecordsThatChanged) {
   EXPECT_EQ(changed.mover_diag.at("_MvMOD/0x1").found_t, 6);
 }
 
+// With known_params the node leaves out memory the reader holds: the cache supplies it, a
+// reading equals the full one, and memory left out that the reader never held is a problem
+// named for that module (not a crash, not a wrong model).
+TEST(Registry, MemoryLeftOutAsUnchangedComesFromTheCache) {
+  RecordCache cache;
+  auto full = found_modeller(5);
+  full.set_param_version(7);
+  const auto first = registry_of(reply({full}), nullptr, &cache);
+  EXPECT_EQ(find_request("_", cache).known_params().at("_MvMOD/0x1"), 7u);
+  auto left_out = full;
+  left_out.clear_param_memory();
+  left_out.set_param_memory_unchanged(true);
+  std::vector<std::string> problems;
+  const auto again = registry_of(reply({left_out}), &problems, &cache);
+  EXPECT_TRUE(problems.empty());
+  ASSERT_TRUE(again.movers.count("_MvMOD/0x1"));
+  EXPECT_EQ(again.mover_diag.at("_MvMOD/0x1").found_t, 5);
+  EXPECT_EQ(again.mover_diag.at("_MvMOD/0x1").record, first.mover_diag.at("_MvMOD/0x1").record);
+  left_out.set_param_version(8);  // a version this reader never held
+  const auto wrong = registry_of(reply({left_out}), &problems, &cache);
+  EXPECT_FALSE(wrong.movers.count("_MvMOD/0x1"));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].find("_MvMOD/0x1"), std::string::npos) << problems[0];
+  registry_of(reply({}), nullptr, &cache);  // a whole answer without it: the copy goes
+  EXPECT_TRUE(find_request("_", cache).known_params().empty());
+}
+
 }  // namespace
 }  // namespace cog::pamet
