@@ -3,7 +3,7 @@ cog_library(cog_pamet SOURCES
   stats.cpp reward.cpp mover.cpp mover_modeller.cpp controller.cpp action_model.cpp actor.cpp
   trigger_model.cpp emotion.cpp age.cpp transform.cpp serialize.cpp names.cpp figures.cpp
   samples.cpp memory_approximator.cpp loose_approximator.cpp kinematic_chain.cpp kinematic_approximator.cpp approximator.cpp
-  transform_em.cpp transform_controller.cpp transform_serialize.cpp transform_cv.cpp comotion.cpp finger.cpp
+  transform_em.cpp transform_controller.cpp transform_serialize.cpp transform_cv.cpp comotion.cpp finger.cpp kinematic_body.cpp
   DEPS cog_common Eigen3::Eigen)
 
 cog_test(pamet_test SOURCES
@@ -11,7 +11,7 @@ cog_test(pamet_test SOURCES
   action_model_test.cpp actor_test.cpp trigger_model_test.cpp emotion_test.cpp transform_test.cpp
   serialize_test.cpp names_test.cpp figures_test.cpp
   samples_test.cpp memory_approximator_test.cpp loose_approximator_test.cpp kinematic_approximator_test.cpp
-  approximator_test.cpp transform_em_test.cpp transform_controller_test.cpp transform_serialize_test.cpp transform_cv_test.cpp comotion_test.cpp finger_test.cpp
+  approximator_test.cpp transform_em_test.cpp transform_controller_test.cpp transform_serialize_test.cpp transform_cv_test.cpp comotion_test.cpp finger_test.cpp kinematic_body_test.cpp
   DEPS cog_pamet)
 cog_test(pamet_finger_robot_test SOURCES finger_robot_test.cpp DEPS cog_pamet)
 cog_test(pamet_arm_movers_test SOURCES arm_movers_test.cpp DEPS cog_pamet)

@@ -4,6 +4,7 @@
 
 #include "common/hash.hpp"
 #include "pamet/emotion.hpp"
+#include "pamet/kinematic_body.hpp"
 #include "pamet/modules/finger_body.hpp"
 #include "pamet/modules/kinds.hpp"
 #include "pamet/modules/kinds_util.hpp"
@@ -65,6 +66,20 @@ ModuleDecl declare_emotion(const msg::ModuleSpec& s) {
   return d;
 }
 
+// pamet/kinematic-body's parameters from its spec (relax, noise, gain), validated.
+KinematicBodyParams kinematic_body_params(const msg::ModuleSpec& s) {
+  KinematicBodyParams p;
+  p.relax = param_double(s, "relax", p.relax);
+  p.noise = param_double(s, "noise", p.noise);
+  p.gain = param_double(s, "gain", p.gain);
+  try {
+    validate(p);
+  } catch (const InputError& e) {
+    COG_REQUIRE(false, s.name() << ": " << e.what());
+  }
+  return p;
+}
+
 // ---------------------------------------------------------- kinematic body
 // Joint velocity 0.1 × commanded muscle velocity; uncommanded joints relax to 0 at
 // `relax` 1/s; limits ±1.2 rad; potentiometer noise; a guiding hand pulls joints to its
@@ -73,9 +88,7 @@ ModuleDecl declare_emotion(const msg::ModuleSpec& s) {
 // features of what is shown) come out as STATE.tactile and STATE.visual as they arrive.
 class KinematicBody : public Body {
  public:
-  explicit KinematicBody(const msg::ModuleSpec& s)
-      : relax_(param_double(s, "relax", 0.2)), noise_(param_double(s, "noise", 0.0005)),
-        gain_(param_double(s, "gain", 0.1)) {}
+  explicit KinematicBody(const msg::ModuleSpec& s) : p_(kinematic_body_params(s)) {}
   void start(BodyContext& ctx) override {
     cmd_ = ctx.port("CMD.muscles");
     guide_ = ctx.port("CTL.guide");
@@ -91,34 +104,32 @@ class KinematicBody : public Body {
     else if (port == show_) ctx.emit(visual_, ctx.take(port));
   }
   void on_tick(BodyContext& ctx) override {
-    static const int kSlot[8] = {0, 1, 2, 3, 4, 5, 7, 8};  // meso muscle of each joint
     const auto* c = ctx.latest(cmd_).as<msg::MaskedCommand>();
-    const bool live = c && c->t() >= ctx.now() - kRecent;
-    const auto g = values(ctx, guide_);
-    double gt;
-    std::vector<double> gv;
-    const bool guided = actors::payload_values(ctx.latest(guide_), gt, gv) && gt >= ctx.now() - kRecent && g.size() == 16;
-    for (int j = 0; j < 8; ++j) {
-      double& q = q_[j];
-      const int m = kSlot[j];
-      if (guided && g[8 + j] > 0) q += 3.0 * (g[j] - q) * kDt;
-      else if (live && (c->mask() >> m & 1u) && m < c->velocity_size()) q += gain_ * c->velocity(m) * kDt;
-      else q -= relax_ * q * kDt;
-      q = std::clamp(q + noise_ * ctx.rng().normal(), -1.2, 1.2);
+    MaskedMuscleCommand cmd;
+    const bool live = c && c->t() >= ctx.now() - kRecent &&
+                      std::all_of(c->velocity().begin(), c->velocity().end(), [](double v) { return std::isfinite(v); });
+    if (live) {
+      cmd.mask = c->mask();
+      cmd.velocity.assign(c->velocity().begin(), c->velocity().end());
     }
-    ctx.emit(arm_, vec(ctx.now(), std::vector<double>(q_, q_ + 6)));
-    ctx.emit(hand_, vec(ctx.now(), std::vector<double>(q_ + 6, q_ + 8)));
+    double gt;
+    std::vector<double> g;
+    const bool guided = actors::payload_values(ctx.latest(guide_), gt, g) && gt >= ctx.now() - kRecent && g.size() == 16 &&
+                        std::all_of(g.begin(), g.end(), [](double v) { return std::isfinite(v); });
+    if (!guided) g.clear();
+    step_kinematic_body(p_, st_, live ? &cmd : nullptr, g, kDt, ctx.rng());
+    ctx.emit(arm_, vec(ctx.now(), std::vector<double>(st_.q.begin(), st_.q.begin() + 6)));
+    ctx.emit(hand_, vec(ctx.now(), std::vector<double>(st_.q.begin() + 6, st_.q.end())));
   }
 
  private:
-  double relax_, noise_, gain_;
-  double q_[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  KinematicBodyParams p_;
+  KinematicBodyState st_;
   std::size_t cmd_ = 0, guide_ = 0, arm_ = 0, hand_ = 0, touch_ = 0, show_ = 0, tactile_ = 0, visual_ = 0;
 };
 
 ModuleDecl declare_kinematic_body(const msg::ModuleSpec& s) {
-  COG_REQUIRE(param_double(s, "relax", 0.2) >= 0 && param_double(s, "noise", 0.0005) >= 0,
-              s.name() << ": relax and noise must be >= 0");
+  kinematic_body_params(s);  // validated
   ModuleDecl d;
   d.ports.push_back(inport("CMD.muscles", type_of("cog.msg.MaskedCommand"), "masked_merge", {{"stale", "0.03"}}));
   d.ports.push_back(inport("CTL.guide", vector_type(16)));
