@@ -7,7 +7,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <deque>
+#include <filesystem>
 #include <fstream>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include "actors/sequence_tally.hpp"
 #include "common/check.hpp"
@@ -430,10 +434,21 @@ ModuleDecl declare_sequence(const msg::ModuleSpec& s) {
 }
 
 // ---------------------------------------------------------- sequence_check
-// Values that are not whole numbers in [0, 2^53] are ignored (counted as refused).
+// Values that are not whole numbers in [0, 2^53] are ignored (counted as refused). With
+// file=PATH each number received is also appended to PATH as a line, written straight to
+// the kernel (O_APPEND, no user-space buffer): a record of the arrivals that outlives a
+// SIGKILL of the node and the roll-back of its tally to a checkpoint (the chaos run).
 class SequenceCheckBody : public Body {
  public:
+  explicit SequenceCheckBody(const msg::ModuleSpec& s) : path_(param_string(s, "file", "")) {}
+  ~SequenceCheckBody() override {
+    if (fd_ >= 0) ::close(fd_);
+  }
   void start(BodyContext& ctx) override {
+    if (!path_.empty()) {
+      fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+      COG_REQUIRE(fd_ >= 0, ctx.spec().name() << ": cannot open " << path_ << " for appending");
+    }
     in_ = ctx.port("STATE.in");
     out_ = ctx.port("STATE.stats");
     const auto kept = read_vector_param(ctx.params());
@@ -449,9 +464,13 @@ class SequenceCheckBody : public Body {
     double t;
     std::vector<double> v;
     if (port != in_ || !payload_values(ctx.take(port), t, v)) return;
-    if (v.size() == 1 && v[0] >= 0 && v[0] <= 9007199254740992.0 && v[0] == std::floor(v[0]))
+    if (v.size() == 1 && v[0] >= 0 && v[0] <= 9007199254740992.0 && v[0] == std::floor(v[0])) {
       tally_.see(static_cast<std::uint64_t>(v[0]));
-    else
+      if (fd_ >= 0) {
+        const auto line = std::to_string(static_cast<std::uint64_t>(v[0])) + "\n";
+        (void)!::write(fd_, line.data(), line.size());  // one write: whole lines only
+      }
+    } else
       ++refused_;
     std::vector<double> kept;
     for (auto c : tally_.counts()) kept.push_back(static_cast<double>(c));
@@ -467,9 +486,15 @@ class SequenceCheckBody : public Body {
   SequenceTally tally_;
   std::uint64_t refused_ = 0;
   std::size_t in_ = 0, out_ = 0;
+  std::string path_;
+  int fd_ = -1;
 };
 
-ModuleDecl declare_sequence_check(const msg::ModuleSpec&) {
+ModuleDecl declare_sequence_check(const msg::ModuleSpec& s) {
+  const std::filesystem::path file = param_string(s, "file", "");
+  const auto dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+  COG_REQUIRE(file.empty() || std::filesystem::is_directory(dir),
+              s.name() << ": file=" << file.string() << ": no folder " << dir.string());
   ModuleDecl d;
   d.ports.push_back(inport("STATE.in", vector_type(1, {"seq"})));
   d.ports.push_back(outport("STATE.stats", vector_type(5, {"received", "lost", "duplicated", "reordered", "highest"})));
@@ -500,7 +525,7 @@ void register_generic_kinds(KindRegistry& reg) {
   reg.add(kind<ActivatorBody>("activator", "a 50 Hz Activation while on (drive an actor's ACT.in by hand)", declare_activator));
   reg.add(kind<PulseBody>("pulse", "values for for_s seconds, then zeros (a touch from the page)", declare_pulse));
   reg.add(kind<SequenceBody>("sequence", "numbers 0, 1, 2, ... at a fixed rate (loss accounting)", declare_sequence));
-  reg.add(kind<SequenceCheckBody>("sequence_check", "counts received, lost, duplicated, reordered numbers",
+  reg.add(kind<SequenceCheckBody>("sequence_check", "counts received, lost, duplicated, reordered numbers (file=PATH: appends each)",
                                   declare_sequence_check));
 }
 

@@ -2,6 +2,10 @@
 #include "actors/generic_kinds.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
 
 #include "actors/test_runtime.hpp"
 
@@ -50,6 +54,33 @@ TEST(SequenceKinds, GapsAndForeignValuesAreCountedNotTrusted) {
   EXPECT_EQ(s.substr(0, s.find(" highest")), "received=5 lost=0 duplicated=0 reordered=0") << s;
   EXPECT_NE(s.find("refused=3"), std::string::npos) << s;
   EXPECT_FALSE(rt.spawn("sequence", "bad", {{"rate", "0"}}).ok());
+}
+
+// file=PATH: every number received appended as a line, across a body kill; a file in no
+// folder is refused at spawn.
+TEST(SequenceKinds, TheCheckAppendsEachNumberToItsFile) {
+  const auto path = ::testing::TempDir() + "sequence_check_" + std::to_string(::getpid()) + ".txt";
+  std::remove(path.c_str());
+  Runtime rt(test::deterministic(), test::generic_kinds());
+  ASSERT_TRUE(rt.spawn("sequence", "seq", {{"rate", "10"}}).ok());
+  ASSERT_TRUE(rt.spawn("sequence_check", "check", {{"file", path}}).ok());
+  ASSERT_TRUE(rt.connect("seq:STATE.out", "check:STATE.in").ok());
+  rt.advance(0.5);
+  ASSERT_TRUE(op(rt, Op::KILL, "check").ok());
+  rt.run();
+  rt.advance(0.5);
+  ASSERT_TRUE(op(rt, Op::SUSPEND, "seq").ok());
+  rt.run();
+  std::ifstream in(path);
+  std::vector<std::uint64_t> seen;
+  for (std::uint64_t n; in >> n;) seen.push_back(n);
+  ASSERT_EQ(seen.size(), 10u) << status(rt, "check");
+  for (std::size_t i = 0; i < seen.size(); ++i) EXPECT_EQ(seen[i], i);
+  std::remove(path.c_str());
+  const auto bad = rt.spawn("sequence_check", "bad", {{"file", "/no/such/folder/x.txt"}});
+  EXPECT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().find("no folder /no/such/folder"), std::string::npos) << bad.error();
+  EXPECT_EQ(status(rt, "check").substr(0, 11), "received=10");
 }
 
 }  // namespace

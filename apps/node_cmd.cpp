@@ -82,6 +82,15 @@ std::unique_ptr<web::WebServer> serve_page(const Args& args, actors::Runtime& rt
 
 }  // namespace
 
+// Waits until no actor of `sys` runs, at most `limit`; whether none does.
+static bool await_no_actors(caf::actor_system& sys, std::chrono::milliseconds limit) {
+  for (auto waited = std::chrono::milliseconds(0); sys.registry().running() > 0; waited += std::chrono::milliseconds(10)) {
+    if (waited >= limit) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
 int cmd_node(int argc, char** argv) {
   Args args(argc, argv, 2, "node");
   // Only cluster members get in: TLS with the node's certificate, or an explicit --insecure.
@@ -133,7 +142,7 @@ int cmd_node(int argc, char** argv) {
   actors::Runtime rt(opts, kinds);
   auto bound = actors::publish_node(rt.system(), rt.node(), host, port);
   COG_REQUIRE(bound, "cannot listen on " << host << ":" << port << ": " << rt.system().render(bound.error()));
-  const auto page = serve_page(args, rt, net);
+  auto page = serve_page(args, rt, net);
   if (args.flag("example")) {
     rt.build(actors::example_network_modules(), actors::example_network_connections());
   }
@@ -168,15 +177,19 @@ int cmd_node(int argc, char** argv) {
   waiter.join();
   stop_watch = true;
   watcher.join();
+  page.reset();  // its streams' taps are actors too
   std::cout << "node " << opts.node_name << " stopped" << std::endl;
-  // The node and its supervision tree are down and every checkpoint write was synced
-  // (persistence is SIGKILL-safe), so the process ends here: CAF's actor_system
-  // destructor can wait forever on a utility actor after a busy shutdown (seen in CI).
-  // The reply to a `cog sok shutdown` is written by the middleman's thread: give it a
-  // moment to reach the socket, or the caller would wait for a reply that never leaves.
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  std::fflush(nullptr);
-  std::_Exit(0);
+  // The node and its supervision tree are down: every actor it made is gone, so CAF's
+  // actor_system ends as soon as its own threads do. An actor left running would make
+  // its destructor wait for ever (an unsupervised second shell did, before 2026-12-13's
+  // fix): bounded here, said in one line, and not waited for.
+  if (!await_no_actors(rt.system(), std::chrono::seconds(10))) {
+    std::cerr << "cog node: " << rt.system().registry().running()
+              << " actors still running 10 s after the node stopped; not waiting for them" << std::endl;
+    rt.system().await_actors_before_shutdown(false);
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace cog::apps

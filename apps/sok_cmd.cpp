@@ -71,7 +71,34 @@ int echo(Client& client, const std::string& ref, long count) {
     caf::anon_send_exit(printer, caf::exit_reason::user_shutdown);
     throw InputError(reply.error());
   }
-  self->receive([](const caf::down_msg&) {});
+  // Ends with the stream's count, or with an error when the node goes away under it (a
+  // shutdown, a crash): a tool never waits for a node that is gone.
+  self->monitor(client.node);
+  bool node_gone = false;
+  self->receive([&](const caf::down_msg& dm) { node_gone = dm.source == client.node.address(); });
+  if (node_gone) {
+    caf::anon_send_exit(printer, caf::exit_reason::user_shutdown);
+    throw InputError("the node went away during the echo of " + ref);
+  }
+  return 0;
+}
+
+// `cog sok shutdown`: asks the node to stop and waits (at most 60 s) until it is gone.
+// The node's "shutting down" reply may never leave its process (its middleman stops with
+// it), so the node's going away is the answer that counts.
+int shutdown(Client& client, const msg::ControlRequest& req) {
+  caf::scoped_actor self{*client.sys};
+  self->monitor(client.node);
+  self->send(client.node, control_atom::value, req.SerializeAsString());
+  msg::ControlReply reply;
+  bool gone = false, late = false;
+  while (!gone && !late)
+    self->receive([&](const std::string& r) { reply.ParseFromString(r); },
+                  [&](const caf::down_msg& dm) { gone = dm.source == client.node.address(); },
+                  caf::after(std::chrono::seconds(60)) >> [&] { late = true; });
+  if (!reply.error().empty()) throw InputError(reply.error());
+  COG_REQUIRE(gone, "the node did not stop within 60 s");
+  std::cout << "node stopped" << std::endl;
   return 0;
 }
 
@@ -118,6 +145,7 @@ int cmd_sok(int argc, char** argv) {
   const auto& req = *request;
   const std::string verb = pos[0];
   Client client(where, net);  // after the request is parsed: bad input is refused without a node
+  if (verb == "shutdown") return shutdown(client, req);
   const auto reply = client.call(req);
   if (!reply.ok()) throw InputError(reply.error().empty() ? "the node refused the request" : reply.error());
   if (verb == "ls") {

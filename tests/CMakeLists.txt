@@ -23,6 +23,13 @@ cog_bench(robot_node_bench SOURCES robot_node_bench.cpp DEPS cog_test_process nl
 add_dependencies(robot_node_bench cog)
 cog_bench(rack_scale_bench SOURCES rack_scale_bench.cpp DEPS cog_test_process nlohmann_json::nlohmann_json)
 add_dependencies(rack_scale_bench cog)
+# The chaos run: a 3-node rack under random kills of bodies, shells and nodes, every link accounted.
+cog_library(cog_test_chaos SOURCES chaos_ledger.cpp chaos_run.cpp DEPS cog_test_process cog_common nlohmann_json::nlohmann_json)
+cog_test(chaos_ledger_test SOURCES chaos_ledger_test.cpp DEPS cog_test_chaos)
+cog_test(chaos_process_test SOURCES chaos_process_test.cpp DEPS cog_test_chaos TIMEOUT 240)
+add_dependencies(chaos_process_test cog)
+cog_bench(chaos_bench SOURCES chaos_bench.cpp DEPS cog_test_chaos)
+add_dependencies(chaos_bench cog)
 cog_bench(net_roundtrip_bench SOURCES net_roundtrip_bench.cpp DEPS cog_actors)
 add_dependencies(net_roundtrip_bench cog)
 

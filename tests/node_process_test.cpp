@@ -81,9 +81,28 @@ TEST(NodeProcess, SokDrivesARealNode) {
 
   // Shutdown over the control plane; the process exits cleanly.
   EXPECT_EQ(run_cog({"sok", "shutdown", "--node", addr}).exit_code, 0);
-  int status = 0;
-  waitpid(node.pid(), &status, 0);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  const int status = node.wait_exit(60);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+}
+
+// A busy node — the stand-in robot at x10 with its trainer and learner, a tool streaming
+// one of its ports — stops on `cog sok shutdown` and its process ends by itself, exit 0
+// (CAF's actor_system torn down in full, no _Exit); the streaming tool ends too, with an
+// error, instead of waiting for a node that is gone.
+TEST(NodeProcess, ABusyRobotNodeShutsDownAndExitsZero) {
+  Daemon node({"node", "--insecure", "--listen", "127.0.0.1:0", "--robot", "--body", "kinematic", "--lesson",
+               source_path("tests/lessons/point-learn.textproto"), "--fast", "--time-scale", "10"},
+              "listening on");
+  const std::string addr = "127.0.0.1:" + std::to_string(node.port());
+  Daemon echo({"sok", "echo", "body:STATE.hand", "--node", addr}, "");  // its first line: streaming
+  ASSERT_EQ(run_cog({"sok", "ls", "--node", addr}).exit_code, 0);
+  const auto down = run_cog({"sok", "shutdown", "--node", addr});
+  EXPECT_EQ(down.exit_code, 0) << down.err;
+  EXPECT_NE(down.out.find("node stopped"), std::string::npos) << down.out;
+  const int status = node.wait_exit(60);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  const int echo_status = echo.wait_exit(60);
+  EXPECT_TRUE(WIFEXITED(echo_status) && WEXITSTATUS(echo_status) != 0) << echo_status;
 }
 
 TEST(NodeProcess, NoNodeGivesOneClearError) {

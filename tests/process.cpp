@@ -238,6 +238,22 @@ int Daemon::stop(int sig) {
   return status;
 }
 
+int Daemon::wait_exit(int timeout_s) {
+  if (pid_ <= 0) return -1;
+  bool open = true;
+  for (int waited_ms = 0; waited_ms < timeout_s * 1000; waited_ms += 100) {
+    int status = 0;
+    if (waitpid(pid_, &status, WNOHANG) == pid_) {
+      pid_ = -1;
+      return status;
+    }
+    pollfd p{open ? out_fd_ : -1, POLLIN, 0};  // -1: poll only waits
+    if (poll(&p, 1, 100) > 0 && drain().empty()) open = false;  // read: a full pipe would stall its exit; "": closed
+  }
+  stop(SIGKILL);
+  return -1;
+}
+
 Daemon::~Daemon() {
   if (pid_ > 0) stop(SIGKILL);
   if (out_fd_ >= 0) close(out_fd_);

@@ -37,6 +37,8 @@ class Daemon {
   /// The port from a "listening on HOST:PORT" ready line.
   int port() const;
   int pid() const { return pid_; }
+  /// The read end of the daemon's stdout (to poll on with other files).
+  int out_fd() const { return out_fd_; }
   /// Reads the daemon's output until a line containing `marker`; returns that line
   /// (throws if the daemon exits first, or after timeout_s seconds with what it printed).
   std::string wait_for(const std::string& marker, int timeout_s = 60);
@@ -47,6 +49,10 @@ class Daemon {
   std::string drain();
   /// Sends a signal and waits for exit; returns the exit status (waitpid form).
   int stop(int sig);
+  /// Waits for the daemon to exit by itself (reading its output meanwhile), at most
+  /// timeout_s seconds; returns the exit status (waitpid form), or -1 after SIGKILLing a
+  /// daemon that did not exit in time.
+  int wait_exit(int timeout_s);
 
  private:
   int pid_ = -1;
