@@ -74,6 +74,11 @@ void configure_network(caf::actor_system_config& cfg, const NetOptions& opts) {
     if (!opts.caf_settings.count("scheduler.policy")) cfg.load<WakeAfterUnlockScheduler>();
     cfg.set("middleman.workers", 0);
   }
+  auto span = [](double s) { return caf::timespan{static_cast<std::int64_t>(s * 1e9)}; };
+  COG_REQUIRE(opts.heartbeat_s > 0 && opts.connection_timeout_s > 2 * opts.heartbeat_s,
+              "the connection timeout must outlast two heartbeats");
+  cfg.set("middleman.heartbeat-interval", span(opts.heartbeat_s));
+  cfg.set("middleman.connection-timeout", span(opts.connection_timeout_s));
   for (const auto& [key, text] : opts.caf_settings) {
     auto v = caf::config_value::parse(text);
     COG_REQUIRE(v, "CAF setting " << key << "=" << text << " does not parse");

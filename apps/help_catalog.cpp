@@ -85,7 +85,7 @@ std::vector<CommandDoc> make_docs() {
   d.push_back({"sok restore", "", "restore sok space from a checkpoint",
                {kNode, kCerts, kDb, {"id", "ID", "the checkpoint (default the latest)"}},
                {"cog sok restore --db robot.db --id 3"}});
-  d.push_back({"sok shutdown", "", "stop the node", {kNode, kCerts}, {"cog sok shutdown"}});
+  d.push_back({"sok shutdown", "", "stop the node and wait (at most 60 s) until it is gone", {kNode, kCerts}, {"cog sok shutdown"}});
   d.push_back({"boot", "", "connect a rack's nodes and place the modules on them",
                join(std::vector<OptionDoc>{{"rack", "FILE", "the rack (textproto: nodes and placements)"},
                                            {"example", "", "the example network"},

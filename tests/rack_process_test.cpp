@@ -120,6 +120,28 @@ TEST(RackProcess, BootPlacesModulesAcrossNodesAndALostNodeIsMarkedLost) {
   EXPECT_EQ((*module(n1ls, "example/smooth"))["connections"].size(), 2u);
 }
 
+// A frozen peer (SIGSTOP: its sockets stay open and it sends nothing) is lost through the
+// heartbeats CAF's middleman sends and its connection timeout (NetOptions), not through
+// TCP's timeouts (hours); thawed (SIGCONT), it is back and its modules serve again.
+TEST(RackProcess, AFrozenPeerIsLostByItsSilenceAndReturnsWhenThawed) {
+  const auto rack = write_rack();
+  Daemon n1({"node", "--insecure", "--rack", rack.file, "--name", "n1"}, "listening on");
+  Daemon n2({"node", "--insecure", "--rack", rack.file, "--name", "n2"}, "listening on");
+  const auto a1 = "127.0.0.1:" + std::to_string(rack.p1);
+  const auto a2 = "127.0.0.1:" + std::to_string(rack.p2);
+  ASSERT_EQ(run_cog({"boot", "--rack", rack.file, "--example"}).exit_code, 0);
+  n1.drain();
+  ASSERT_EQ(kill(n2.pid(), SIGSTOP), 0);
+  n1.wait_for("peer n2 lost", 60);
+  EXPECT_EQ((*module(ls_json(a1), "example/sum"))["state"], "lost");
+  ASSERT_EQ(kill(n2.pid(), SIGCONT), 0);
+  n1.wait_for("peer n2 connected", 60);
+  n2.wait_for("peer n1 connected", 60);
+  EXPECT_EQ((*module(ls_json(a1), "example/sum"))["state"], "remote");
+  auto echo = run_cog({"sok", "echo", "example/sum:STATE.sum", "--count", "3", "--node", a2});
+  EXPECT_EQ(echo.exit_code, 0) << echo.err;
+}
+
 TEST(RackProcess, BadRackFilesAreRefusedInOneLine) {
   const char* b = std::getenv("COG_BINARY_DIR");
   fs::path f = fs::path(b ? b : fs::temp_directory_path().string()) / "scratch" / "bad_rack.textproto";
