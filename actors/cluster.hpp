@@ -48,7 +48,7 @@ struct NetOptions {
   bool low_latency = false;      // tune for round trips: WakeAfterUnlock scheduler, no BASP workers (docs/cluster.md)
   // A peer that falls silent (frozen, its cable pulled) is lost after connection_timeout_s
   // without a byte from it; every heartbeat_s each process sends a BASP heartbeat to
-  // every peer, so a live one is never silent that long (docs/cluster.md, "A silent peer").
+  // every peer, so a live one is never silent that long (docs/reliability.md, "A silent peer").
   double heartbeat_s = 1;           // s between heartbeats (CAF's middleman.heartbeat-interval)
   double connection_timeout_s = 5;  // s of silence after which a connection is closed (middleman.connection-timeout)
   std::map<std::string, std::string> caf_settings;  // more CAF settings, "key" → value text (applied last)

@@ -30,6 +30,8 @@ cog_test(chaos_process_test SOURCES chaos_process_test.cpp DEPS cog_test_chaos T
 add_dependencies(chaos_process_test cog)
 cog_bench(chaos_bench SOURCES chaos_bench.cpp DEPS cog_test_chaos)
 add_dependencies(chaos_bench cog)
+# The soak: the whole robot for a robot-day in virtual time, memory and modules sampled, restore compared.
+cog_bench(soak_bench SOURCES soak_bench.cpp DEPS cog_apps cog_test_process nlohmann_json::nlohmann_json)
 cog_bench(net_roundtrip_bench SOURCES net_roundtrip_bench.cpp DEPS cog_actors)
 add_dependencies(net_roundtrip_bench cog)
 

@@ -50,12 +50,22 @@ Rack write_rack() {
   return r;
 }
 
+// The rack's two nodes, started, and their addresses.
+struct Nodes {
+  explicit Nodes(const Rack& r)
+      : n1({"node", "--insecure", "--rack", r.file, "--name", "n1"}, "listening on"),
+        n2({"node", "--insecure", "--rack", r.file, "--name", "n2"}, "listening on"),
+        a1("127.0.0.1:" + std::to_string(r.p1)),
+        a2("127.0.0.1:" + std::to_string(r.p2)) {}
+  Daemon n1, n2;
+  std::string a1, a2;
+};
+
 TEST(RackProcess, BootPlacesModulesAcrossNodesAndALostNodeIsMarkedLost) {
   const auto rack = write_rack();
-  Daemon n1({"node", "--insecure", "--rack", rack.file, "--name", "n1"}, "listening on");
-  Daemon n2({"node", "--insecure", "--rack", rack.file, "--name", "n2"}, "listening on");
-  const auto a1 = "127.0.0.1:" + std::to_string(rack.p1);
-  const auto a2 = "127.0.0.1:" + std::to_string(rack.p2);
+  Nodes nodes(rack);
+  auto &n1 = nodes.n1, &n2 = nodes.n2;
+  const auto &a1 = nodes.a1, &a2 = nodes.a2;
   auto boot = run_cog({"boot", "--rack", rack.file, "--example"});
   ASSERT_EQ(boot.exit_code, 0) << boot.err;
   EXPECT_NE(boot.out.find("spawned example/sum on n2"), std::string::npos) << boot.out;
@@ -125,10 +135,9 @@ TEST(RackProcess, BootPlacesModulesAcrossNodesAndALostNodeIsMarkedLost) {
 // TCP's timeouts (hours); thawed (SIGCONT), it is back and its modules serve again.
 TEST(RackProcess, AFrozenPeerIsLostByItsSilenceAndReturnsWhenThawed) {
   const auto rack = write_rack();
-  Daemon n1({"node", "--insecure", "--rack", rack.file, "--name", "n1"}, "listening on");
-  Daemon n2({"node", "--insecure", "--rack", rack.file, "--name", "n2"}, "listening on");
-  const auto a1 = "127.0.0.1:" + std::to_string(rack.p1);
-  const auto a2 = "127.0.0.1:" + std::to_string(rack.p2);
+  Nodes nodes(rack);
+  auto &n1 = nodes.n1, &n2 = nodes.n2;
+  const auto &a1 = nodes.a1, &a2 = nodes.a2;
   ASSERT_EQ(run_cog({"boot", "--rack", rack.file, "--example"}).exit_code, 0);
   n1.drain();
   ASSERT_EQ(kill(n2.pid(), SIGSTOP), 0);
