@@ -14,7 +14,6 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -128,17 +127,7 @@ void BM_Soak(benchmark::State& state) {
       equal = again == live;
       for (const auto& [name, what] : live) {
         auto it = again.find(name);
-        if (it == again.end() || it->second != what) {
-          differ.push_back(name);
-          if (std::getenv("COG_SOAK_DEBUG")) {
-            const auto& b2 = it == again.end() ? std::string() : it->second;
-            std::size_t k = 0;
-            while (k < what.size() && k < b2.size() && what[k] == b2[k]) ++k;
-            std::fprintf(stderr, "%s: live %zu bytes, restored %zu, first difference at %zu: live '%s' restored '%s'\n",
-                         name.c_str(), what.size(), b2.size(), k, what.substr(0, std::min<std::size_t>(k + 20, 300)).c_str(),
-                         b2.substr(0, std::min<std::size_t>(k + 20, 300)).c_str());
-          }
-        }
+        if (it == again.end() || it->second != what) differ.push_back(name);
       }
     }
     const auto& first = samples.size() > 6 ? samples[5] : samples.front();
