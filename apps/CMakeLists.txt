@@ -7,7 +7,7 @@ cog_library(cog_apps SOURCES tool_client.cpp robot_args.cpp demo_schedule.cpp de
   experiment_cmd.cpp demo_cmd.cpp checkpoint_cmd.cpp boot_cmd.cpp cluster_cmd.cpp scenario_cmd.cpp life_cmd.cpp DEPS cog_cli cog_sok_json cog_web cog_actors OpenSSL::Crypto cog_meso cog_devices_modules cog_perception_modules cog_perception_experiments cog_pamet_modules cog_pamet_experiments cog_scenarios nlohmann_json::nlohmann_json)
 add_executable(cog cog_main.cpp)
 target_link_libraries(cog PRIVATE cog_apps)
-cog_test(apps_test SOURCES cli_args_test.cpp help_test.cpp sok_request_test.cpp demo_schedule_test.cpp DEPS cog_apps)
+cog_test(apps_test SOURCES cli_args_test.cpp help_test.cpp sok_request_test.cpp demo_schedule_test.cpp sok_registry_test.cpp DEPS cog_apps)
 # The demo's parallel runner with real `cog` children (stand-in experiments, seconds).
 cog_test(demo_runner_test SOURCES demo_runner_test.cpp DEPS cog_apps)
 add_dependencies(demo_runner_test cog)

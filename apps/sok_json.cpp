@@ -58,8 +58,8 @@ nlohmann::json registry_json(const msg::ControlReply& find_reply) {
     std::vector<double> sd;
     for (double v : t.model->noise_var) sd.push_back(std::sqrt(v));
     j["transformers"].push_back({{"name", n}, {"x", t.x_ref}, {"y", t.y_ref}, {"approximator", pamet::kind_name(t.model->f)},
-                                 {"share", t.model->share}, {"noise_sd", sd}, {"version", t.version},
-                                 {"controller", t.controller}});
+                                 {"share", t.model->share}, {"noise_sd", sd}, {"gain_nats", t.model->gain},
+                                 {"version", t.version}, {"controller", t.controller}, {"found_t", t.found_t}});
   }
   j["problems"] = problems;
   return j;

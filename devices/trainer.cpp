@@ -205,6 +205,7 @@ void apply_present(Trainer& tr, CogSim& sim, double t) {
       const double local[3] = {a.distance * std::cos(a.tilt) * std::cos(a.pan),
                                a.distance * std::cos(a.tilt) * std::sin(a.pan), a.distance * std::sin(a.tilt)};
       for (int r = 0; r < 3; ++r) a.to[r] = c[r] + R[3 * r] * local[0] + R[3 * r + 1] * local[1] + R[3 * r + 2] * local[2];
+      if (a.fixed) a.to = a.place;
       wake_toy(sim, a.object);  // before carry keeps its bits: a sleeping toy's are not its own
       m->eq_active[present_eq(sim, a.object)] = 1;
       carry(sim, a, true);
@@ -342,6 +343,50 @@ void grab_arm(Trainer& tr, const CogSim& sim, std::string_view arm, double t_sta
   a.hold_s = hold_s;
   a.posture = posture;
   tr.grabs.push_back(a);
+}
+
+void present_object_at(Trainer& tr, const CogSim& sim, std::string_view object, double t_start,
+                       const std::array<double, 3>& place, double move_s, double hold_s) {
+  COG_REQUIRE(std::isfinite(place[0]) && std::isfinite(place[1]) && std::isfinite(place[2]),
+              "present_object_at: the place is not finite");
+  const auto s = right_shoulder(sim);
+  const double d = std::sqrt(std::pow(place[0] - s[0], 2) + std::pow(place[1] - s[1], 2) + std::pow(place[2] - s[2], 2));
+  COG_REQUIRE(d <= kArmReachM + 1e-9, "present_object_at: the place is out of the right arm's reach ("
+                                          << d << " m from the shoulder, reach " << kArmReachM << " m)");
+  present_object(tr, sim, object, t_start, 0.0, 0.0, 0.5, move_s, hold_s);  // validates and schedules
+  tr.presents.back().fixed = true;
+  tr.presents.back().place = place;
+}
+
+std::array<double, 3> right_shoulder(const CogSim& sim) {
+  const double* p = sim.data->xpos + 3 * require_id(sim, mjOBJ_BODY, "r_upper_arm");
+  return {p[0], p[1], p[2]};
+}
+
+std::array<double, 3> palm_at(Trainer& tr, const CogSim& sim, const std::array<double, 6>& posture) {
+  const mjModel* m = sim.model.get();
+  for (std::size_t j = 0; j < 6; ++j) {
+    const auto r = joint_range(sim, kRightArm[j]);
+    COG_REQUIRE(std::isfinite(posture[j]) && posture[j] >= r[0] && posture[j] <= r[1],
+                "palm_at: angle " << posture[j] << " for '" << std::string(kRightArm[j]) << "' is outside [" << r[0]
+                                  << ", " << r[1] << "]");
+  }
+  mjData* k = tr.scratch.get();
+  std::memcpy(k->qpos, sim.data->qpos, m->nq * sizeof(mjtNum));
+  std::memcpy(k->mocap_pos, sim.data->mocap_pos, 3 * m->nmocap * sizeof(mjtNum));
+  std::memcpy(k->mocap_quat, sim.data->mocap_quat, 4 * m->nmocap * sizeof(mjtNum));
+  for (std::size_t j = 0; j < 6; ++j) k->qpos[m->jnt_qposadr[require_id(sim, mjOBJ_JOINT, kRightArm[j])]] = posture[j];
+  mj_kinematics(m, k);
+  const double* c = k->geom_xpos + 3 * require_id(sim, mjOBJ_GEOM, "r_palm");
+  return {c[0], c[1], c[2]};
+}
+
+double palm_distance(const CogSim& sim, std::string_view object) {
+  COG_REQUIRE(std::find(kToys.begin(), kToys.end(), object) != kToys.end(),
+              "unknown toy '" << std::string(object) << "' (red_ball, green_tube, yellow_block, purple_cube)");
+  const double* c = sim.data->geom_xpos + 3 * require_id(sim, mjOBJ_GEOM, "r_palm");
+  const double* t = sim.data->xpos + 3 * require_id(sim, mjOBJ_BODY, std::string(object));
+  return std::sqrt(std::pow(c[0] - t[0], 2) + std::pow(c[1] - t[1], 2) + std::pow(c[2] - t[2], 2));
 }
 
 void present_object(Trainer& tr, const CogSim& sim, std::string_view object, double t_start, double pan,

@@ -67,6 +67,8 @@ struct PresentAction {
   double t_start = 0, move_s = 0, hold_s = 0;  ///< s
   double pan = 0, tilt = 0, distance = 0;  ///< place relative to the head (rad, rad, m)
   std::array<double, 3> from{}, to{};  ///< world positions (m), set when it starts
+  bool fixed = false;                  ///< held at `place` (world) rather than relative to the head
+  std::array<double, 3> place{};       ///< world position (m) when fixed
   std::array<double, 4> quat{1, 0, 0, 0};
   std::vector<std::array<int, 2>> collision;  ///< the toy's geoms' (contype, conaffinity) before pickup
   bool started = false;
@@ -119,6 +121,24 @@ void grab_arm(Trainer& tr, const CogSim& sim, std::string_view arm, double t_sta
 /// held hold_s, carried back over move_s and put down. Overlaps are refused.
 void present_object(Trainer& tr, const CogSim& sim, std::string_view object, double t_start, double pan,
                     double tilt, double distance, double move_s, double hold_s);
+
+/// The same held at a fixed world place (m) instead of a place relative to the head:
+/// refused (cog::InputError, nothing scheduled) when the place is not finite or farther
+/// than kArmReachM from the right shoulder — the trainer holds it for the robot to reach.
+void present_object_at(Trainer& tr, const CogSim& sim, std::string_view object, double t_start,
+                       const std::array<double, 3>& place, double move_s, double hold_s);
+
+/// The right arm's reach from its shoulder (m): upper arm 0.28 + forearm 0.26 + palm 0.04.
+inline constexpr double kArmReachM = 0.58;
+/// Where the right palm's centre would be (world, m) with the right arm at `posture` (its
+/// 6 angles, rad, within range) and every other joint as it is now: forward kinematics on
+/// the trainer's scratch data, the sim unchanged. Out-of-range angles throw InputError.
+std::array<double, 3> palm_at(Trainer& tr, const CogSim& sim, const std::array<double, 6>& posture);
+/// The right palm's centre to a toy's centre now (m; kToys name, else InputError): the
+/// ground truth of a reach.
+double palm_distance(const CogSim& sim, std::string_view object);
+/// The right shoulder (the r_upper_arm body's origin, world, m) now.
+std::array<double, 3> right_shoulder(const CogSim& sim);
 
 /// Set the person's walk: waypoints with strictly increasing times; the person moves
 /// linearly between them, stands at the ends, and always faces the robot. Replaces

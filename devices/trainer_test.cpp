@@ -210,6 +210,35 @@ TEST(Trainer, PresentsAToyAtAPlaceInViewAndWithdrawsIt) {
   EXPECT_TRUE(collides(robot) && !collides(table));
 }
 
+// Held at a world place the palm reaches (palm_at: forward kinematics on a posture), the
+// toy is there mid-hold, and the palm's distance to it is what palm_distance says; a
+// place beyond the arm's reach, or a posture out of range, is refused and nothing scheduled.
+TEST(Trainer, HoldsAToyWhereThePalmReachesAndRefusesAPlaceOutOfReach) {
+  auto sim = make_cog_sim(CogSimParams{});
+  Trainer tr = make_trainer(*sim);
+  run(tr, *sim, 0.5);
+  const auto place = palm_at(tr, *sim, {0.8, 0.2, 0.0, 1.0, 0.0, 0.0});
+  const auto s = right_shoulder(*sim);
+  EXPECT_LE(std::hypot(place[0] - s[0], place[1] - s[1], place[2] - s[2]), kArmReachM);
+  const double palm_now = palm_distance(*sim, "red_ball");
+  present_object_at(tr, *sim, "red_ball", 0.6, place, 0.5, 1.0);
+  run(tr, *sim, 1.5);  // mid-hold
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(body_pos(*sim, "red_ball")[k], place[k], 0.02) << k;
+  const double* palm = sim->data->geom_xpos + 3 * require_id(*sim, mjOBJ_GEOM, "r_palm");
+  const double* ball = body_pos(*sim, "red_ball");
+  EXPECT_NEAR(palm_distance(*sim, "red_ball"), std::hypot(palm[0] - ball[0], palm[1] - ball[1], palm[2] - ball[2]), 1e-12);
+  EXPECT_NE(palm_distance(*sim, "red_ball"), palm_now);
+  run(tr, *sim, 1.5);
+  const auto n = tr.presents.size();
+  const std::array<double, 3> far = {s[0] + 0.7, s[1], s[2]};
+  EXPECT_THROW(present_object_at(tr, *sim, "red_ball", sim_time(*sim) + 0.1, far, 0.5, 1.0), InputError);
+  EXPECT_THROW(present_object_at(tr, *sim, "red_ball", sim_time(*sim) + 0.1, {NAN, 0, 0}, 0.5, 1.0), InputError);
+  EXPECT_THROW(present_object_at(tr, *sim, "cat", sim_time(*sim) + 0.1, place, 0.5, 1.0), InputError);
+  EXPECT_THROW(palm_at(tr, *sim, {9, 0, 0, 0, 0, 0}), InputError);
+  EXPECT_THROW(palm_distance(*sim, "cat"), InputError);
+  EXPECT_EQ(tr.presents.size(), n);
+}
+
 TEST(Trainer, MovingTheTableTakesItsToysAlong) {
   auto sim = make_cog_sim(CogSimParams{});
   Trainer tr = make_trainer(*sim);

@@ -55,7 +55,7 @@ Chain random_start(const KinematicParams& p, Rng& rng) {
   c.r_base = q.toRotationMatrix();
   const double d = rng.uniform(p.distance_min, p.distance_max);
   if (p.output == KinematicOutput::kPixels) c.base = Vector3d(0, 0, d);
-  if (p.output == KinematicOutput::kGaze) c.base = Vector3d(d, 0, 0);
+  if (p.output == KinematicOutput::kGaze || p.output == KinematicOutput::kGazeDistance) c.base = Vector3d(d, 0, 0);
   double reach = 0;
   for (std::size_t k = 0; k < p.axes.size(); ++k) {
     Vector3d dir(rng.normal(), rng.normal(), rng.normal());
@@ -80,7 +80,9 @@ void require_query(const KinematicApprox& a, const std::vector<double>& x) {
 
 }  // namespace
 
-std::size_t output_dim(KinematicOutput o) { return o == KinematicOutput::kPoint ? 3 : 2; }
+std::size_t output_dim(KinematicOutput o) {
+  return o == KinematicOutput::kPoint || o == KinematicOutput::kGazeDistance ? 3 : 2;
+}
 
 void validate(const KinematicParams& p) {
   COG_REQUIRE(!p.axes.empty() && p.axes.size() <= 10, "kinematic approximator: needs 1..10 joint axes");
@@ -88,7 +90,7 @@ void validate(const KinematicParams& p) {
     const double n = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
     COG_REQUIRE(std::isfinite(n) && std::abs(n - 1) < 1e-6, "kinematic approximator: joint axes must be unit vectors");
   }
-  COG_REQUIRE(static_cast<std::uint8_t>(p.output) <= 2, "kinematic approximator: unknown output kind");
+  COG_REQUIRE(static_cast<std::uint8_t>(p.output) <= 3, "kinematic approximator: unknown output kind");
   COG_REQUIRE(std::isfinite(p.cx) && std::isfinite(p.cy), "kinematic approximator: principal point must be finite");
   COG_REQUIRE(std::isfinite(p.focal_start_px) && p.focal_start_px > 0, "kinematic approximator: focal_start_px must be > 0");
   COG_REQUIRE(p.starts >= 1 && p.start_iterations >= 1 && p.iterations >= 1 && p.refit_iterations >= 1 &&

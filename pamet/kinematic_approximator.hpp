@@ -8,7 +8,9 @@
 //   G_0 = R_base, G_k = G_{k−1}·Rot(u_k, x_k + φ_k), p(x) = b + Σ_k G_k t_k,
 //   pixels: y = (c_x + f p_x/p_z, c_y + f p_y/p_z) (frame x right, y down, z forward);
 //   gaze:   y = (atan2(p_y, p_x), atan2(p_z, |p_xy|)) (frame x forward, y left, z up; rad);
-//   point:  y = p.
+//   point:  y = p;
+//   gaze_distance: y = (pan, tilt, |p|) (the gaze's frame; rad, rad, m: what a tracker
+//           with vergence reports, eye/vision's STATE.tracker).
 // From pixels alone the chain's scale is not observable: lengths are in the units of the
 // start ranges ("m" nominally), predictions and the Jacobian ∂y/∂x do not depend on it.
 #include <array>
@@ -20,8 +22,8 @@
 namespace cog::pamet {
 
 /// What a kinematic chain's tracked point is observed as.
-enum class KinematicOutput : std::uint8_t { kPixels = 0, kGaze = 1, kPoint = 2 };
-/// Output dimension of an observation kind (2, 2, 3).
+enum class KinematicOutput : std::uint8_t { kPixels = 0, kGaze = 1, kPoint = 2, kGazeDistance = 3 };
+/// Output dimension of an observation kind (2, 2, 3, 3).
 std::size_t output_dim(KinematicOutput o);
 
 /// Constants of a kinematic approximator: the body plan and the fit's settings.

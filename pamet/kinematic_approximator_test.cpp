@@ -20,7 +20,8 @@ KinematicApprox one_link(KinematicOutput out) {
   auto a = make_kinematic_approx(p);
   a.offset = {0};
   a.link = {{1, 0, 0}};
-  a.base_pos = out == KinematicOutput::kGaze ? std::array<double, 3>{2, 0, 0} : std::array<double, 3>{0, 0, 2};
+  const bool gaze = out == KinematicOutput::kGaze || out == KinematicOutput::kGazeDistance;
+  a.base_pos = gaze ? std::array<double, 3>{2, 0, 0} : std::array<double, 3>{0, 0, 2};
   a.focal = 10;
   a.fitted = true;
   return a;
@@ -49,6 +50,14 @@ TEST(KinematicApproximator, GazeAndPointByHand) {
   // p = (2, 1, 0): pan atan2(1, 2), tilt 0.
   EXPECT_NEAR(predict(g, {0.0})[0], std::atan2(1.0, 2.0), 1e-12);
   EXPECT_NEAR(predict(g, {0.0})[1], 0.0, 1e-12);
+  auto gd = one_link(KinematicOutput::kGazeDistance);
+  gd.link = {{0, 1, 0}};
+  // the same with the distance |p| = √5 as a third output; ∂|p|/∂θ = p·(z × t)/|p| = (2, 1, 0)·(−1, 0, 0)/√5.
+  const auto yd = predict(gd, {0.0});
+  ASSERT_EQ(yd.size(), 3u);
+  EXPECT_NEAR(yd[0], std::atan2(1.0, 2.0), 1e-12);
+  EXPECT_NEAR(yd[2], std::sqrt(5.0), 1e-12);
+  EXPECT_NEAR(jacobian(gd, {0.0})[2], -2.0 / std::sqrt(5.0), 1e-12);
   auto p = one_link(KinematicOutput::kPoint);
   const auto y = predict(p, {M_PI});
   EXPECT_NEAR(y[0], -1.0, 1e-12);
@@ -60,9 +69,9 @@ using fixtures::random_pose;
 
 TEST(KinematicApproximator, JacobianMatchesFiniteDifferences) {
   Rng rng(2);
-  for (auto out : {KinematicOutput::kPixels, KinematicOutput::kGaze, KinematicOutput::kPoint}) {
+  for (auto out : {KinematicOutput::kPixels, KinematicOutput::kGaze, KinematicOutput::kPoint, KinematicOutput::kGazeDistance}) {
     auto a = cog_arm(out);
-    if (out == KinematicOutput::kGaze) a.base_pos = {0.5, -0.2, 0.1};
+    if (out == KinematicOutput::kGaze || out == KinematicOutput::kGazeDistance) a.base_pos = {0.5, -0.2, 0.1};
     const auto x = random_pose(rng);
     const auto j = jacobian(a, x);
     const std::size_t dy = output_dim(out);

@@ -134,7 +134,7 @@ Vector3d forward_at(const KinematicParams& p, const Chain& c, const std::vector<
 // Whether the observation of p is defined (in front of the camera, off the gaze pole).
 bool observable(KinematicOutput o, const Vector3d& p) {
   if (o == KinematicOutput::kPixels) return p.z() > 1e-6;
-  if (o == KinematicOutput::kGaze) return std::hypot(p.x(), p.y()) > 1e-9;
+  if (o == KinematicOutput::kGaze || o == KinematicOutput::kGazeDistance) return std::hypot(p.x(), p.y()) > 1e-9;
   return true;
 }
 
@@ -159,7 +159,8 @@ void observe(const KinematicParams& prm, double focal, const Vector3d& p, double
       }
       return;
     }
-    case KinematicOutput::kGaze: {
+    case KinematicOutput::kGaze:
+    case KinematicOutput::kGazeDistance: {
       const double r2 = std::max(p.x() * p.x() + p.y() * p.y(), 1e-18), r = std::sqrt(r2);
       const double q2 = r2 + p.z() * p.z();
       y[0] = std::atan2(p.y(), p.x());
@@ -171,6 +172,12 @@ void observe(const KinematicParams& prm, double focal, const Vector3d& p, double
         (*dp)(1, 0) = -p.z() * p.x() / (r * q2);
         (*dp)(1, 1) = -p.z() * p.y() / (r * q2);
         (*dp)(1, 2) = r / q2;
+      }
+      if (prm.output == KinematicOutput::kGazeDistance) {  // the third output: |p|
+        const double q = std::sqrt(q2);
+        y[2] = q;
+        if (dp)
+          for (int k = 0; k < 3; ++k) (*dp)(2, k) = p(k) / q;
       }
       return;
     }

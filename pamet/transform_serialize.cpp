@@ -90,7 +90,7 @@ KinematicApprox get_kinematic(Reader& r) {
   KinematicParams p;
   p.axes = unflatten(r.vec());
   const std::uint8_t o = r.u8();
-  COG_REQUIRE(o <= 2, "model bytes: unknown kinematic output kind");
+  COG_REQUIRE(o <= 3, "model bytes: unknown kinematic output kind");
   p.output = static_cast<KinematicOutput>(o);
   p.cx = r.f64(); p.cy = r.f64(); p.focal_start_px = r.f64();
   p.starts = static_cast<int>(r.u32()); p.start_samples = size_of(r);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "pamet/reach.hpp"
 #include "scenarios/runner.hpp"
 
 namespace cog::pamet {
@@ -79,6 +80,22 @@ void register_pamet_experiments(ExperimentRegistry& reg) {
            [](const ExperimentContext& c) {
              nlohmann::json out = nlohmann::json::object();
              for (const auto& [name, desc, crit] : table()) out[name] = run_named(name, c, crit);
+             return out;
+           }});
+  // §5.3.5 through the modules on Cog (the model code's harness is pamet's `reach`): the
+  // arm × gaze transformer found without labels drives the arm's _CTRL/ to where the eyes
+  // look. The harness' labelled baseline (the same chain fitted to labelled pairs, on the
+  // same body) is run beside it, as "harness".
+  const Criteria reach{{"reach_success", ">=", 0.9}, {"transformers", ">=", 1}};
+  reg.add({"reach-modules", "§5.3.5 on Cog through the modules: babbling, the tracker, a transformer found without labels "
+                            "reaching to the ball the eyes look at",
+           [reach](const ExperimentContext& c) {
+             auto out = run_named("reach-modules", c, reach);
+             auto h = reach_experiment(c);
+             out["harness"] = {{"what", "pamet's reach: the model code on CogSim, eye-frame points from the sim, PD targets"},
+                               {"reach_success", h["reach_success"]}, {"converged_seeds", h["converged_seeds"]},
+                               {"baseline", h["baseline"]}};
+             out["reach_success_labelled_harness"] = h["baseline"]["reach_success"];
              return out;
            }});
   // The arm variant of §7.2 (guided pointing, a red ball at the onset as its cue); not

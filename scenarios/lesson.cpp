@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/check.hpp"
+#include "pamet/approximator.hpp"
 #include "scenarios/measure.hpp"
 #include "scenarios/scenario_file.hpp"
 
@@ -12,15 +13,38 @@ namespace {
 
 constexpr double kHeard = 0.03;  // an actor is active while its 50 Hz AOUT.active was heard this recently (s)
 
-// The first phase that shows the robot something (its number of phases: none does).
+// The first phase that shows the robot something or opens its cameras (its number of
+// phases: none does).
 int first_showing(const scenario::Scenario& s) {
-  for (int i = 0; i < s.phases_size(); ++i)
+  for (int i = 0; i < s.phases_size(); ++i) {
+    if (s.phases(i).cameras()) return i;
     for (const auto& r : s.phases(i).rules())
       if (r.has_present()) return i;
+  }
   return s.phases_size();
 }
 
 }  // namespace
+
+nlohmann::json transformers_json(const ModelRegistry& reg) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& [n, t] : reg.transformers) {
+    std::vector<double> sd;
+    for (double v : t.model->noise_var) sd.push_back(std::sqrt(v));
+    nlohmann::json j{{"name", n}, {"x", t.x_ref}, {"y", t.y_ref}, {"approximator", kind_name(t.model->f)},
+                     {"share", t.model->share}, {"noise_sd", sd}, {"gain_nats", t.model->gain},
+                     {"iterations", t.model->iterations}, {"version", t.version}, {"controller", t.controller},
+                     {"found_t", t.found_t}};
+    for (const auto& [mn, d] : reg.transform_diag)
+      if (d.transformer == n) j["held_out_gain_nats"] = d.held_out_gain, j["batches"] = d.batches;
+    out.push_back(j);
+  }
+  for (const auto& [mn, d] : reg.transform_diag)  // modellers without a transformer (yet, or gave up)
+    if (d.transformer.empty() || !reg.transformers.count(d.transformer))
+      out.push_back({{"modeller", mn}, {"x", d.x_ref}, {"y", d.y_ref}, {"batches", d.batches}, {"found", d.found},
+                     {"gave_up", d.gave_up}, {"share", d.share}, {"held_out_gain_nats", d.held_out_gain}});
+  return out;
+}
 
 Lesson::Lesson(const scenario::Scenario& s, const std::string& body, bool fast, std::uint64_t seed, std::string arm_port,
                std::string hand_port)
@@ -74,7 +98,8 @@ nlohmann::json Lesson::progress(double t) const {
            {{"mover_models", reg_->movers.size()},
             {"controllers", reg_->controllers.size()},
             {"actors", reg_->actors.size()},
-            {"triggers", reg_->triggers.size()}}}};
+            {"triggers", reg_->triggers.size()},
+            {"transformers", reg_->transformers.size()}}}};
 }
 
 nlohmann::json Lesson::result(double t) const {
@@ -101,7 +126,9 @@ nlohmann::json Lesson::result(double t) const {
                        {"controllers", reg.controllers.size()},
                        {"actors", reg.actors.size()},
                        {"triggers", reg.triggers.size()},
+                       {"transformers", reg.transformers.size()},
                        {"rewards", rewards}};
+  result["transformers"] = transformers_json(reg);
   nlohmann::json actors = nlohmann::json::array();
   for (const auto& [n, a] : reg.actors)
     actors.push_back({{"name", n}, {"state", a.state_ref}, {"axes", claimed_axes(a.model.axes)}, {"goal", goal_offset(a.model)},

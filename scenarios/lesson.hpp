@@ -20,6 +20,11 @@
 
 namespace cog::pamet {
 
+/// The transformers of a registry as a lesson's result lists them: pair, approximator,
+/// π (the classifier's P(T)), σ per y axis, the EM's gain over the background (the fit),
+/// version, the controller it drives; then modellers without a transformer.
+nlohmann::json transformers_json(const ModelRegistry& reg);
+
 class Lesson {
  public:
   /// `s` as taught on `body` (for_body is applied here); arm/hand name the body's state

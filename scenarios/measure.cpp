@@ -31,6 +31,7 @@ bool until_met(const std::string& u, const ModelRegistry& reg, const ModelRegist
   else if (what == "actors") have = added(reg.actors, before.actors);
   else if (what == "triggers") have = added(reg.triggers, before.triggers);
   else if (what == "mover_models") have = added(reg.movers, before.movers);
+  else if (what == "transformers") have = added(reg.transformers, before.transformers);
   else COG_REQUIRE(false, "unknown until '" << u << "'");
   return static_cast<long>(have) >= n;
 }
@@ -49,6 +50,35 @@ std::vector<double> entries(const ScenarioTrainer& tr, const scenario::Posture& 
     prev = n;
   }
   return out;
+}
+
+// Reach: the showings of the object in the phase held at a Place, scored by the palm's
+// last logged distance from the toy (NaN without any logged: the stand-in).
+double measure_reach(const ScenarioTrainer& tr, const scenario::Measurement& m, int phase, nlohmann::json& extra) {
+  const double within = m.reach().within_m() > 0 ? m.reach().within_m() : 0.05;
+  int n = 0, ok = 0;
+  std::vector<double> times, misses;
+  for (const auto& r : tr.reaches) {
+    if (r.object != m.reach().object() || (phase >= 0 && r.phase != phase) || r.distance.empty()) continue;
+    ++n;
+    misses.push_back(100 * r.distance.back().second);
+    if (r.distance.back().second > within) continue;
+    ++ok;
+    for (const auto& [t, d] : r.distance)
+      if (d <= within) {
+        times.push_back(t - r.from);
+        break;
+      }
+  }
+  extra[m.name() + "_n"] = n;
+  extra[m.name() + "_miss_cm"] = misses;
+  double tsum = 0;
+  for (double t : times) tsum += t;
+  extra[m.name() + "_time_s"] = times.empty() ? -1.0 : tsum / static_cast<double>(times.size());
+  auto sorted = misses;
+  std::sort(sorted.begin(), sorted.end());
+  extra[m.name() + "_median_miss_cm"] = sorted.empty() ? -1.0 : sorted[sorted.size() / 2];
+  return n ? static_cast<double>(ok) / n : std::nan("");
 }
 
 bool stimulus_match(const std::string& kind, const std::string& stim) {
@@ -153,6 +183,7 @@ double measure(const LessonLog& run, const scenario::Measurement& m, nlohmann::j
     if (sp.actions_only()) extra[m.name() + "_any"] = windows ? static_cast<double>(any_responses) / windows : 0.0;
     return windows ? static_cast<double>(responses) / windows : 0.0;
   }
+  if (m.has_reach()) return measure_reach(tr, m, phase, extra);
   if (m.has_count()) {
     const auto& w = m.count().what();
     if (w == "rewards" || w == "presentations") {
@@ -181,6 +212,7 @@ double measure(const LessonLog& run, const scenario::Measurement& m, nlohmann::j
       return n;
     }
     if (w == "mover_models") return static_cast<double>(reg.movers.size());
+    if (w == "transformers") return static_cast<double>(reg.transformers.size());
     // precision / recall against Table 7.1
     int right = 0, expected = 0;
     for (const auto& g : groups_of(run.s)) {

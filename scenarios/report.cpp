@@ -52,6 +52,27 @@ std::string html_cell(const nlohmann::json& v) {
   return html_escape(v.dump());
 }
 
+// The transformers (§5.3.5) a lesson left: what each predicts from what, the fit (π, the
+// classifier's prior P(T); σ per y axis; the EM's gain over the background), and the
+// controller its VEL.out drives; modellers without one, with where they stand.
+void write_transformers(std::ostream& f, const nlohmann::json& result) {
+  if (!result.contains("transformers") || result["transformers"].empty()) return;
+  f << "<h2>transformers</h2><table><tr><th>module</th><th>predicts y from x</th><th>approximator</th>"
+       "<th>&pi; = P(T)</th><th>&sigma; per y axis</th><th>fit gain (nats/sample)</th><th>held-out gain</th>"
+       "<th>version</th><th>controller</th></tr>";
+  auto get = [](const nlohmann::json& j, const char* k) { return j.contains(k) ? html_cell(j[k]) : std::string("–"); };
+  for (const auto& t : result["transformers"]) {
+    const bool modeller = t.contains("modeller");
+    f << "<tr><td>" << html_escape(t[modeller ? "modeller" : "name"].get<std::string>())
+      << (modeller ? (t.value("gave_up", false) ? " (gave up)" : " (no model yet)") : "") << "</td><td>"
+      << html_escape(t["y"].get<std::string>()) << " from " << html_escape(t["x"].get<std::string>()) << "</td><td>"
+      << get(t, "approximator") << "</td><td class=n>" << get(t, "share") << "</td><td class=n>" << get(t, "noise_sd")
+      << "</td><td class=n>" << get(t, "gain_nats") << "</td><td class=n>" << get(t, "held_out_gain_nats")
+      << "</td><td class=n>" << get(t, "version") << "</td><td>" << get(t, "controller") << "</td></tr>";
+  }
+  f << "</table>\n";
+}
+
 }  // namespace
 
 void write_report(const scenario::Scenario& s, const ModelRegistry& reg, const nlohmann::json& result,
@@ -131,7 +152,9 @@ void write_report(const scenario::Scenario& s, const ModelRegistry& reg, const n
     << ", robot time " << result["robot_time_s"].get<double>() << " s</p>\n<h2>measurements</h2><table><tr><th>measurement</th><th>value</th></tr>";
   for (auto it = result["measurements"].begin(); it != result["measurements"].end(); ++it)
     f << "<tr><td>" << html_escape(it.key()) << "</td><td>" << html_cell(*it) << "</td></tr>";
-  f << "</table>\n<h2>figures</h2>\n";
+  f << "</table>\n";
+  write_transformers(f, result);
+  f << "<h2>figures</h2>\n";
   for (const auto& [file, cap] : figs) f << "<figure><img src='" << file << "'><figcaption>" << html_escape(cap) << "</figcaption></figure>\n";
   f << "<h2>learning events</h2><table><tr><th>robot time (s)</th><th>what</th><th>module</th><th>detail</th></tr>";
   for (const auto& e : result["events"])

@@ -142,11 +142,25 @@ BodyPorts plan_cog(actors::Plan& p, const RobotConfig& c, const Params& params) 
     b.visual = "eye/vision:STATE.features";
     b.visual_dim = 6;
     b.streams["tracker"] = "eye/vision:STATE.tracker";
+    b.gaze = "eye/vision:STATE.tracker";
   }
   return b;
 }
 
 Params body_params(const RobotConfig& c) { return module_params(c, "body"); }
+
+// The proto-transform-modeller of a robot with eyes: x the arm's joints, y the tracker's
+// gaze and distance (eye/vision:STATE.tracker: pan, tilt in the shoulder frame, rad; the
+// vergence distance, m); its modellers fit the tight kinematic chain whose body plan is
+// the right arm's joint axes in cog.xml (each in its parent link's frame: r_sh_a, r_sh_b,
+// r_sh_c, r_elbow, r_wr_a, r_wr_b), observed as gaze and distance.
+Params transform_params(const BodyPorts& b) {
+  return {{"xs", b.arm},
+          {"ys", b.gaze},
+          {"child.approximator", "kinematic"},
+          {"child.axes", "0 -1 0;-1 0 0;0 0 1;0 -1 0;0 -1 0;0 0 1"},
+          {"child.output", "gaze_distance"}};
+}
 
 }  // namespace
 
@@ -206,6 +220,11 @@ RobotPlan plan_robot(const RobotConfig& c) {
   if (!stimuli.empty()) {
     p.spawn("pamet/proto-trigger-modeller", "proto-trigger-modeller", module_params(c, "proto-trigger-modeller", reward));
     protos.push_back("proto-trigger-modeller");
+  }
+  if (!body.gaze.empty()) {  // the transform pathway: the arm against where the eyes look (§5.3.5)
+    p.spawn("pamet/proto-transform-modeller", "proto-transform-modeller",
+            module_params(c, "proto-transform-modeller", transform_params(body)));
+    protos.push_back("proto-transform-modeller");
   }
   p.connect(body.tactile, "emo/happy:STATE.tactile");
   for (const auto& m : protos) p.connect("age:STATE.age", m + ":STATE.age");

@@ -8,7 +8,8 @@
 //            "kinematic": pamet's stand-in (pamet/kinematic-body, which also relays the
 //            trainer's touch and what it shows as its senses)
 //   learner  age, emo/happy, the movers per group and the four proto-modules (which spawn
-//            the rest at run time through the node's control plane)
+//            the rest at run time through the node's control plane); with vision also the
+//            proto-transform-modeller (the arm × the tracker's gaze, §5.3.5)
 //   trainer  with a lesson: the `trainer` module playing it (scenarios/trainer_module.hpp)
 // Placement (racks): the trainer on the Cog body acts through the node's SimWorld, so it
 // is placed beside sim/world, as the glue is (the node refuses it elsewhere).
@@ -34,6 +35,7 @@ struct BodyPorts {
   std::string tactile;           ///< outport: six tactile channels, 0..1
   std::string visual;            ///< outport: the visual feature vector ("" without vision)
   std::size_t visual_dim = 0;    ///< its length
+  std::string gaze;              ///< outport: where the eyes look (pan, tilt rad; distance m), "" without vision
   std::map<std::string, std::string> mover_params;   ///< what the movers need on this body (velocity_scale)
   std::map<std::string, std::string> reward_params;  ///< the modellers' reward conditioning here (rise_threshold)
   std::map<std::string, std::string> streams;        ///< more outports worth recording, by name (torso, tracker)

@@ -3,7 +3,10 @@
 // by a grab of the arm, toys carried into view), and refusals.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+
+#include "devices/trainer.hpp"
 
 #include "common/check.hpp"
 #include "meso/modules/testing_kinds.hpp"
@@ -143,6 +146,45 @@ TEST(CogBody, PresentationsAreInViewAfterTheCarryAndDoNotOverlap) {
   EXPECT_GE(seen, now + 1.0);
   EXPECT_LE(seen, now + 1.6);
   EXPECT_TRUE(std::isnan(r.body.effector->present("green_tube", now + 1.5, 2.0, now)));
+}
+
+// Issue 14's trainer: every toy of the room can be shown on Cog; held at a random place
+// in reach the toy is within the arm's reach of the right shoulder, ahead of the head, at a
+// new place each time, and the hand's distance to it is the simulation's; a fixed place
+// out of reach is refused and nothing is shown.
+TEST(CogBody, ToysAreHeldAtNewPlacesInReach) {
+  Rig r;
+  scenario::Place in_reach;
+  in_reach.set_in_reach(true);
+  std::vector<std::array<double, 3>> places;
+  for (const char* toy : {"red_ball", "green_tube", "yellow_block", "purple_cube"}) {
+    const double now = r.rt.now();
+    const double seen = r.body.effector->present_at(toy, in_reach, now + 0.2, 1.0, now);
+    ASSERT_TRUE(std::isfinite(seen)) << toy;
+    r.rt.advance(seen - now + 0.5);  // held
+    std::array<double, 3> at{}, shoulder{};
+    double hand = 0;
+    {
+      auto lock = r.body.world->lock();
+      const auto& sim = r.body.world->sim();
+      const double* p = sim.data->xpos + 3 * devices::require_id(sim, mjOBJ_BODY, toy);
+      at = {p[0], p[1], p[2]};
+      shoulder = devices::right_shoulder(sim);
+      hand = devices::palm_distance(sim, toy);
+    }
+    const double from_shoulder = std::hypot(at[0] - shoulder[0], at[1] - shoulder[1], at[2] - shoulder[2]);
+    EXPECT_LE(from_shoulder, devices::kArmReachM + 0.02) << toy;  // the carry's weld lags a little
+    EXPECT_NEAR(r.body.effector->hand_distance(toy), hand, 0.01) << toy;
+    for (const auto& q : places) EXPECT_GT(std::hypot(at[0] - q[0], at[1] - q[1], at[2] - q[2]), 0.01) << "a new place";
+    places.push_back(at);
+    r.rt.advance(1.5);  // taken back
+  }
+  scenario::Place far;
+  far.set_distance_m(1.5);
+  const double now = r.rt.now();
+  EXPECT_TRUE(std::isnan(r.body.effector->present_at("red_ball", far, now + 0.2, 1.0, now)));
+  EXPECT_TRUE(std::isnan(r.body.effector->present("cat", now + 0.2, 1.0, now)));
+  EXPECT_THROW(r.body.effector->hand_distance("cat"), InputError);
 }
 
 TEST(CogBody, BadRequestsAreRefused) {

@@ -50,7 +50,7 @@ void use_cog_joints(google::protobuf::Message& m) {
 }
 
 const char* kModules[] = {"movers", "movers/arm", "movers/hand", "body", "proto-mover-modeller", "proto-controller",
-                          "proto-action-modeller", "proto-trigger-modeller", "age"};
+                          "proto-action-modeller", "proto-trigger-modeller", "proto-transform-modeller", "age"};
 
 }  // namespace
 
@@ -74,8 +74,26 @@ std::vector<double> object_features(const std::string& object) {
   if (object == "none" || object.empty() || touch_cue_channel(object) >= 0) return {0, 0, 0, 0};
   if (object == "red_ball") return {0.9, 0.1, 0.1, 0.5};
   if (object == "green_tube") return {0.1, 0.9, 0.8, 0.4};
-  COG_REQUIRE(false, "unknown object '" << object << "' (red_ball, green_tube, tap:<channel>, none)");
+  if (object == "yellow_block") return {0.8, 0.8, 0.3, 0.45};
+  if (object == "purple_cube") return {0.6, 0.1, 0.1, 0.4};
+  COG_REQUIRE(false, "unknown object '" << object
+                                        << "' (red_ball, green_tube, yellow_block, purple_cube, tap:<channel>, none)");
   return {};
+}
+
+void validate_place(const scenario::Place& p, const std::string& where) {
+  if (p.in_reach()) return;
+  COG_REQUIRE(std::isfinite(p.pan()) && std::fabs(p.pan()) <= M_PI, where << ": place pan must be in [-pi, pi] rad");
+  COG_REQUIRE(std::isfinite(p.tilt()) && std::fabs(p.tilt()) <= M_PI / 2, where << ": place tilt must be in [-pi/2, pi/2] rad");
+  COG_REQUIRE(std::isfinite(p.distance_m()) && p.distance_m() >= 0.1 && p.distance_m() <= 3,
+              where << ": place distance_m must be in [0.1, 3] m, got " << p.distance_m());
+  // head_center's frame: x forward, y left, z up; the right shoulder at rest (cog.xml).
+  const double d = p.distance_m(), x = d * std::cos(p.tilt()) * std::cos(p.pan()),
+               y = d * std::cos(p.tilt()) * std::sin(p.pan()), z = d * std::sin(p.tilt());
+  const double from_shoulder = std::sqrt(std::pow(x + 0.10, 2) + std::pow(y + 0.22, 2) + std::pow(z + 0.22, 2));
+  COG_REQUIRE(from_shoulder <= kArmReachM, where << ": place (pan " << p.pan() << ", tilt " << p.tilt() << ", "
+                                                 << d << " m) is out of the right arm's reach (" << from_shoulder
+                                                 << " m from the shoulder, reach " << kArmReachM << " m)");
 }
 
 void validate(const Scenario& s) {
@@ -123,6 +141,10 @@ void validate(const Scenario& s) {
                     where << ": stretch_rad needs after_action and posture_end");
       } else if (r.has_present()) {
         object_features(r.present().object());
+        if (r.present().has_place()) {
+          COG_REQUIRE(touch_cue_channel(r.present().object()) < 0, where << ": a touch cue has no place");
+          validate_place(r.present().place(), where);
+        }
         COG_REQUIRE(r.present().when() != scenario::PresentObject::PERIODIC || r.present().period_s() > 0,
                     where << ": a periodic presentation needs period_s > 0");
       } else if (r.has_periodic_touch()) {
@@ -144,7 +166,8 @@ void validate(const Scenario& s) {
     else if (m.has_actors_near()) validate_posture(m.actors_near().posture(), "measurement " + m.name());
     else if (m.has_count()) {
       static const std::set<std::string> ok{"rewards", "presentations", "controllers", "actors", "triggers",
-                                            "trigger_firings", "mover_models", "mover_precision", "mover_recall"};
+                                            "trigger_firings", "mover_models", "mover_precision", "mover_recall",
+                                            "transformers"};
       COG_REQUIRE(ok.count(m.count().what()), "measurement " << m.name() << ": unknown count '" << m.count().what() << "'");
     } else if (m.has_mover_r2()) {
       COG_REQUIRE(m.mover_r2().state() == "arm" || m.mover_r2().state() == "hand", "measurement " << m.name() << ": state arm or hand");
@@ -153,6 +176,12 @@ void validate(const Scenario& s) {
       for (const auto& o : m.pooled().of())
         COG_REQUIRE(follows.count(o), "measurement " << m.name() << ": pooled's '" << o
                                                        << "' is not a follows measurement named before it");
+    } else if (m.has_reach()) {
+      object_features(m.reach().object());
+      COG_REQUIRE(!m.reach().object().empty() && m.reach().object() != "none" && touch_cue_channel(m.reach().object()) < 0,
+                  "measurement " << m.name() << ": reach needs a toy");
+      COG_REQUIRE(std::isfinite(m.reach().within_m()) && m.reach().within_m() >= 0,
+                  "measurement " << m.name() << ": within_m must be >= 0");
     } else if (!m.has_goal_shift() && !m.has_onsets()) {
       COG_REQUIRE(false, "measurement " << m.name() << ": no kind");
     }

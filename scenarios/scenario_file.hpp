@@ -37,6 +37,13 @@ int touch_cue_channel(const std::string& object);
 /// throws cog::InputError for an unknown one ("none" = nothing in view).
 std::vector<double> object_features(const std::string& object);
 
+/// The right arm's reach from its shoulder (m): upper arm 0.28 + forearm 0.26 + palm 0.04 (cog.xml).
+inline constexpr double kArmReachM = 0.58;
+/// Throws cog::InputError unless a Place is usable: in_reach, or a fixed place with a
+/// finite pan in [−π, π], tilt in [−π/2, π/2], distance in [0.1, 3] m within kArmReachM of
+/// the right shoulder (with the head at rest).
+void validate_place(const scenario::Place& p, const std::string& where);
+
 /// The source tree's scenarios folder ($COG_SOURCE_DIR/scenarios, else the compiled-in path).
 std::string scenarios_dir();
 

@@ -6,10 +6,12 @@
 
 #include "common/check.hpp"
 #include "devices/vocabulary.hpp"
+#include "scenarios/scenario_file.hpp"
 
 namespace cog::pamet {
 
-SimEffector::SimEffector(std::shared_ptr<devices::SimWorld> world, Params p) : world_(std::move(world)), p_(p) {
+SimEffector::SimEffector(std::shared_ptr<devices::SimWorld> world, Params p)
+    : rng_(Rng::for_module(p.seed, "trainer.places")), world_(std::move(world)), p_(p) {
   COG_REQUIRE(world_ != nullptr, "SimEffector needs a SimWorld");
 }
 
@@ -54,6 +56,60 @@ double SimEffector::present(const std::string& object, double from, double durat
     ++refused_;
     return std::nan("");
   }
+}
+
+bool SimEffector::random_place(std::array<double, 3>& world) {
+  const auto& sim = world_->sim();
+  const double* c = sim.data->site_xpos + 3 * sim.head_center_site_id;
+  const double* R = sim.data->site_xmat + 9 * sim.head_center_site_id;
+  for (int tries = 0; tries < 200; ++tries) {
+    std::array<double, 6> q{};
+    for (std::size_t j = 0; j < 6; ++j) {
+      const auto r = devices::joint_range(sim, devices::kTorqueJoints[j]);
+      const double mid = 0.5 * (r[0] + r[1]), half = 0.5 * (r[1] - r[0]);
+      q[j] = j < 4 ? rng_.uniform(mid - 0.7 * half, mid + 0.7 * half) : mid;  // the wrist at its middle
+    }
+    world = devices::palm_at(world_->trainer(), sim, q);
+    double local[3] = {0, 0, 0};  // in head_center's frame (x forward)
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) local[k] += R[3 * r + k] * (world[r] - c[r]);
+    const double n = std::sqrt(local[0] * local[0] + local[1] * local[1] + local[2] * local[2]);
+    if (local[0] >= 0.15 && local[0] >= n * std::cos(50.0 * M_PI / 180.0)) return true;
+  }
+  return false;
+}
+
+double SimEffector::present_at(const std::string& object, const scenario::Place& place, double from, double duration_s,
+                               double now) {
+  if (!place.in_reach()) {
+    auto lock = world_->lock();
+    try {
+      validate_place(place, "present_at");  // a fixed place out of the arm's reach is refused
+      const double t0 = sim_start(std::max(from, now));
+      devices::present_object(world_->trainer(), world_->sim(), object, t0, place.pan(), place.tilt(),
+                              place.distance_m(), p_.move_s, duration_s);
+      return t0 + p_.move_s + world_->robot_t0();
+    } catch (const InputError&) {
+      ++refused_;
+      return std::nan("");
+    }
+  }
+  auto lock = world_->lock();
+  try {
+    std::array<double, 3> at{};
+    COG_REQUIRE(random_place(at), "no place in reach ahead of the head");
+    const double t0 = sim_start(std::max(from, now));
+    devices::present_object_at(world_->trainer(), world_->sim(), object, t0, at, p_.move_s, duration_s);
+    return t0 + p_.move_s + world_->robot_t0();
+  } catch (const InputError&) {
+    ++refused_;
+    return std::nan("");
+  }
+}
+
+double SimEffector::hand_distance(const std::string& object) {
+  auto lock = world_->lock();
+  return devices::palm_distance(world_->sim(), object);
 }
 
 bool SimEffector::guide(const std::vector<double>& target, double move_s, double hold_s, double now) {

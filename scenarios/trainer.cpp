@@ -74,18 +74,26 @@ bool ScenarioTrainer::touch(const scenario::Touch& tc, bool reward, double now) 
     for (int i = 0; i < phase_.rules_size(); ++i) {
       const auto& r = phase_.rules(i);
       if (r.has_present() && r.present().when() == scenario::PresentObject::WITH_REWARD)
-        present(r.present().object(), now + r.present().delay_s(), r.present().duration_s(), now);
+        present(r.present(), now + r.present().delay_s(), now);
     }
   return true;
 }
 
-void ScenarioTrainer::present(const std::string& object, double from, double duration, double now) {
-  duration = duration > 0 ? duration : 1.5;
+void ScenarioTrainer::present(const scenario::PresentObject& p, double from, double now) {
+  const auto& object = p.object();
+  const double duration = p.duration_s() > 0 ? p.duration_s() : 1.5;
   if (effector_ && touch_cue_channel(object) < 0) {
-    from = effector_->present(object, from, duration, now);
+    from = p.has_place() ? effector_->present_at(object, p.place(), from, duration, now)
+                         : effector_->present(object, from, duration, now);
     if (!std::isfinite(from)) return;
   }
-  showing_.push_back({object, from, from + duration, false});
+  Showing s{object, from, from + duration, false};
+  if (p.has_place() && touch_cue_channel(object) < 0) {
+    s.reach = static_cast<int>(reaches.size());
+    s.next_sample = from;
+    reaches.push_back({object, index_, from, from + duration, {}});
+  }
+  showing_.push_back(s);
 }
 
 bool ScenarioTrainer::shown_within(const std::string& object, double t, double window_s) const {
@@ -203,15 +211,15 @@ TrainerOutput ScenarioTrainer::step(const TrainerInput& in) {
           case scenario::PresentObject::PERIODIC:
             if (p.period_s() > 0 && t >= next_periodic_[i]) {
               const double j = p.jitter_s() > 0 ? rng_.uniform(-p.jitter_s(), p.jitter_s()) : 0.0;
-              present(p.object(), t + std::max(0.0, j + p.jitter_s()), p.duration_s(), t);
+              present(p, t + std::max(0.0, j + p.jitter_s()), t);
               next_periodic_[i] += p.period_s();
             }
             break;
           case scenario::PresentObject::ACTION_ONSET:
-            if (onset) present(p.object(), t + p.delay_s(), p.duration_s(), t);
+            if (onset) present(p, t + p.delay_s(), t);
             break;
           case scenario::PresentObject::ACTION_END:
-            if (end) present(p.object(), t + p.delay_s(), p.duration_s(), t);
+            if (end) present(p, t + p.delay_s(), t);
             break;
           default:
             break;
@@ -242,6 +250,11 @@ TrainerOutput ScenarioTrainer::step(const TrainerInput& in) {
         continue;
       }
       out.visual = object_features(s.object);
+      if (s.reach >= 0 && effector_ && t >= s.next_sample) {  // where the hand is, against the truth
+        const double d = effector_->hand_distance(s.object);
+        if (std::isfinite(d)) reaches[static_cast<std::size_t>(s.reach)].distance.emplace_back(t, d);
+        s.next_sample = t + 0.1;
+      }
       if (!s.logged) {
         events.push_back({t, "present:" + s.object, index_});
         s.logged = true;

@@ -1,6 +1,7 @@
 #pragma once
 // The scenario trainer: plays a phase's rules against the robot (touch, guiding hand,
 // objects shown) and logs what it did and what the arm did, for the measurements.
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -63,6 +64,19 @@ class TrainerEffector {
   /// Takes the arm's joints to `target` (6, rad) over move_s and holds hold_s; false when
   /// refused.
   virtual bool guide(const std::vector<double>& target, double move_s, double hold_s, double now) = 0;
+  /// present() with the toy held at `place` (scenario.proto's Place); a body without
+  /// places (the default) shows it as present() does.
+  virtual double present_at(const std::string& object, const scenario::Place& place, double from, double duration_s,
+                            double now) {
+    (void)place;
+    return present(object, from, duration_s, now);
+  }
+  /// The right palm's centre to the toy's centre now (m, ground truth); NaN where the
+  /// body cannot say (the default).
+  virtual double hand_distance(const std::string& object) {
+    (void)object;
+    return std::nan("");
+  }
 };
 
 /// Plays a phase's rules. It reads which actors exist and which are active from `reg` (the
@@ -82,11 +96,16 @@ class ScenarioTrainer {
   /// Per actor: its first goal (full state) and group, for GoalShift.
   struct Goal { std::string group; std::vector<double> first, last; double last_t = 0; std::uint64_t version = 0; };
   std::map<std::string, Goal> goals;
+  /// Per showing held at a Place: the right palm's distance from the toy (m) at 10 Hz
+  /// while it was in view, as the effector measured it (ground truth; none on the stand-in).
+  struct ReachLog { std::string object; int phase = 0; double from = 0, until = 0;
+                    std::vector<std::pair<double, double>> distance; };
+  std::vector<ReachLog> reaches;
 
  private:
   struct Touching { std::vector<std::size_t> channels; double level, until; };
   bool touch(const scenario::Touch& t, bool reward, double now);
-  void present(const std::string& object, double from, double duration, double now);
+  void present(const scenario::PresentObject& p, double from, double now);
   /// Whether object came into view in (t − window_s, t] (window_s <= 0: 5 s).
   bool shown_within(const std::string& object, double t, double window_s) const;
   Rng rng_;
@@ -95,7 +114,7 @@ class ScenarioTrainer {
   int index_ = -1;
   double start_ = 0, duration_ = 1;
   std::vector<Touching> touching_;
-  struct Showing { std::string object; double from, until; bool logged; };
+  struct Showing { std::string object; double from, until; bool logged; int reach = -1; double next_sample = 0; };
   std::vector<Showing> showing_;
   std::vector<double> next_periodic_;  // per rule
   double cooldown_until_ = 0;

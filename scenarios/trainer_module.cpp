@@ -141,6 +141,7 @@ class TrainerBody : public Body {
     }
     lesson_->observe(registry_of(r, nullptr, &cache_), ctx.now());
     watch_new_actors(ctx);
+    wire_reach_goals(ctx);
     if (tag == kFinalRead) finish(ctx);
   }
 
@@ -154,7 +155,9 @@ class TrainerBody : public Body {
       ctx.set_status("waiting for sim/world to make the simulated body");
       return false;
     }
-    lesson_->set_effector(std::make_shared<SimEffector>(world, effector_params(hands_)));
+    auto ep = effector_params(hands_);
+    ep.seed = c_.seed;  // the random places in reach
+    lesson_->set_effector(std::make_shared<SimEffector>(world, ep));
     hands_on_ = true;
     return true;
   }
@@ -163,6 +166,24 @@ class TrainerBody : public Body {
     for (const auto& [name, a] : lesson_->registry().actors)
       if (!a.expired && watched_.insert(name).second)
         ctx.control(actors::connect_request(name + ":AOUT.active", ctx.spec().name() + ":ACT.actors"), kConnect);
+  }
+  // Phase.reach_where_looking: each transformer's y (what the robot looks at) is its
+  // STATE.goal through the phase; the connections go when such a phase is over.
+  void wire_reach_goals(BodyContext& ctx) {
+    const int ph = lesson_->phase();
+    const bool on = ph >= 0 && !lesson_->done() && lesson_->scenario().phases(ph).reach_where_looking();
+    if (on) {
+      for (const auto& [name, t] : lesson_->registry().transformers)
+        if (!t.y_ref.empty() && goal_wired_.emplace(t.y_ref, name + ":STATE.goal").second)
+          ctx.control(actors::connect_request(t.y_ref, name + ":STATE.goal"), kConnect);
+      return;
+    }
+    for (const auto& [src, dst] : goal_wired_) {
+      auto req = actors::connect_request(src, dst);
+      req.set_op(msg::ControlRequest::DISCONNECT);
+      ctx.control(req, kConnect);
+    }
+    goal_wired_.clear();
   }
   void finish(BodyContext& ctx) {
     auto result = lesson_->result(ctx.now());
@@ -181,6 +202,7 @@ class TrainerBody : public Body {
   TrainerConfig c_;
   std::unique_ptr<Lesson> lesson_;
   std::set<std::string> watched_;
+  std::set<std::pair<std::string, std::string>> goal_wired_;  // (y, transformer:STATE.goal) connected
   RecordCache cache_;
   std::map<std::string, std::string> hands_;  // SimEffector's settings (Cog)
   bool hands_on_ = false;

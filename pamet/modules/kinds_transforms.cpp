@@ -318,9 +318,14 @@ class TransformerBody : public Body {
   }
   void on_tick(BodyContext& ctx) override {
     std::vector<double> g;
-    if (have_x_ && fresh_values(ctx, goal_, goal_s_, g)) {
-      if (g.size() != dy_) {
-        refuse(ctx, "a goal of " + std::to_string(g.size()) + " values, y has " + std::to_string(dy_));
+    double tg = 0;
+    const bool fresh = actors::payload_values(ctx.latest(goal_), tg, g) && !g.empty() && tg >= ctx.now() - goal_s_;
+    if (have_x_ && fresh) {
+      const bool finite = std::all_of(g.begin(), g.end(), [](double v) { return std::isfinite(v); });
+      if (g.size() != dy_ || !finite) {
+        if (tg != refused_goal_t_)  // once per goal sent
+          refuse(ctx, "a goal of " + std::to_string(g.size()) + " values (or not finite), y has " + std::to_string(dy_));
+        refused_goal_t_ = tg;
       } else {
         ctx.emit(vel_out_, velocity_drive(ctx.now(), velocity_toward(cp_, rec_.model.f, x_, g)));
         ++commands_;
@@ -395,7 +400,7 @@ class TransformerBody : public Body {
   std::size_t dx_ = 0, dy_ = 0;
   std::vector<double> x_;
   bool have_x_ = false;
-  double tracking_ = 0;
+  double tracking_ = 0, refused_goal_t_ = -1;
   long commands_ = 0, refused_ = 0, ticks_ = 0;
   std::string last_refusal_;
   Requests req_;

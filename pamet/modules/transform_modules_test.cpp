@@ -404,6 +404,16 @@ TEST(TransformModules, ATransformerRefusesBadInputAndChangesNothing) {
   const auto want = hand_px({0.2, 1.0});
   EXPECT_NEAR(f.seen->last["probe:0"][0], want[0], 0.5);
   EXPECT_NEAR(f.seen->last["probe:0"][1], want[1], 0.5);
+  // A goal that is not finite, or of y's size + 1: refused, counted, no joint velocity.
+  const long refused_before = f.seen->count["probe:2"];
+  f.ok(f.rt.spawn("test/emit", "gnan", {{"v", "nan,40"}, {"from", "3.6"}, {"until", "4.2"}}));
+  f.ok(f.rt.spawn("test/emit", "g3", {{"v", "40,40,1"}, {"from", "4.3"}, {"until", "4.9"}}));
+  f.ok(f.rt.connect("gnan:OUT", "_XFM/test:STATE.goal"));
+  r = f.rt.connect("g3:OUT", "_XFM/test:STATE.goal");  // Vector (open) into Vector[2]: the body refuses it
+  f.rt.advance(2.5, 0.005);
+  EXPECT_EQ(f.seen->count["probe:2"], refused_before) << "no VEL.out for a bad goal";
+  st = status_of(f.rt, "_XFM/test");
+  EXPECT_NE(st.find("a goal of"), std::string::npos) << st;
   // Its model is unchanged by all of it.
   EXPECT_EQ(to_bytes(*read_registry(f.rt).transformers.at("_XFM/test").model), to_bytes(transform_em_state_from_bytes(from_hex(hex))));
 }

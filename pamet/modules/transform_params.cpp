@@ -98,8 +98,12 @@ Approximator approximator_of(const msg::ModuleSpec& s) {
     p.axes.push_back(a);
   }
   const auto out = param_string(s, "output", "pixels");
-  COG_REQUIRE(out == "pixels" || out == "gaze" || out == "point", s.name() << ": output is pixels, gaze or point, got '" << out << "'");
-  p.output = out == "pixels" ? KinematicOutput::kPixels : out == "gaze" ? KinematicOutput::kGaze : KinematicOutput::kPoint;
+  COG_REQUIRE(out == "pixels" || out == "gaze" || out == "point" || out == "gaze_distance",
+              s.name() << ": output is pixels, gaze, point or gaze_distance, got '" << out << "'");
+  p.output = out == "pixels" ? KinematicOutput::kPixels
+             : out == "gaze" ? KinematicOutput::kGaze
+             : out == "point" ? KinematicOutput::kPoint
+                              : KinematicOutput::kGazeDistance;
   p.cx = param_double(s, "cx", p.cx);
   p.cy = param_double(s, "cy", p.cy);
   p.focal_start_px = param_double(s, "focal_px", p.focal_start_px);
