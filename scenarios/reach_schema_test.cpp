@@ -202,6 +202,16 @@ TEST(ReachSchema, EveryRobotWithEyesHasTheProtoTransformModeller) {
   for (const auto& k : with.plan.connections)
     aged = aged || (k.src_module() == "age" && k.dst_module() == "proto-transform-modeller");
   EXPECT_TRUE(aged);
+  // A lesson may weigh what the eyes attend to (body.w_vividness, body.w_motion); bad weights are refused.
+  c.params["body.w_motion"] = "4";
+  for (const auto& mod : plan_robot(c).plan.modules)
+    if (mod.name() == "eye/vision") {
+      EXPECT_EQ(std::stod(mod.params().at("w_motion")), 4.0);
+      EXPECT_EQ(std::stod(mod.params().at("w_vividness")), 2.0);
+    }
+  c.params["body.w_motion"] = "-1";
+  EXPECT_THROW(plan_robot(c), InputError);
+  c.params.erase("body.w_motion");
   c.vision = false;
   EXPECT_EQ(find(plan_robot(c)), nullptr) << "no eyes, no y to relate the arm to";
   c.body = kKinematicBody;

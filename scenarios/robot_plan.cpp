@@ -52,16 +52,19 @@ BodyPorts plan_kinematic(actors::Plan& p, const Params& params) {
 }
 
 // eye/vision on the wide cameras, head/control turning the head and eyes to its target;
-// w_skin is eye/vision's skin weight (attention to skin-toned things).
-void plan_vision(actors::Plan& p, double w_skin) {
-  COG_REQUIRE(w_skin >= 0, "robot body: w_skin must be >= 0");
+// w_skin, w_vividness, w_motion are eye/vision's attention weights (skin-toned, vivid and
+// moving things).
+void plan_vision(actors::Plan& p, double w_skin, double w_vividness, double w_motion) {
+  COG_REQUIRE(w_skin >= 0 && w_vividness >= 0 && w_motion >= 0, "robot body: w_skin, w_vividness and w_motion must be >= 0");
+  // (w_motion's default 2 is perception's AttentionParams', the thesis favouring motion)
   // perception's closed-loop settings for the rendered room (rendered_experiments.cpp):
   // the floor and table are large uniform areas the tracker would otherwise sit on.
   // latency: the pipeline runs on eye/vision's own thread, its results 10 ms after the
   // frame arrives (the second core draws and sees while the first steps the physics).
   p.spawn("eye/vision", "eye/vision",
           {{"switch_ratio", "0.8"}, {"min_patch_std", "6"}, {"max_relative_error", "0.8"},
-           {"acquire_still_frames", "2"}, {"w_vividness", "2"}, {"w_skin", num(w_skin)},
+           {"acquire_still_frames", "2"}, {"w_vividness", num(w_vividness)}, {"w_skin", num(w_skin)},
+           {"w_motion", num(w_motion)},
            {"latency", "0.01"}});
   p.spawn("head/control", "head/control");
   for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{
@@ -79,7 +82,7 @@ void plan_vision(actors::Plan& p, double w_skin) {
 const std::vector<std::string>& cog_body_params() {
   static const std::vector<std::string> known = {"complex", "torso_k", "hold_return", "p_avail", "torso_p_avail",
                                                  "squeeze_n", "distance_m", "tilt", "rise_threshold", "tap_s",
-                                                 "table_x", "w_skin"};
+                                                 "table_x", "w_skin", "w_vividness", "w_motion"};
   return known;
 }
 
@@ -138,7 +141,7 @@ BodyPorts plan_cog(actors::Plan& p, const RobotConfig& c, const Params& params) 
   // to 0.01); 1 ms ticks keep every loop at its rate.
   b.tick_s = 0.001;
   if (c.vision) {
-    plan_vision(p, number(params, "w_skin", 1.0));
+    plan_vision(p, number(params, "w_skin", 1.0), number(params, "w_vividness", 2.0), number(params, "w_motion", 2.0));
     b.visual = "eye/vision:STATE.features";
     b.visual_dim = 6;
     b.streams["tracker"] = "eye/vision:STATE.tracker";

@@ -133,7 +133,11 @@ nlohmann::json run_scenario(const Scenario& file, const ScenarioOptions& o) {
       *o.progress << "\r[" << s.name() << "] robot time " << static_cast<long>(rt.now()) << " s, phase "
                   << pr.value("phase_name", std::string(s.phases(0).name())) << ", learned " << reg.movers.size()
                   << " mover models, " << reg.controllers.size() << " controllers, " << reg.actors.size() << " actors, "
-                  << reg.triggers.size() << " triggers   " << std::flush;
+                  << reg.triggers.size() << " triggers";
+      if (!reg.transform_diag.empty()) *o.progress << ", " << reg.transformers.size() << " transformers";
+      for (const auto& [n, d] : reg.transform_diag)  // how each transform modeller's EM stands
+        *o.progress << " (" << d.batches << " EM batches, share " << d.share << ", held-out gain " << d.held_out_gain << ")";
+      *o.progress << "   " << std::flush;
       next_progress = rt.now() + total / 20;
     }
   }
