@@ -11,7 +11,10 @@
 #include <iterator>
 
 #include "common/check.hpp"
+#include "pamet/serialize.hpp"
+#include "pamet/transform_fixtures.hpp"
 #include "scenarios/lesson.hpp"
+#include "scenarios/runner.hpp"
 #include "scenarios/measure.hpp"
 #include "scenarios/report.hpp"
 #include "scenarios/robot_plan.hpp"
@@ -182,6 +185,44 @@ TEST(ReachSchema, TransformersAreInTheLessonsResultAndReport) {
   EXPECT_NE(html.find("<h2>transformers</h2>"), std::string::npos);
   EXPECT_NE(html.find("eye/vision:STATE.tracker from motor/msprings:STATE.arm"), std::string::npos);
   EXPECT_NE(html.find("_XFMMod/0x9 (gave up)"), std::string::npos);
+}
+
+// reach_where_looking: through the phase the trainer connects each transformer's y (what
+// the eyes report) to its STATE.goal, and takes the connection away when the phase ends.
+TEST(ReachSchema, TheTrainerWiresWhereTheEyesLookToEachTransformersGoal) {
+  actors::RuntimeOptions o;
+  o.deterministic = true;
+  o.seed = 1;
+  actors::Runtime rt(o, scenario_kinds());
+  ASSERT_TRUE(rt.spawn("signal", "eyes", {{"dim", "2"}, {"shape", "constant"}}).ok());
+  TransformEmState em;
+  em.f = fixtures::cog_arm(KinematicOutput::kPixels);
+  em.share = 0.5;
+  em.noise_var = {1, 1};
+  em.box_lo = {0, 0};
+  em.box_hi = {128, 128};
+  ASSERT_TRUE(rt.spawn("pamet/transformer", "_XFM/0xtest",
+                       {{"model", to_hex(to_bytes(em))}, {"x", "arm:STATE.out"}, {"y", "eyes:STATE.out"}})
+                  .ok());
+  const std::string lesson =
+      "name: \"look\" body: \"kinematic\" phases { name: \"reach\" duration_s: 3 reach_where_looking: true } "
+      "phases { name: \"after\" duration_s: 3 }";
+  ASSERT_TRUE(rt.spawn("trainer", "trainer", {{"lesson", lesson}, {"body", "kinematic"}, {"arm", "arm:STATE.out"},
+                                              {"hand", "hand:STATE.out"}})
+                  .ok());
+  auto wired = [&] {
+    const auto ls = rt.ls();
+    for (const auto& m : ls.modules())
+      if (m.spec().name() == "eyes")
+        for (const auto& c : m.connections())
+          if (c.dst_module() == "_XFM/0xtest" && c.dst_port() == "STATE.goal") return true;
+    return false;
+  };
+  EXPECT_FALSE(wired());
+  rt.advance(2.0, 0.02);
+  EXPECT_TRUE(wired()) << "in the reach phase";
+  rt.advance(2.5, 0.02);
+  EXPECT_FALSE(wired()) << "after it";
 }
 
 TEST(ReachSchema, EveryRobotWithEyesHasTheProtoTransformModeller) {
