@@ -7,7 +7,7 @@
 //                             bootstrap_samples, seed, good_share, good_noise, good_gain;
 //                             approximator=loose|memory|kinematic with ridge (loose),
 //                             sigma, sigmas=a,b,... (memory), axes=x y z;x y z;...,
-//                             output=pixels|gaze|point, cx, cy, focal_px, starts (kinematic)
+//                             output=pixels|gaze|point|gaze_distance, cx, cy, focal_px, starts (kinematic)
 //   transformer               rcond, max_speed, gain (transform_controller.hpp)
 #include <cstddef>
 
