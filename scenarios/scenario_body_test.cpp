@@ -149,7 +149,7 @@ TEST(CogBody, PresentationsAreInViewAfterTheCarryAndDoNotOverlap) {
 }
 
 // Issue 14's trainer: every toy of the room can be shown on Cog; held at a random place
-// in reach the toy is within the arm's reach of the right shoulder, ahead of the head, at a
+// in reach the toy is within the arm's reach of the right shoulder, ahead of the shoulders, at a
 // new place each time, and the hand's distance to it is the simulation's; a fixed place
 // out of reach is refused and nothing is shown.
 TEST(CogBody, ToysAreHeldAtNewPlacesInReach) {

@@ -60,8 +60,10 @@ double SimEffector::present(const std::string& object, double from, double durat
 
 bool SimEffector::random_place(std::array<double, 3>& world) {
   const auto& sim = world_->sim();
+  // Ahead of the head's centre along the torso's forward axis: the head may be turned
+  // anywhere (after whatever the tracker holds), the shoulders face the workspace.
   const double* c = sim.data->site_xpos + 3 * sim.head_center_site_id;
-  const double* R = sim.data->site_xmat + 9 * sim.head_center_site_id;
+  const double* R = sim.data->xmat + 9 * devices::require_id(sim, mjOBJ_BODY, "torso");
   for (int tries = 0; tries < 200; ++tries) {
     std::array<double, 6> q{};
     for (std::size_t j = 0; j < 6; ++j) {
@@ -70,7 +72,7 @@ bool SimEffector::random_place(std::array<double, 3>& world) {
       q[j] = j < 4 ? rng_.uniform(mid - 0.7 * half, mid + 0.7 * half) : mid;  // the wrist at its middle
     }
     world = devices::palm_at(world_->trainer(), sim, q);
-    double local[3] = {0, 0, 0};  // in head_center's frame (x forward)
+    double local[3] = {0, 0, 0};  // from head_center, in the torso's frame (x forward)
     for (int r = 0; r < 3; ++r)
       for (int k = 0; k < 3; ++k) local[k] += R[3 * r + k] * (world[r] - c[r]);
     const double n = std::sqrt(local[0] * local[0] + local[1] * local[1] + local[2] * local[2]);
@@ -97,7 +99,7 @@ double SimEffector::present_at(const std::string& object, const scenario::Place&
   auto lock = world_->lock();
   try {
     std::array<double, 3> at{};
-    COG_REQUIRE(random_place(at), "no place in reach ahead of the head");
+    COG_REQUIRE(random_place(at), "no place in reach ahead of the shoulders");
     const double t0 = sim_start(std::max(from, now));
     devices::present_object_at(world_->trainer(), world_->sim(), object, t0, at, p_.move_s, duration_s);
     return t0 + p_.move_s + world_->robot_t0();

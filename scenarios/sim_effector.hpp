@@ -44,7 +44,7 @@ class SimEffector final : public TrainerEffector {
 
  private:
   double sim_start(double robot_t) const;  // a sim time not in the sim's past
-  bool random_place(std::array<double, 3>& world);  // a place in reach ahead of the head (under the lock)
+  bool random_place(std::array<double, 3>& world);  // a place in reach ahead of the shoulders (under the lock)
   Rng rng_;
   std::shared_ptr<devices::SimWorld> world_;
   Params p_;
