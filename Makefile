@@ -37,7 +37,7 @@ build: configure
 	@cmake --build $(BUILD) -j $(JOBS) $(if $(TESTS),--target $(TESTS))
 
 test: build
-	@cd $(BUILD) && $(if $(SAN),$(CURDIR)/scripts/san-env.sh $(SAN)) ctest --output-on-failure -j $(CTEST_JOBS) \
+	@cd $(BUILD) && $(if $(SAN),$(CURDIR)/scripts/san-env.sh $(SAN)) ctest --output-on-failure -j $(CTEST_JOBS) -LE slow \
 	  --timeout 600 $(if $(TESTS),-R '^($(subst $(space),|,$(strip $(TESTS))))$$')
 
 # deps-bench.sh adds ROS 1 (net_roundtrip_bench's baseline); cmake again to find it.

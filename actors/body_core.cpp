@@ -145,7 +145,8 @@ BodyCore::BodyCore(caf::event_based_actor* host, NodeContextPtr ctx, const msg::
     : host_(host),
       decl_(std::move(decl)),
       incarnation_(incarnation),
-      period_(decl_->rate_hz > 0 ? ctx->clock_duration(1.0 / decl_->rate_hz) : clock_dur{0}),
+      ctx_(ctx),
+      period_s_(decl_->rate_hz > 0 ? 1.0 / decl_->rate_hz : 0.0),
       gen_(incarnation << 32),  // generations of different incarnations never meet
       running_(!suspended) {
   const ModuleKind& kind = ctx->kinds->get(spec.kind());
@@ -158,9 +159,14 @@ BodyCore::BodyCore(caf::event_based_actor* host, NodeContextPtr ctx, const msg::
 
 BodyCore::~BodyCore() = default;
 
+caf::actor_clock::duration_type BodyCore::next_tick_in() const {
+  if (!ctx_->clock.paused()) return ctx_->clock_duration(period_s_);
+  return std::chrono::duration_cast<caf::actor_clock::duration_type>(std::chrono::duration<double>(kPausedPollS));
+}
+
 void BodyCore::start_loop() {
   ++gen_;
-  if (period_.count() > 0) host_->delayed_send(host_, period_, tick_atom::value, gen_);
+  if (period_s_ > 0) host_->delayed_send(host_, next_tick_in(), tick_atom::value, gen_);
 }
 
 void BodyCore::start() {
@@ -186,7 +192,9 @@ void BodyCore::batch(Batch& b) {
 
 void BodyCore::tick(std::uint64_t g) {
   if (g != gen_ || !running_) return;
-  host_->delayed_send(host_, period_, tick_atom::value, g);
+  const bool paused = ctx_->clock.paused();
+  host_->delayed_send(host_, next_tick_in(), tick_atom::value, g);
+  if (paused) return;  // robot time stands still: no step
   run_callback([&] { body_->on_tick(*rt_); });
 }
 

@@ -72,7 +72,11 @@ class BodyCore {
   std::uint64_t incarnation_;
   std::unique_ptr<BodyRuntime> rt_;
   std::unique_ptr<Body> body_;
-  caf::actor_clock::duration_type period_;
+  /// The clock time to the next tick: one period at the robot's current scale, or (paused)
+  /// kPausedPollS of the clock, after which a paused loop looks again.
+  caf::actor_clock::duration_type next_tick_in() const;
+  NodeContextPtr ctx_;
+  double period_s_;  // robot seconds between ticks (0: no loop)
   std::uint64_t gen_;
   bool running_;
 };

@@ -13,6 +13,31 @@ namespace {
 
 using namespace node_impl;
 
+// CLOCK: the robot's time scale and pause at run time (in a deterministic runtime against
+// virtual time); a rack's nodes keep one robot time, so a rack node's is not changed.
+std::string do_clock(node_actor* self, const msg::ControlRequest& req) {
+  auto& st = self->state;
+  const bool change = req.time_scale() != 0 || req.clock_run() != msg::ControlRequest::CLOCK_KEEP;
+  if (change && st.opts.rack)
+    return reply_error("a rack's nodes keep one robot time: the clock of a rack node is not changed at run time");
+  const double wall = st.ctx->clock_s(self->clock().now());
+  auto& clock = st.ctx->clock;
+  try {
+    if (req.time_scale() != 0) clock.set_scale(req.time_scale(), wall);
+  } catch (const InputError& e) {
+    return reply_error(e.what());
+  }
+  if (req.clock_run() == msg::ControlRequest::CLOCK_PAUSE) clock.pause(wall);
+  if (req.clock_run() == msg::ControlRequest::CLOCK_RUN) clock.run(wall);
+  msg::ControlReply r;
+  r.set_ok(true);
+  r.set_text(describe_clock(clock, wall));
+  r.set_robot_time_s(clock.robot_time(wall));
+  r.set_time_scale(clock.scale());
+  r.set_paused(clock.paused());
+  return r.SerializeAsString();
+}
+
 void handle_control(node_actor* self, const msg::ControlRequest& req, caf::response_promise rp) {
   using Op = msg::ControlRequest;
   auto& st = self->state;
@@ -63,6 +88,9 @@ void handle_control(node_actor* self, const msg::ControlRequest& req, caf::respo
       return do_dump(self, db_of(st, req), "dump", [=](std::string r) mutable { rp.deliver(r); });
     case Op::RESTORE:
       return do_restore(self, req, rp);
+    case Op::CLOCK:
+      rp.deliver(do_clock(self, req));
+      return;
     case Op::SHUTDOWN:
       rp.deliver(reply_ok("node shutting down"));
       quit_node(self, caf::exit_reason::user_shutdown);

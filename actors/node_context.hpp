@@ -11,6 +11,7 @@
 
 #include "actors/module_kind.hpp"
 #include "actors/payload.hpp"
+#include "actors/robot_clock.hpp"
 #include "actors/services.hpp"
 
 namespace cog::actors {
@@ -44,30 +45,29 @@ struct NodeContext {
   double restart_window_s = 10.0;    // body restart intensity: at most
   int restart_max = 20;              // restart_max restarts in restart_window_s
 
-  double time_scale = 1.0;           // robot seconds per actor-clock second (real mode: > 1 runs the robot faster)
   // The node actor (weak: the node holds this context). Set by the node before it spawns
   // any shell; bodies send it their control requests.
   mutable caf::actor_addr node;
 
-  mutable std::atomic<double> robot_offset_s{0.0};  // robot time carried over from a restored checkpoint (s)
+  // Robot time against the actor clock: its scale (robot seconds per clock second; real
+  // mode: > 1 runs the robot faster), paused or running, changed at run time by the node
+  // (`cog sok clock`); carries on from a restored checkpoint's robot time.
+  mutable RobotClock clock;
 
+  /// Actor-clock seconds since the epoch at t.
+  double clock_s(caf::actor_clock::time_point t) const { return std::chrono::duration<double>(t - epoch).count(); }
   /// Robot seconds at actor-clock time t.
-  double robot_time(caf::actor_clock::time_point t) const {
-    return std::chrono::duration<double>(t - epoch).count() * time_scale + robot_offset_s.load(std::memory_order_relaxed);
-  }
-  /// The actor-clock duration of `robot_s` robot seconds (for delayed messages); below 0
-  /// (or NaN) it is 0, beyond kMaxDelayS robot seconds it is kMaxDelayS (s), so that any
-  /// request's delay stays within the clock's range.
+  double robot_time(caf::actor_clock::time_point t) const { return clock.robot_time(clock_s(t)); }
+  /// The actor-clock duration of `robot_s` robot seconds at the current scale (for delayed
+  /// messages); below 0 (or NaN) it is 0, beyond kMaxDelayS robot seconds it is kMaxDelayS
+  /// (s), so that any request's delay stays within the clock's range.
   caf::actor_clock::duration_type clock_duration(double robot_s) const {
-    const double s = robot_s > 0 ? std::min(robot_s, kMaxDelayS) / time_scale : 0.0;
+    const double s = robot_s > 0 ? clock.clock_seconds(std::min(robot_s, kMaxDelayS)) : 0.0;
     return std::chrono::duration_cast<caf::actor_clock::duration_type>(std::chrono::duration<double>(std::min(s, kMaxDelayS)));
   }
   /// Makes robot time at actor-clock time `now` at least `s` seconds (a restored robot
   /// continues its own time); robot time never runs backwards.
-  void continue_robot_time(double s, caf::actor_clock::time_point now) const {
-    const double behind = s - robot_time(now);
-    if (behind > 0) robot_offset_s.store(robot_offset_s.load() + behind);  // one writer: the node actor
-  }
+  void continue_robot_time(double s, caf::actor_clock::time_point now) const { clock.continue_from(s, clock_s(now)); }
 };
 using NodeContextPtr = std::shared_ptr<const NodeContext>;
 

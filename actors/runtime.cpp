@@ -45,7 +45,7 @@ Runtime::Runtime(RuntimeOptions opts, const KindRegistry& kinds) : opts_(std::mo
   if (opts_.threads > 0) cfg_->set("scheduler.max-threads", opts_.threads);
   cfg_->set("logger.verbosity", caf::atom("quiet"));
   COG_REQUIRE(!opts_.deterministic || !opts_.network, "a deterministic runtime has no network");
-  COG_REQUIRE(std::isfinite(opts_.time_scale) && opts_.time_scale > 0 && opts_.time_scale <= 100,
+  COG_REQUIRE(std::isfinite(opts_.time_scale) && opts_.time_scale > 0 && opts_.time_scale <= kMaxTimeScale,
               "the time scale must be in (0, 100] robot seconds per wall second, got " << opts_.time_scale);
   COG_REQUIRE(!opts_.deterministic || opts_.time_scale == 1.0, "a deterministic runtime runs in virtual time (time scale 1)");
   if (opts_.network) configure_network(*cfg_, opts_.net);
@@ -56,7 +56,7 @@ Runtime::Runtime(RuntimeOptions opts, const KindRegistry& kinds) : opts_(std::mo
   ctx->kinds = &kinds;
   ctx->epoch = sys_->clock().now();
   ctx->deterministic = opts_.deterministic;
-  ctx->time_scale = opts_.time_scale;
+  ctx->clock.set_scale(opts_.time_scale, 0.0);
   if (opts_.digest) {
     digest_ = std::make_unique<DeliveryDigest>();
     ctx->digest = digest_.get();

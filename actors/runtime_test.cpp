@@ -475,8 +475,63 @@ TEST(NodeContext, ClockDurationStaysWithinTheClock) {
   EXPECT_EQ(ctx.clock_duration(HUGE_VAL), most);
   EXPECT_EQ(ctx.clock_duration(-1.0), D{0});
   EXPECT_EQ(ctx.clock_duration(std::nan("")), D{0});
-  ctx.time_scale = 1e-12;  // a robot far slower than the clock
+  ctx.clock.set_scale(1e-12, 0.0);  // a robot far slower than the clock
   EXPECT_EQ(ctx.clock_duration(1.0), most);
+}
+
+msg::ControlRequest clock_req(double scale, msg::ControlRequest::ClockRun run) {
+  msg::ControlRequest r;
+  r.set_op(msg::ControlRequest::CLOCK);
+  r.set_time_scale(scale);
+  r.set_clock_run(run);
+  return r;
+}
+
+// `cog sok clock`: paused, robot time stands still and no module's loop steps; run again,
+// it goes on from there; a new scale runs it that much faster than the clock.
+TEST(Runtime, TheClockPausesRunsAndChangesScale) {
+  Runtime rt(det(), kinds());
+  ASSERT_TRUE(rt.spawn("signal", "src", {{"shape", "constant"}, {"rate", "10"}}).ok());
+  ASSERT_TRUE(rt.spawn("accumulator", "acc").ok());
+  ASSERT_TRUE(rt.connect("src:STATE.out", "acc:STATE.in").ok());
+  rt.advance(1.0);
+  const double t1 = rt.now(), s1 = sum_of(rt.ls(), "acc");
+  EXPECT_GT(s1, 0);
+  auto r = rt.control(clock_req(0, msg::ControlRequest::CLOCK_PAUSE));
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_TRUE(r.paused());
+  EXPECT_NE(r.text().find("paused"), std::string::npos) << r.text();
+  rt.advance(2.0);  // clock seconds
+  EXPECT_DOUBLE_EQ(rt.now(), t1);
+  EXPECT_DOUBLE_EQ(sum_of(rt.ls(), "acc"), s1);
+  r = rt.control(clock_req(0, msg::ControlRequest::CLOCK_RUN));
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_FALSE(r.paused());
+  rt.advance(1.0);
+  EXPECT_NEAR(rt.now(), t1 + 1.0, 1e-9);
+  const double s2 = sum_of(rt.ls(), "acc");
+  EXPECT_GT(s2, s1);
+  r = rt.control(clock_req(4.0, msg::ControlRequest::CLOCK_KEEP));
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_DOUBLE_EQ(r.time_scale(), 4.0);
+  rt.advance(1.0);
+  EXPECT_NEAR(rt.now(), t1 + 5.0, 1e-6);
+  EXPECT_NEAR(sum_of(rt.ls(), "acc") - s2, 4 * (s2 - s1), 2 * (s2 - s1) / 10 + 1e-9);  // 40 ticks against 10
+}
+
+TEST(Runtime, ABadTimeScaleIsRefusedAndChangesNothing) {
+  Runtime rt(det(), kinds());
+  rt.advance(1.0);
+  for (double k : {-1.0, 1000.0, std::nan("")}) {
+    const auto r = rt.control(clock_req(k, msg::ControlRequest::CLOCK_PAUSE));
+    EXPECT_FALSE(r.ok()) << k;
+    EXPECT_NE(r.error().find("the time scale must be in (0, 100]"), std::string::npos) << r.error();
+  }
+  const auto r = rt.control(clock_req(0, msg::ControlRequest::CLOCK_KEEP));
+  ASSERT_TRUE(r.ok());
+  EXPECT_DOUBLE_EQ(r.time_scale(), 1.0);
+  EXPECT_FALSE(r.paused());
+  EXPECT_NEAR(r.robot_time_s(), 1.0, 1e-9);
 }
 
 TEST(Runtime, PeriodBeyondTheClockSaturates) {

@@ -85,6 +85,12 @@ std::vector<CommandDoc> make_docs() {
   d.push_back({"sok restore", "", "restore sok space from a checkpoint",
                {kNode, kCerts, kDb, {"id", "ID", "the checkpoint (default the latest)"}},
                {"cog sok restore --db robot.db --id 3"}});
+  d.push_back({"sok clock", "", "the node's robot time: read it, change its time scale, pause or run it",
+               {kNode, kCerts,
+                {"scale", "K", "robot seconds per wall second from now, in (0, 100]"},
+                {"pause", "", "robot time stands still (the modules' loops wait)"},
+                {"run", "", "robot time runs on from where it stood"}},
+               {"cog sok clock", "cog sok clock --scale 4", "cog sok clock --pause"}});
   d.push_back({"sok shutdown", "", "stop the node", {kNode, kCerts}, {"cog sok shutdown"}});
   d.push_back({"boot", "", "connect a rack's nodes and place the modules on them",
                join(std::vector<OptionDoc>{{"rack", "FILE", "the rack (textproto: nodes and placements)"},

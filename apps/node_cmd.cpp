@@ -31,28 +31,37 @@ namespace {
 // Every 10 s of wall time: how fast the robot's world runs against the clock. Robot time
 // is the clock times --time-scale; the simulated body keeps up or its sim time slips
 // (sim/world), and this says so rather than fall behind silently.
-void watch_time_scale(actors::Runtime& rt, double asked, std::atomic<bool>& stop) {
+void watch_time_scale(actors::Runtime& rt, std::atomic<bool>& stop) {
   auto world = rt.services().find<devices::SimWorld>(devices::kSimWorldService);
   if (!world) return;
   auto sim_now = [&] {
     auto lk = world->lock();
     return devices::sim_time(world->sim());
   };
+  const auto& clock = rt.context()->clock;  // `cog sok clock` may change it as it runs
   auto wall0 = std::chrono::steady_clock::now();
-  double sim0 = sim_now();
+  double sim0 = sim_now(), asked0 = clock.scale();
+  bool paused0 = clock.paused();
   while (!stop.load()) {
     for (int i = 0; i < 100 && !stop.load(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
     if (stop.load()) return;
     const auto wall = std::chrono::steady_clock::now();
     const double sim = sim_now(), dt = std::chrono::duration<double>(wall - wall0).count();
-    const double held = (sim - sim0) / dt;
-    std::cout << "robot: time scale x" << asked << " asked, the simulated body held x" << held << " (robot time "
-              << rt.now() << " s, sim time " << sim << " s)" << std::endl;
-    if (held < 0.95 * asked)
-      std::cerr << "cog node: the machine does not hold time scale x" << asked << ": the body's sim time runs at x" << held
-                << " and slips behind robot time" << std::endl;
+    const double held = (sim - sim0) / dt, asked = clock.scale();
+    const bool paused = clock.paused();
+    if (paused || paused0 || asked != asked0) {  // a change in these 10 s: no figure
+      std::cout << "robot: time scale x" << asked << (paused ? ", paused" : "") << " (robot time " << rt.now() << " s)" << std::endl;
+    } else {
+      std::cout << "robot: time scale x" << asked << " asked, the simulated body held x" << held << " (robot time "
+                << rt.now() << " s, sim time " << sim << " s)" << std::endl;
+      if (held < 0.95 * asked)
+        std::cerr << "cog node: the machine does not hold time scale x" << asked << ": the body's sim time runs at x"
+                  << held << " and slips behind robot time" << std::endl;
+    }
     wall0 = wall;
     sim0 = sim;
+    asked0 = asked;
+    paused0 = paused;
   }
 }
 
@@ -149,7 +158,7 @@ int cmd_node(int argc, char** argv) {
   std::thread watcher([&] {
     for (int i = 0; i < 50 && !rt.services().has(devices::kSimWorldService) && !stop_watch.load(); ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    watch_time_scale(rt, opts.time_scale, stop_watch);
+    watch_time_scale(rt, stop_watch);
   });
   if (!net.tls) std::cerr << "cog node: --insecure: no TLS, any process that reaches " << host << " can join" << std::endl;
   std::cout << "node " << opts.node_name << " listening on " << host << ":" << *bound << std::endl;

@@ -1,7 +1,9 @@
 #include "apps/sok_request.hpp"
 
+#include <cmath>
 #include <filesystem>
 
+#include "actors/robot_clock.hpp"
 #include "actors/runtime.hpp"
 #include "common/check.hpp"
 
@@ -25,7 +27,7 @@ msg::Connection parse_connection(const std::vector<std::string>& pos) {
 std::optional<msg::ControlRequest> sok_request(const Args& args) {
   const auto& pos = args.positional();
   COG_REQUIRE(!pos.empty(),
-              "usage: cog sok ls|registry|connect|disconnect|spawn|kill|suspend|resume|exit|echo|tree|dump|restore|shutdown ... "
+              "usage: cog sok ls|registry|connect|disconnect|spawn|kill|suspend|resume|exit|echo|tree|dump|restore|clock|shutdown ... "
               "[--node HOST:PORT]");
   const std::string verb = pos[0];
   msg::ControlRequest req;
@@ -72,6 +74,17 @@ std::optional<msg::ControlRequest> sok_request(const Args& args) {
       COG_REQUIRE(id > 0, "--id must be a checkpoint id >= 1");
       req.set_checkpoint_id(static_cast<std::uint64_t>(id));
     }
+  } else if (verb == "clock") {
+    COG_REQUIRE(pos.size() == 1, "usage: cog sok clock [--scale K] [--pause | --run]");
+    COG_REQUIRE(!(args.flag("pause") && args.flag("run")), "--pause and --run exclude each other");
+    req.set_op(Op::CLOCK);
+    if (args.has("scale")) {
+      const double k = args.get_double("scale", 0);
+      COG_REQUIRE(std::isfinite(k) && k > 0 && k <= actors::kMaxTimeScale,
+                  "--scale: the time scale must be in (0, " << actors::kMaxTimeScale << "] robot seconds per wall second");
+      req.set_time_scale(k);
+    }
+    req.set_clock_run(args.flag("pause") ? Op::CLOCK_PAUSE : args.flag("run") ? Op::CLOCK_RUN : Op::CLOCK_KEEP);
   } else if (verb == "tree") {
     COG_REQUIRE(pos.size() == 1, "usage: cog sok tree");
     req.set_op(Op::TREE);

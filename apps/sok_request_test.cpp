@@ -29,6 +29,12 @@ TEST(SokRequest, BuildsEachVerbsRequest) {
   EXPECT_DOUBLE_EQ(k->hold_for_s(), 90);
   EXPECT_EQ(request({"restore", "--id", "3"})->checkpoint_id(), 3u);
   EXPECT_FALSE(request({"echo", "m:STATE.out"}).has_value());
+  auto clock = request({"clock", "--scale", "2.5", "--pause"});
+  EXPECT_EQ(clock->op(), Op::CLOCK);
+  EXPECT_DOUBLE_EQ(clock->time_scale(), 2.5);
+  EXPECT_EQ(clock->clock_run(), Op::CLOCK_PAUSE);
+  EXPECT_EQ(request({"clock", "--run"})->clock_run(), Op::CLOCK_RUN);
+  EXPECT_EQ(request({"clock"})->time_scale(), 0.0);  // read only
 }
 
 TEST(SokRequest, RefusesBadCommandLinesWithOneLine) {
@@ -43,6 +49,10 @@ TEST(SokRequest, RefusesBadCommandLinesWithOneLine) {
                                                                    {"dump", "--id", "2"},
                                                                    {"restore", "--id", "0"},
                                                                    {"tree", "x"},
+                                                                   {"clock", "--scale", "0"},
+                                                                   {"clock", "--scale", "1000"},
+                                                                   {"clock", "--pause", "--run"},
+                                                                   {"clock", "later"},
                                                                    {"echo"}}) {
     try {
       request(words);

@@ -10,3 +10,6 @@ for b in "$build"/bench_bin/*; do
   echo "== $name"
   "$b" --benchmark_out="$build/bench/$name.json" --benchmark_out_format=json
 done
+# The slow tests (ctest label "slow": the page taught pointing by a person, web/tests/page_teach.mjs).
+echo "== slow tests"
+(cd "$build" && ctest --output-on-failure -L slow)

@@ -33,8 +33,14 @@ if(NPM_PROGRAM AND NODE_PROGRAM)
     add_test(NAME page_browser_test
       COMMAND ${NODE_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/tests/page_test.mjs
       WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
-    set_tests_properties(page_browser_test PROPERTIES TIMEOUT 120
-      ENVIRONMENT "COG_BIN=${PROJECT_BINARY_DIR}/bin/cog;NODE_MODULES=${COG_NPM_DIR}/node_modules;CHROMIUM=${CHROMIUM_PROGRAM};COG_DOCS=${PROJECT_SOURCE_DIR}/docs;COG_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    set(_page_env "COG_BIN=${PROJECT_BINARY_DIR}/bin/cog;NODE_MODULES=${COG_NPM_DIR}/node_modules;CHROMIUM=${CHROMIUM_PROGRAM};COG_DOCS=${PROJECT_SOURCE_DIR}/docs;COG_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    set_tests_properties(page_browser_test PROPERTIES TIMEOUT 120 ENVIRONMENT "${_page_env}")
+    # A person teaching pointing through the page: minutes, so label "slow" (make bench
+    # runs it; make test leaves it out).
+    add_test(NAME page_teach_test
+      COMMAND ${NODE_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/tests/page_teach.mjs
+      WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+    set_tests_properties(page_teach_test PROPERTIES TIMEOUT 1500 LABELS slow ENVIRONMENT "${_page_env}")
   else()
     message(STATUS "chromium not found: the page's browser tests are left out (scripts/deps.sh installs it)")
   endif()

@@ -42,6 +42,7 @@ std::vector<std::string> words_of(const std::string& body) {
   const auto& verb = words[0];
   COG_REQUIRE(verb != "echo", "echo is GET /api/stream?port=MODULE:PORT");
   COG_REQUIRE(verb != "registry" && verb != "ls" && verb != "tree", verb << " is GET /api/" << verb);
+  COG_REQUIRE(verb != "clock" || words.size() > 1, "reading the clock is GET /api/clock");
   return words;
 }
 
@@ -71,6 +72,14 @@ ApiReply api_tree(const ControlCall& call) {
   const auto r = call(request(msg::ControlRequest::TREE));
   if (refused(r, out)) return out;
   out.body["text"] = r.text();
+  return out;
+}
+
+ApiReply api_clock(const ControlCall& call) {
+  ApiReply out;
+  const auto r = call(request(msg::ControlRequest::CLOCK));
+  if (refused(r, out)) return out;
+  out.body = {{"robot_time_s", r.robot_time_s()}, {"time_scale", r.time_scale()}, {"paused", r.paused()}, {"text", r.text()}};
   return out;
 }
 
@@ -120,6 +129,8 @@ ApiReply api_sok(const ControlCall& call, const std::string& body) {
   const auto reply = call(req);
   if (refused(reply, out)) return out;
   out.body = {{"ok", true}, {"text", reply.text()}};
+  if (req.op() == msg::ControlRequest::CLOCK)
+    out.body.update({{"robot_time_s", reply.robot_time_s()}, {"time_scale", reply.time_scale()}, {"paused", reply.paused()}});
   if (reply.checkpoint_id()) out.body["checkpoint_id"] = reply.checkpoint_id();
   return out;
 }

@@ -32,6 +32,9 @@ ApiReply api_ls(const ControlCall& call);
 ApiReply api_registry(const ControlCall& call);
 /// GET /api/tree: {"text": the supervision tree as `cog sok tree` prints it}.
 ApiReply api_tree(const ControlCall& call);
+/// GET /api/clock: the node's robot time {"robot_time_s", "time_scale", "paused", "text"}
+/// (changed by POST /api/sok with the words `clock --scale K`, `clock --pause`, `clock --run`).
+ApiReply api_clock(const ControlCall& call);
 /// GET /api/module?name=M: module_json of M plus "param_memory" (parsed when it is JSON,
 /// else {"bytes": N}); 404 for an unknown module.
 ApiReply api_module(const ControlCall& call, const std::string& name);

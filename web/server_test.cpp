@@ -167,6 +167,41 @@ TEST_F(Page, AKillIsDoneAndTheShellRestartsTheBody) {
   EXPECT_EQ(restarts, 1);
 }
 
+// Run control: the robot's time read, its scale changed and paused through the page's API;
+// bad words are refused and change nothing.
+TEST_F(Page, TheClockIsReadScaledPausedAndRunAgain) {
+  start();
+  auto c = body_of(client().Get("/api/clock"));
+  EXPECT_EQ(c["time_scale"], 1.0);
+  EXPECT_EQ(c["paused"], false);
+  EXPECT_GE(c["robot_time_s"].get<double>(), 0.0);
+  for (const std::string bad : {R"({"args": ["clock", "--scale", "0"]})", R"({"args": ["clock", "--scale", "101"]})",
+                                R"({"args": ["clock", "--scale", "fast"]})", R"({"args": ["clock", "--pause", "--run"]})",
+                                R"({"args": ["clock"]})", R"({"args": ["clock", "now"]})"}) {
+    auto r = post(bad);
+    ASSERT_TRUE(r) << bad;
+    EXPECT_EQ(r->status, 400) << bad << " -> " << r->body;
+  }
+  c = body_of(client().Get("/api/clock"));
+  EXPECT_EQ(c["time_scale"], 1.0);
+  EXPECT_EQ(c["paused"], false);
+  auto r = post(R"({"args": ["clock", "--scale", "4", "--pause"]})");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  EXPECT_EQ(body_of(r)["time_scale"], 4.0);
+  EXPECT_EQ(body_of(r)["paused"], true);
+  EXPECT_NE(body_of(r)["text"].get<std::string>().find("time scale x4, paused"), std::string::npos) << r->body;
+  const double t = body_of(r)["robot_time_s"];
+  EXPECT_EQ(body_of(client().Get("/api/clock"))["robot_time_s"].get<double>(), t);  // paused: it stands still
+  r = post(R"({"args": ["clock", "--run"]})");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  EXPECT_EQ(body_of(r)["paused"], false);
+  double later = t;
+  for (int i = 0; i < 100 && later <= t; ++i) later = body_of(client().Get("/api/clock"))["robot_time_s"];
+  EXPECT_GT(later, t);  // running again from where it stood
+}
+
 TEST_F(Page, WithATokenAChangeNeedsIt) {
   ServerOptions o;
   o.token = "0123456789abcdef0123";

@@ -70,7 +70,8 @@ ModuleDecl declare_emotion(const msg::ModuleSpec& s) {
 // `relax` 1/s; limits ±1.2 rad; potentiometer noise; a guiding hand pulls joints to its
 // target at 3/s. Joints: ShA ShB ShC El WrA WrB (STATE.arm), Paddle Thumb (STATE.hand).
 // Its senses are what the trainer does to it: CTL.touch (six channels) and CTL.show (the
-// features of what is shown) come out as STATE.tactile and STATE.visual as they arrive.
+// features of what is shown) come out as STATE.tactile and STATE.visual as they arrive,
+// the sum of every trainer touching (a lesson's trainer and a person on the page).
 class KinematicBody : public Body {
  public:
   explicit KinematicBody(const msg::ModuleSpec& s)
@@ -124,8 +125,10 @@ ModuleDecl declare_kinematic_body(const msg::ModuleSpec& s) {
   d.ports.push_back(inport("CTL.guide", vector_type(16)));
   d.ports.push_back(outport("STATE.arm", vector_type(6, {"ShA", "ShB", "ShC", "El", "WrA", "WrB"})));
   d.ports.push_back(outport("STATE.hand", vector_type(2, {"Paddle", "Thumb"})));
-  d.ports.push_back(inport("CTL.touch", vector_type(6)));
-  d.ports.push_back(inport("CTL.show", vector_type(4)));
+  // Several trainers at once (a lesson's and a person's on the page): their touches add,
+  // as do the features they show; one silent for 0.1 s drops out.
+  d.ports.push_back(inport("CTL.touch", vector_type(6), "weighted_sum", {{"stale", "0.1"}}));
+  d.ports.push_back(inport("CTL.show", vector_type(4), "weighted_sum", {{"stale", "0.1"}}));
   d.ports.push_back(outport("STATE.tactile", vector_type(6)));
   d.ports.push_back(outport("STATE.visual", vector_type(4)));
   d.rate_hz = 50;

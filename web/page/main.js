@@ -5,6 +5,7 @@ import { get, sok, setToken } from './api.js';
 import { makeGraph } from './graph.js';
 import { plot } from './plots.js';
 import { renderTrain } from './train.js';
+import { refreshClock, setupClock } from './clock.js';
 
 const $ = (id) => document.getElementById(id);
 let modules = [], selected = null, registry = null, panelKey = '';
@@ -106,6 +107,7 @@ export async function refresh() {
     modules = (await get('/api/ls')).modules;
     graph.update(modules);
     renderList();
+    await refreshClock();
     renderTrain($('train'), modules);
     await renderLesson();
     if (selected) await showPanel();
@@ -155,6 +157,7 @@ $('dump').onclick = () => act('dump', ...($('db').value.trim() ? ['--db', $('db'
 $('restore').onclick = () => act('restore', ...($('db').value.trim() ? ['--db', $('db').value.trim()] : []),
   ...($('ckpt-id').value.trim() ? ['--id', $('ckpt-id').value.trim()] : []));
 window.cogPage = { select, plot: (ref) => plot($('plots'), ref), graph };
+setupClock();
 access();
 refresh();
 refreshRegistry();

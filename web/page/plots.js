@@ -29,6 +29,7 @@ export function plot(container, ref) {
     const s = JSON.parse(ev.data);
     p.samples++;
     box.querySelector('.count').textContent = p.samples;
+    if (s.t != null) box.dataset.t = s.t;  // robot time of the last message (tests read it)
     if (s.v) {
       if (p.v.length !== s.v.length) { p.v = s.v.map(() => []); p.t = []; if (p.u) { p.u.destroy(); p.u = null; } }
       p.t.push(s.t);

@@ -2,58 +2,15 @@
 // against a real `cog node --example --http` process. It sees the modules, plots a
 // stream, kills a module and watches it restart, and is refused a mismatched connection.
 // Screenshots of each view go to build/web/screenshots (to docs/ with COG_UPDATE_DOCS=1).
-// Environment (set by ctest): COG_BIN, CHROMIUM, NODE_MODULES, COG_DOCS, COG_SOURCE_DIR.
-import { spawn } from 'node:child_process';
-import { createRequire } from 'node:module';
-import { mkdirSync, mkdtempSync, rmSync } from 'node:fs';
+import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import assert from 'node:assert/strict';
-
-const env = (k) => { if (!process.env[k]) throw new Error(`${k} is not set (run through ctest)`); return process.env[k]; };
-const require = createRequire(join(env('NODE_MODULES'), 'noop.js'));
-const { chromium } = require('playwright-core');
-// Screenshots after two frames: the graph's canvas is drawn on the next animation frame.
-async function shoot(page, name) {
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-  await page.screenshot({ path: join(shots, name) });
-}
-const shots = process.env.COG_UPDATE_DOCS === '1' ? env('COG_DOCS') : join(process.cwd(), 'web', 'screenshots');
-mkdirSync(shots, { recursive: true });
-
-// Starts a node and resolves to { proc, url } once it prints where its page is.
-function startNode(args) {
-  return new Promise((resolve, reject) => {
-    const proc = spawn(env('COG_BIN'), ['node', '--insecure', '--listen', '127.0.0.1:0', '--http', '127.0.0.1:0', ...args],
-      { stdio: ['ignore', 'pipe', 'pipe'] });
-    let out = '';
-    const timer = setTimeout(() => reject(new Error('the node did not start:\n' + out)), 20000);
-    proc.stdout.on('data', (d) => {
-      out += d;
-      const m = out.match(/page on (http:\/\/\S+)/);
-      if (m) { clearTimeout(timer); resolve({ proc, url: m[1] }); }
-    });
-    proc.stderr.on('data', (d) => { out += d; });
-    proc.on('exit', (code) => reject(new Error(`the node exited (${code}):\n${out}`)));
-  });
-}
-
-let failed = 0, passed = 0;
-async function check(name, f) {
-  const t0 = Date.now();
-  try {
-    await f();
-    passed++;
-    console.log(`ok   ${name} (${Date.now() - t0} ms)`);
-  } catch (e) {
-    failed++;
-    console.log(`FAIL ${name}: ${e.stack || e}`);
-  }
-}
+import { check, env, launch, shoot, sok, startNode, summary } from './harness.mjs';
 
 const db = mkdtempSync(join(tmpdir(), 'cog-page-'));
 const node = await startNode(['--example', '--db', db]);
-const browser = await chromium.launch({ executablePath: env('CHROMIUM'), headless: true, args: ['--no-sandbox'] });
+const browser = await launch();
 try {
   const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
   const errors = [];
@@ -125,8 +82,8 @@ try {
     await page.click('#restore');
     await page.waitForSelector('#result.error:text("modules already running here")', { timeout: 20000 });
     for (const m of ['example/sine', 'example/noise', 'example/smooth', 'example/sum', 'age']) {
-      const r = await fetch(node.url + 'api/sok', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify({ args: ['exit', m] }) });
-      assert.equal(r.status, 200, await r.text());
+      const r = await sok(node.url, 'exit', m);
+      assert.equal(r.status, 200, JSON.stringify(r.body));
     }
     await page.waitForFunction(() => document.getElementById('summary').textContent.startsWith('0 modules'), null, { timeout: 10000 });
     await clearResult();
@@ -155,7 +112,7 @@ try {
   });
 
   // The training controls on pamet's stand-in robot: a squeeze from the page reaches the
-  // body's CTL.touch as a trainer's would, and comes out on its STATE.tactile.
+  // body's CTL.touch beside the lesson's trainer's, and comes out on its STATE.tactile.
   const lesson = join(env('COG_SOURCE_DIR'), 'tests', 'lessons', 'point-learn.textproto');
   const robot = await startNode(['--robot', '--body', 'kinematic', '--lesson', lesson, '--fast', '--time-scale', '2']);
   try {
@@ -173,7 +130,9 @@ try {
         const p = document.querySelector('.plot[data-port="body:STATE.tactile"]');
         return p && p.dataset.peak && Number(p.dataset.peak) >= 1.0 ? Number(p.dataset.peak) : false;
       }, null, { timeout: 10000 });
-      assert.equal(await peak.jsonValue(), 1);
+      // The person's touch and the lesson's trainer's (its noise, under 0.01) add in the body.
+      const v = await peak.jsonValue();
+      assert.ok(v >= 1 && v <= 1.01, `peak ${v}`);
       await shoot(page, 'page-train.png');
       // And it is gone once the gesture is over.
       await page.waitForFunction(() => !window.cogPage.graph.cy.nodes().some((n) => n.id().startsWith('page/touch-')), null, { timeout: 10000 });
@@ -202,6 +161,30 @@ try {
       }, null, { timeout: 10000 });
       await shoot(page, 'page-guide.png');
     });
+    await check('the robot is paused, given a new time scale and run again from the page', async () => {
+      await page.waitForSelector('#clock-time[data-scale="2"][data-paused="false"]', { timeout: 5000 });
+      await page.click('#clock-run');
+      await page.waitForSelector('#clock-time[data-paused="true"]', { timeout: 5000 });
+      // Paused: robot time stands still and the body's loop does not step (its stream stops).
+      const hand = () => page.evaluate(() => Number(document.querySelector('.plot[data-port="body:STATE.hand"]').dataset.t));
+      const t0 = (await (await fetch(robot.url + 'api/clock')).json()).robot_time_s, h0 = await hand();
+      await page.waitForTimeout(600);
+      const t1 = (await (await fetch(robot.url + 'api/clock')).json()).robot_time_s;
+      assert.equal(t1, t0);
+      assert.ok(await hand() <= t0 + 1e-9, 'no body step after the pause');
+      assert.ok(h0 <= t0 + 1e-9);
+      await page.fill('#clock-scale', '4');
+      await page.dispatchEvent('#clock-scale', 'change');
+      await page.waitForSelector('#clock-time[data-scale="4"]', { timeout: 5000 });
+      await page.click('#clock-run');
+      await page.waitForSelector('#clock-time[data-paused="false"]', { timeout: 5000 });
+      await page.waitForFunction((t) => Number(document.querySelector('.plot[data-port="body:STATE.hand"]').dataset.t) > t + 1, t1, { timeout: 5000 });
+      // A bad scale is refused with the node's line, and nothing changes.
+      await page.fill('#clock-scale', '500');
+      await page.dispatchEvent('#clock-scale', 'change');
+      await page.waitForSelector('#result.error:text("(0, 100]")', { timeout: 5000 });
+      assert.equal((await (await fetch(robot.url + 'api/clock')).json()).time_scale, 4);
+    });
   } finally {
     robot.proc.kill('SIGTERM');
   }
@@ -210,5 +193,4 @@ try {
   node.proc.kill('SIGTERM');
   rmSync(db, { recursive: true, force: true });
 }
-console.log(`${passed} passed, ${failed} failed`);
-process.exit(failed ? 1 : 0);
+summary();

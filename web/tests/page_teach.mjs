@@ -1,0 +1,114 @@
+// A person teaches the stand-in robot to point from the page alone (docs/page.md "Teach
+// pointing"): a robot node with the lesson of settings tests/lessons/point-page.textproto
+// (the learner's fast settings, no trainer rules: its trainer only says the phase), and
+// this script as the person, in Debian's chromium. It reads what the page shows — the
+// lesson's phase, the hand's posture plotted from body:STATE.hand, the pointing actor's
+// AOUT.active once it exists — and acts only through the page's controls: the time scale
+// (fast while the robot babbles alone, slower when the person must be quick), squeeze the
+// hand when it is at the pointing posture (0.25, -0.25) rad, then tap finger_outer as the
+// robot starts pointing and squeeze when it is there. It passes when the trigger exists.
+// Minutes of wall time: a slow test (ctest -L slow, make bench), not in make test.
+// COG_TEACH_SCALE: the time scale while the robot explores alone (default 10),
+// COG_TEACH_PERSON_SCALE: while the person acts (default 3).
+import assert from 'node:assert/strict';
+import { join } from 'node:path';
+import { check, env, launch, shoot, startNode, summary } from './harness.mjs';
+
+const FAST = Number(process.env.COG_TEACH_SCALE || 10), PERSON = Number(process.env.COG_TEACH_PERSON_SCALE || 3);
+const POSTURE = [0.25, -0.25], NEAR = 0.08, LIMIT_S = Number(process.env.COG_TEACH_LIMIT_S || 1200);
+const lesson = join(env('COG_SOURCE_DIR'), 'tests', 'lessons', 'point-page.textproto');
+const robot = await startNode(['--robot', '--body', 'kinematic', '--lesson', lesson, '--fast', '--time-scale', String(FAST)]);
+const browser = await launch();
+const t0 = Date.now();
+const log = (what) => console.log(`[${((Date.now() - t0) / 1000).toFixed(0)} s] ${what}`);
+const wall = () => (Date.now() - t0) / 1000;
+try {
+  const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(robot.url);
+  await page.waitForSelector('#train [data-body="body"] button.squeeze', { timeout: 30000 });
+  await page.waitForSelector('#lesson:text("point-page")', { timeout: 30000 });
+  await page.evaluate(() => window.cogPage.plot('body:STATE.hand'));
+  await page.evaluate(() => window.cogPage.plot('body:STATE.tactile'));
+  // What the person sees on the page.
+  const look = () => page.evaluate(() => {
+    const phase = (document.getElementById('lesson').textContent.match(/"phase_name":"([^"]*)"/) || [])[1] || '';
+    const plotOf = (port) => document.querySelector(`.plot[data-port="${port}"]`);
+    const h = plotOf('body:STATE.hand');
+    const actor = [...document.querySelectorAll('.plot')].find((p) => p.dataset.port.endsWith(':AOUT.active'));
+    return {
+      phase, done: /"done":true|done:/.test(document.getElementById('lesson').textContent),
+      hand: h && h.dataset.last ? JSON.parse(h.dataset.last) : null, t: h ? Number(h.dataset.t) : 0,
+      actorT: actor && actor.dataset.t ? Number(actor.dataset.t) : null,
+      actors: Number(document.querySelector('[data-count="actors"]')?.textContent || 0),
+      triggers: Number(document.querySelector('[data-count="triggers"]')?.textContent || 0),
+      scale: Number(document.getElementById('clock-time').dataset.scale),
+    };
+  });
+  const setScale = async (k) => {
+    await page.fill('#clock-scale', String(k));
+    await page.dispatchEvent('#clock-scale', 'change');
+    await page.waitForSelector(`#clock-time[data-scale="${k}"]`, { timeout: 5000 });
+  };
+  const near = (q) => q && Math.abs(q[0] - POSTURE[0]) < NEAR && Math.abs(q[1] - POSTURE[1]) < NEAR;
+  const counts = { squeezes: 0, taps: 0, onsets: 0 };
+
+  await check('a person teaches pointing through the page: squeezes, then taps and squeezes, until the trigger exists', async () => {
+    let nearSince = null, lastSqueeze = -1e9, lastActorT = null, actorOn = false, actorEnd = -1e9, watching = false, lastPhase = '';
+    for (;;) {
+      assert.ok(wall() < LIMIT_S, `not taught within ${LIMIT_S} s of wall time (${JSON.stringify(counts)})`);
+      const s = await look();
+      if (s.phase !== lastPhase) { log(`phase ${s.phase} at robot time ${s.t.toFixed(0)} s`); lastPhase = s.phase; }
+      if (s.triggers >= 1) break;
+      if (s.phase === 'explore' || s.phase === 'controllers') {  // the robot babbles alone: let it run fast
+        if (s.scale !== FAST) await setScale(FAST);
+        await page.waitForTimeout(500);
+        continue;
+      }
+      if (s.scale !== PERSON) await setScale(PERSON);
+      if (s.phase === 'cue' && !watching) {  // the robot points now: watch it start (its actor's AOUT.active)
+        const reg = await (await fetch(robot.url + 'api/registry')).json();
+        if (reg.actors.length) {
+          await page.evaluate((a) => window.cogPage.plot(a + ':AOUT.active'), reg.actors[0].name);
+          watching = true;
+          log(`watching ${reg.actors[0].name}`);
+        }
+      }
+      // The actor's stream: messages while it is active; a new one after silence is an onset.
+      if (s.actorT != null && s.actorT !== lastActorT) {
+        if (!actorOn) {
+          actorOn = true;
+          counts.onsets++;
+          await page.click('#train [data-body="body"] button.tap');  // finger_outer, the default channel
+          counts.taps++;
+        }
+        lastActorT = s.actorT;
+      } else if (actorOn && s.t - lastActorT > 0.3) {
+        actorOn = false;
+        actorEnd = s.t;
+      }
+      if (near(s.hand)) nearSince ??= s.t; else nearSince = null;
+      const dwelt = nearSince != null && s.t - nearSince >= 0.5;
+      const wanted = s.phase === 'squeeze' || (s.phase === 'cue' && !actorOn && s.t - actorEnd < 2.0);
+      if (dwelt && wanted && s.t - lastSqueeze > 3.0) {
+        await page.click('#train [data-body="body"] button.squeeze');
+        counts.squeezes++;
+        lastSqueeze = s.t;
+        if (counts.squeezes % 10 === 1) log(`squeeze ${counts.squeezes} at robot time ${s.t.toFixed(1)} s (${JSON.stringify(counts)})`);
+      }
+      await page.waitForTimeout(15);
+    }
+    log(`taught: ${JSON.stringify(counts)}`);
+    const reg = await (await fetch(robot.url + 'api/registry')).json();
+    assert.equal(reg.actors.length >= 1, true, JSON.stringify(reg.actors));
+    assert.ok(reg.triggers.length >= 1);
+    assert.equal(reg.triggers[0].actor, reg.actors[0].name, 'the trigger starts the pointing actor');
+    assert.deepEqual(errors, []);
+    await shoot(page, 'page-taught.png');
+  });
+} finally {
+  await browser.close();
+  robot.proc.kill('SIGTERM');
+}
+summary();
