@@ -88,6 +88,9 @@ void handle_control(node_actor* self, const msg::ControlRequest& req, caf::respo
       return do_dump(self, db_of(st, req), "dump", [=](std::string r) mutable { rp.deliver(r); });
     case Op::RESTORE:
       return do_restore(self, req, rp);
+    case Op::CHECKPOINTS:
+      rp.deliver(do_checkpoints(self, req));
+      return;
     case Op::CLOCK:
       rp.deliver(do_clock(self, req));
       return;

@@ -143,6 +143,23 @@ void do_dump(node_actor* self, const std::string& db, const std::string& note,
   }
 }
 
+std::string do_checkpoints(node_actor* self, const msg::ControlRequest& req) {
+  const auto db = db_of(self->state, req);
+  msg::ControlReply r;
+  try {
+    persistence::OpenOptions oo;
+    oo.create_if_missing = false;
+    oo.read_only = true;
+    const auto store = persistence::CheckpointStore::open(db, oo);
+    for (const auto& m : store.list()) *r.add_checkpoints() = m;
+  } catch (const std::exception& e) {
+    return reply_error("cannot list the checkpoints in " + db + ": " + e.what());
+  }
+  r.set_ok(true);
+  r.set_text(std::to_string(r.checkpoints_size()) + " checkpoints in " + db);
+  return r.SerializeAsString();
+}
+
 void do_restore(node_actor* self, const msg::ControlRequest& req, caf::response_promise rp) {
   auto& st = self->state;
   const auto db = db_of(st, req);

@@ -110,6 +110,8 @@ std::string names_line(const std::vector<std::string>& v);
 void do_dump(node_actor* self, const std::string& db, const std::string& note,
              std::function<void(std::string)> done);
 void do_restore(node_actor* self, const msg::ControlRequest& req, caf::response_promise rp);
+/// CHECKPOINTS: the reply listing the checkpoints in the node's db (or the request's).
+std::string do_checkpoints(node_actor* self, const msg::ControlRequest& req);
 persistence::CheckpointScheduleParams schedule_params(const NodeState& st);
 void sync_schedule(NodeState& st, double now);
 void schedule_checkpoint(node_actor* self);

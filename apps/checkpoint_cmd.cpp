@@ -5,6 +5,7 @@
 #include "actors/checkpointing.hpp"
 #include "apps/cli_args.hpp"
 #include "apps/commands.hpp"
+#include "apps/sok_json.hpp"
 #include "common/check.hpp"
 #include "persistence/checkpoint_store.hpp"
 
@@ -21,9 +22,7 @@ int cmd_checkpoint(int argc, char** argv) {
     COG_REQUIRE(pos.size() == 1, "usage: cog checkpoint ls [--db DIR]");
     oo.read_only = true;
     auto store = persistence::CheckpointStore::open(db, oo);
-    for (const auto& m : store.list())
-      std::cout << m.id() << "  robot_time=" << std::fixed << std::setprecision(3) << m.robot_time_s()
-                << "s  modules=" << m.module_count() << "  age_days=" << m.age_days() << "  " << m.note() << "\n";
+    for (const auto& m : store.list()) std::cout << checkpoint_line(m) << "\n";
     return 0;
   }
   COG_REQUIRE(pos.size() == 2, "usage: cog checkpoint rm ID [--db DIR]");

@@ -85,6 +85,8 @@ std::vector<CommandDoc> make_docs() {
   d.push_back({"sok restore", "", "restore sok space from a checkpoint",
                {kNode, kCerts, kDb, {"id", "ID", "the checkpoint (default the latest)"}},
                {"cog sok restore --db robot.db --id 3"}});
+  d.push_back({"sok checkpoints", "", "the checkpoints in the node's db (as the node sees it: any node of a rack)",
+               {kNode, kCerts, kDb, kJson}, {"cog sok checkpoints", "cog sok checkpoints --db robot.db"}});
   d.push_back({"sok clock", "", "the node's robot time: read it, change its time scale, pause or run it",
                {kNode, kCerts,
                 {"scale", "K", "robot seconds per wall second from now, in (0, 100]"},

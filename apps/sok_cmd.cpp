@@ -128,6 +128,14 @@ int cmd_sok(int argc, char** argv) {
     } else {
       print_ls(reply);
     }
+  } else if (verb == "checkpoints") {
+    if (args.flag("json")) {
+      nlohmann::json j = nlohmann::json::array();
+      for (const auto& m : reply.checkpoints()) j.push_back(checkpoint_json(m));
+      std::cout << j.dump(2) << std::endl;
+    } else {
+      for (const auto& m : reply.checkpoints()) std::cout << checkpoint_line(m) << "\n";
+    }
   } else if (!reply.text().empty()) {
     std::cout << reply.text() << std::endl;
   }

@@ -1,5 +1,8 @@
 #include "apps/sok_json.hpp"
 
+#include <iomanip>
+#include <sstream>
+
 #include <cmath>
 
 #include "actors/body.hpp"
@@ -63,6 +66,18 @@ nlohmann::json registry_json(const msg::ControlReply& find_reply) {
   }
   j["problems"] = problems;
   return j;
+}
+
+nlohmann::json checkpoint_json(const msg::CheckpointMeta& m) {
+  return {{"id", m.id()},           {"robot_time_s", m.robot_time_s()}, {"wall_time_unix_ms", m.wall_time_unix_ms()},
+          {"modules", m.module_count()}, {"age_days", m.age_days()},   {"note", m.note()}};
+}
+
+std::string checkpoint_line(const msg::CheckpointMeta& m) {
+  std::ostringstream o;
+  o << m.id() << "  robot_time=" << std::fixed << std::setprecision(3) << m.robot_time_s() << "s  modules=" << m.module_count()
+    << "  age_days=" << m.age_days() << "  " << m.note();
+  return o.str();
 }
 
 }  // namespace cog::apps

@@ -18,4 +18,9 @@ nlohmann::json module_json(const msg::ModuleInfo& m);
 /// actors, triggers, and "problems": modules whose records did not decode).
 nlohmann::json registry_json(const msg::ControlReply& find_reply);
 
+/// One checkpoint's index entry: id, robot_time_s, wall_time_unix_ms, modules, age_days, note.
+nlohmann::json checkpoint_json(const msg::CheckpointMeta& m);
+/// The same as `cog checkpoint ls` prints it, one line.
+std::string checkpoint_line(const msg::CheckpointMeta& m);
+
 }  // namespace cog::apps

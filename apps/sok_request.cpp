@@ -27,7 +27,7 @@ msg::Connection parse_connection(const std::vector<std::string>& pos) {
 std::optional<msg::ControlRequest> sok_request(const Args& args) {
   const auto& pos = args.positional();
   COG_REQUIRE(!pos.empty(),
-              "usage: cog sok ls|registry|connect|disconnect|spawn|kill|suspend|resume|exit|echo|tree|dump|restore|clock|shutdown ... "
+              "usage: cog sok ls|registry|connect|disconnect|spawn|kill|suspend|resume|exit|echo|tree|dump|restore|checkpoints|clock|shutdown ... "
               "[--node HOST:PORT]");
   const std::string verb = pos[0];
   msg::ControlRequest req;
@@ -74,6 +74,10 @@ std::optional<msg::ControlRequest> sok_request(const Args& args) {
       COG_REQUIRE(id > 0, "--id must be a checkpoint id >= 1");
       req.set_checkpoint_id(static_cast<std::uint64_t>(id));
     }
+  } else if (verb == "checkpoints") {
+    COG_REQUIRE(pos.size() == 1, "usage: cog sok checkpoints [--db DIR]");
+    req.set_op(Op::CHECKPOINTS);
+    if (args.has("db")) req.set_db(std::filesystem::absolute(args.get("db", "")).lexically_normal().string());
   } else if (verb == "clock") {
     COG_REQUIRE(pos.size() == 1, "usage: cog sok clock [--scale K] [--pause | --run]");
     COG_REQUIRE(!(args.flag("pause") && args.flag("run")), "--pause and --run exclude each other");

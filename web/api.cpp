@@ -43,6 +43,7 @@ std::vector<std::string> words_of(const std::string& body) {
   COG_REQUIRE(verb != "echo", "echo is GET /api/stream?port=MODULE:PORT");
   COG_REQUIRE(verb != "registry" && verb != "ls" && verb != "tree", verb << " is GET /api/" << verb);
   COG_REQUIRE(verb != "clock" || words.size() > 1, "reading the clock is GET /api/clock");
+  COG_REQUIRE(verb != "checkpoints", "checkpoints is GET /api/checkpoints");
   return words;
 }
 
@@ -80,6 +81,15 @@ ApiReply api_clock(const ControlCall& call) {
   const auto r = call(request(msg::ControlRequest::CLOCK));
   if (refused(r, out)) return out;
   out.body = {{"robot_time_s", r.robot_time_s()}, {"time_scale", r.time_scale()}, {"paused", r.paused()}, {"text", r.text()}};
+  return out;
+}
+
+ApiReply api_checkpoints(const ControlCall& call) {
+  ApiReply out;
+  const auto r = call(request(msg::ControlRequest::CHECKPOINTS));
+  if (refused(r, out)) return out;
+  out.body = {{"text", r.text()}, {"checkpoints", nlohmann::json::array()}};
+  for (const auto& m : r.checkpoints()) out.body["checkpoints"].push_back(apps::checkpoint_json(m));
   return out;
 }
 

@@ -35,6 +35,8 @@ ApiReply api_tree(const ControlCall& call);
 /// GET /api/clock: the node's robot time {"robot_time_s", "time_scale", "paused", "text"}
 /// (changed by POST /api/sok with the words `clock --scale K`, `clock --pause`, `clock --run`).
 ApiReply api_clock(const ControlCall& call);
+/// GET /api/checkpoints: {"db": text, "checkpoints": [checkpoint_json ...]} in the node's db.
+ApiReply api_checkpoints(const ControlCall& call);
 /// GET /api/module?name=M: module_json of M plus "param_memory" (parsed when it is JSON,
 /// else {"bytes": N}); 404 for an unknown module.
 ApiReply api_module(const ControlCall& call, const std::string& name);

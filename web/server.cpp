@@ -84,6 +84,7 @@ void WebServer::routes() {
   s.Get("/api/ls", [call](const httplib::Request&, httplib::Response& res) { send_json(res, api_ls(call)); });
   s.Get("/api/registry", [call](const httplib::Request&, httplib::Response& res) { send_json(res, api_registry(call)); });
   s.Get("/api/clock", [call](const httplib::Request&, httplib::Response& res) { send_json(res, api_clock(call)); });
+  s.Get("/api/checkpoints", [call](const httplib::Request&, httplib::Response& res) { send_json(res, api_checkpoints(call)); });
   s.Get("/api/tree", [call](const httplib::Request&, httplib::Response& res) { send_json(res, api_tree(call)); });
   s.Get("/api/module", [call](const httplib::Request& req, httplib::Response& res) {
     send_json(res, api_module(call, req.get_param_value("name")));

@@ -202,6 +202,39 @@ TEST_F(Page, TheClockIsReadScaledPausedAndRunAgain) {
   EXPECT_GT(later, t);  // running again from where it stood
 }
 
+// The node lists the checkpoints of its own db: none yet is one line (409), a dump is listed.
+TEST(PageCheckpoints, TheNodeListsItsDbsCheckpoints) {
+  const auto db = std::filesystem::temp_directory_path() / ("cog-web-ckpt-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(db);
+  actors::RuntimeOptions o;
+  o.node.db_dir = db.string();
+  actors::Runtime rt{o, kinds()};
+  ASSERT_TRUE(rt.spawn("age", "age").ok());
+  ServerOptions so;
+  so.port = 0;
+  WebServer server(rt.system(), rt.node(), so);
+  httplib::Client c("127.0.0.1", server.port());
+  auto none = c.Get("/api/checkpoints");
+  ASSERT_TRUE(none);
+  EXPECT_EQ(none->status, 409);
+  EXPECT_NE(json::parse(none->body)["error"].get<std::string>().find("cannot list the checkpoints in " + db.string()),
+            std::string::npos) << none->body;
+  auto dump = c.Post("/api/sok", R"({"args": ["dump"]})", "application/json");
+  ASSERT_TRUE(dump);
+  ASSERT_EQ(dump->status, 200) << dump->body;
+  auto list = c.Get("/api/checkpoints");
+  ASSERT_TRUE(list);
+  ASSERT_EQ(list->status, 200) << list->body;
+  const auto cps = json::parse(list->body)["checkpoints"];
+  ASSERT_EQ(cps.size(), 1u) << list->body;
+  EXPECT_EQ(cps[0]["id"], json::parse(dump->body)["checkpoint_id"]);
+  EXPECT_EQ(cps[0]["modules"], 1);
+  auto words = c.Post("/api/sok", R"({"args": ["checkpoints"]})", "application/json");
+  ASSERT_TRUE(words);
+  EXPECT_EQ(words->status, 400);  // reading is GET /api/checkpoints
+  std::filesystem::remove_all(db);
+}
+
 TEST_F(Page, WithATokenAChangeNeedsIt) {
   ServerOptions o;
   o.token = "0123456789abcdef0123";

@@ -4,12 +4,16 @@ import { get } from './api.js';
 import { act } from './main.js';
 
 const $ = (id) => document.getElementById(id);
-let paused = false;
+let paused = false, robotNow = NaN;
+
+/// The robot time of the last reading (s).
+export const lastRobotTime = () => robotNow;
 
 export async function refreshClock() {
   try {
     const c = await get('/api/clock');
     paused = c.paused;
+    robotNow = c.robot_time_s;
     $('clock-time').textContent = `robot time ${c.robot_time_s.toFixed(1)} s · x${c.time_scale}${c.paused ? ' · paused' : ''}`;
     $('clock-time').dataset.scale = c.time_scale;
     $('clock-time').dataset.paused = c.paused;

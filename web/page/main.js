@@ -5,7 +5,8 @@ import { get, sok, setToken } from './api.js';
 import { makeGraph } from './graph.js';
 import { plot } from './plots.js';
 import { renderTrain } from './train.js';
-import { refreshClock, setupClock } from './clock.js';
+import { lastRobotTime, refreshClock, setupClock } from './clock.js';
+import { observePhase, observeRegistry, renderTimeline } from './timeline.js';
 
 const $ = (id) => document.getElementById(id);
 let modules = [], selected = null, registry = null, panelKey = '';
@@ -110,6 +111,7 @@ export async function refresh() {
     await refreshClock();
     renderTrain($('train'), modules);
     await renderLesson();
+    renderTimeline($('timeline'), lastRobotTime());
     if (selected) await showPanel();
   } catch (e) {
     $('summary').textContent = 'the node does not answer: ' + e.message;
@@ -128,6 +130,8 @@ async function renderLesson() {
     try {
       const m = await get('/api/module?name=' + encodeURIComponent(t.name));
       const pm = m.param_memory || {};
+      if (pm.progress) observePhase(lastRobotTime(), pm.progress.phase_name);
+      if (pm.result) observePhase(lastRobotTime(), 'done');
       parts.push(`${t.name}: ` + JSON.stringify(pm.result ? { done: pm.result } : pm.progress || {}).slice(0, 600));
     } catch (e) { parts.push(`${t.name}: ${e.message}`); }
   }
@@ -137,6 +141,7 @@ async function renderLesson() {
 async function refreshRegistry() {
   try {
     registry = await get('/api/registry');
+    observeRegistry(lastRobotTime(), registry);
     renderRegistry();
   } catch (e) { /* a node without pamet answers an empty registry; a lost node shows in the summary */ }
 }
@@ -153,15 +158,30 @@ if (hash.get('token')) { setToken(hash.get('token')); history.replaceState(null,
 $('token').onchange = (e) => { setToken(e.target.value); access(); };
 $('connect').onclick = () => act('connect', $('conn-src').value.trim(), $('conn-dst').value.trim());
 $('disconnect').onclick = () => act('disconnect', $('conn-src').value.trim(), $('conn-dst').value.trim());
-$('dump').onclick = () => act('dump', ...($('db').value.trim() ? ['--db', $('db').value.trim()] : []));
+$('dump').onclick = async () => { await act('dump', ...($('db').value.trim() ? ['--db', $('db').value.trim()] : [])); refreshCheckpoints(); };
 $('restore').onclick = () => act('restore', ...($('db').value.trim() ? ['--db', $('db').value.trim()] : []),
   ...($('ckpt-id').value.trim() ? ['--id', $('ckpt-id').value.trim()] : []));
+
+// The checkpoints in the node's db (GET /api/checkpoints); a click picks one to restore.
+async function refreshCheckpoints() {
+  const box = $('checkpoints');
+  try {
+    const c = await get('/api/checkpoints');
+    box.innerHTML = c.checkpoints.length ? '<table><tr><th>id</th><th>robot time</th><th>modules</th><th>note</th></tr>' +
+      c.checkpoints.slice().reverse().map((k) => `<tr data-id="${k.id}"><td>${k.id}</td><td>${k.robot_time_s.toFixed(1)} s</td><td>${k.modules}</td><td>${esc(k.note)}</td></tr>`).join('') + '</table>'
+      : `<p class="hint">${esc(c.text)}</p>`;
+    for (const tr of box.querySelectorAll('tr[data-id]')) tr.onclick = () => { $('ckpt-id').value = tr.dataset.id; };
+  } catch (e) {
+    box.innerHTML = `<p class="hint">${esc(e.message)}</p>`;  // no db yet: nothing dumped
+  }
+}
 window.cogPage = { select, plot: (ref) => plot($('plots'), ref), graph };
 setupClock();
 access();
 refresh();
 refreshRegistry();
+refreshCheckpoints();
 // Reading costs the node: LS once a second, the registry (FIND with parameter memory)
 // every 5 s, nothing while the tab is hidden.
 setInterval(() => { if (!document.hidden) refresh(); }, 1000);
-setInterval(() => { if (!document.hidden) refreshRegistry(); }, 5000);
+setInterval(() => { if (!document.hidden) { refreshRegistry(); refreshCheckpoints(); } }, 5000);

@@ -3,6 +3,8 @@
 // joint targets, eight weights) as the trainer's do — a `pulse`
 // module spawned for the gesture and connected to the port, removed when it is over.
 import { act, say } from './main.js';
+import { lastRobotTime } from './clock.js';
+import { note } from './timeline.js';
 
 export const JOINTS = ['ShA', 'ShB', 'ShC', 'El', 'WrA', 'WrB', 'Paddle', 'Thumb'];  // CTL.guide's order (STATE.arm, STATE.hand)
 const GROUPS = { hand: [6, 7], arm: [0, 1, 2, 3, 4, 5], all: [0, 1, 2, 3, 4, 5, 6, 7] };
@@ -21,6 +23,7 @@ export async function gesture(body, port, values, seconds) {
     return false;
   }
   say(`${{ touch: 'touching', show: 'showing', guide: 'guiding' }[what]} ${body} for ${seconds} s`, true);
+  note(lastRobotTime(), 'person', `${what} ${values.join(',')}`);
   setTimeout(() => act('exit', name), (seconds + 1) * 1000);
   return true;
 }

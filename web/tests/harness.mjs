@@ -15,6 +15,7 @@ export const launch = () => chromium.launch({ executablePath: env('CHROMIUM'), h
 // Screenshots go to build/web/screenshots, or docs/ with COG_UPDATE_DOCS=1.
 const shots = process.env.COG_UPDATE_DOCS === '1' ? env('COG_DOCS') : join(process.cwd(), 'web', 'screenshots');
 mkdirSync(shots, { recursive: true });
+export const shotsDir = () => shots;
 // A screenshot after two frames: the graph's canvas is drawn on the next animation frame.
 export async function shoot(page, name) {
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));

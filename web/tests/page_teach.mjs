@@ -6,7 +6,7 @@
 // AOUT.active once it exists — and acts only through the page's controls: the time scale
 // (fast while the robot babbles alone, slower when the person must be quick), squeeze the
 // hand when it is at the pointing posture (0.25, -0.25) rad, then tap finger_outer as the
-// robot starts pointing and squeeze when it is there. It passes when the trigger exists.
+// robot starts pointing and squeeze when it has stopped there (within POINTED). It passes when the trigger exists.
 // Minutes of wall time: a slow test (ctest -L slow, make bench), not in make test.
 // COG_TEACH_SCALE: the time scale while the robot explores alone (default 10),
 // COG_TEACH_PERSON_SCALE: while the person acts (default 3).
@@ -15,7 +15,9 @@ import { join } from 'node:path';
 import { check, env, launch, shoot, startNode, summary } from './harness.mjs';
 
 const FAST = Number(process.env.COG_TEACH_SCALE || 10), PERSON = Number(process.env.COG_TEACH_PERSON_SCALE || 3);
-const POSTURE = [0.25, -0.25], NEAR = 0.08, LIMIT_S = Number(process.env.COG_TEACH_LIMIT_S || 1200);
+// The posture the person rewards: within NEAR while teaching it, within POINTED of it when
+// the robot points on its own (its goal is where it was squeezed, near but not at it).
+const POSTURE = [0.25, -0.25], NEAR = 0.08, POINTED = 0.15, LIMIT_S = Number(process.env.COG_TEACH_LIMIT_S || 1200);
 const lesson = join(env('COG_SOURCE_DIR'), 'tests', 'lessons', 'point-page.textproto');
 const robot = await startNode(['--robot', '--body', 'kinematic', '--lesson', lesson, '--fast', '--time-scale', String(FAST)]);
 const browser = await launch();
@@ -51,11 +53,16 @@ try {
     await page.dispatchEvent('#clock-scale', 'change');
     await page.waitForSelector(`#clock-time[data-scale="${k}"]`, { timeout: 5000 });
   };
-  const near = (q) => q && Math.abs(q[0] - POSTURE[0]) < NEAR && Math.abs(q[1] - POSTURE[1]) < NEAR;
+  const near = (q, d = NEAR) => q && Math.abs(q[0] - POSTURE[0]) < d && Math.abs(q[1] - POSTURE[1]) < d;
+  const squeeze = async (t) => {
+    await page.click('#train [data-body="body"] button.squeeze');
+    counts.squeezes++;
+    log(`squeeze ${counts.squeezes} at robot time ${t.toFixed(1)} s (${JSON.stringify(counts)})`);
+  };
   const counts = { squeezes: 0, taps: 0, onsets: 0 };
 
   await check('a person teaches pointing through the page: squeezes, then taps and squeezes, until the trigger exists', async () => {
-    let nearSince = null, lastSqueeze = -1e9, lastActorT = null, actorOn = false, actorEnd = -1e9, watching = false, lastPhase = '';
+    let nearSince = null, lastSqueeze = -1e9, lastActorT = null, actorOn = false, watching = false, lastPhase = '';
     for (;;) {
       assert.ok(wall() < LIMIT_S, `not taught within ${LIMIT_S} s of wall time (${JSON.stringify(counts)})`);
       const s = await look();
@@ -82,20 +89,21 @@ try {
           counts.onsets++;
           await page.click('#train [data-body="body"] button.tap');  // finger_outer, the default channel
           counts.taps++;
+          log(`onset ${counts.onsets} at robot time ${s.actorT.toFixed(1)} s: tapped`);
         }
         lastActorT = s.actorT;
-      } else if (actorOn && s.t - lastActorT > 0.3) {
+      } else if (actorOn && s.t - lastActorT > 0.3) {  // it stopped: if it pointed, squeeze
         actorOn = false;
-        actorEnd = s.t;
+        log(`the action ended at ${lastActorT.toFixed(1)} s, the hand at ${s.hand.map((x) => x.toFixed(3))}`);
+        if (near(s.hand, POINTED) && s.t - lastSqueeze > 3.0) {
+          await squeeze(s.t);
+          lastSqueeze = s.t;
+        }
       }
       if (near(s.hand)) nearSince ??= s.t; else nearSince = null;
-      const dwelt = nearSince != null && s.t - nearSince >= 0.5;
-      const wanted = s.phase === 'squeeze' || (s.phase === 'cue' && !actorOn && s.t - actorEnd < 2.0);
-      if (dwelt && wanted && s.t - lastSqueeze > 3.0) {
-        await page.click('#train [data-body="body"] button.squeeze');
-        counts.squeezes++;
+      if (s.phase === 'squeeze' && nearSince != null && s.t - nearSince >= 0.5 && s.t - lastSqueeze > 3.0) {
+        await squeeze(s.t);
         lastSqueeze = s.t;
-        if (counts.squeezes % 10 === 1) log(`squeeze ${counts.squeezes} at robot time ${s.t.toFixed(1)} s (${JSON.stringify(counts)})`);
       }
       await page.waitForTimeout(15);
     }

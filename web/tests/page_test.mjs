@@ -6,7 +6,7 @@ import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import assert from 'node:assert/strict';
-import { check, env, launch, shoot, sok, startNode, summary } from './harness.mjs';
+import { check, env, launch, shoot, shotsDir, sok, startNode, summary } from './harness.mjs';
 
 const db = mkdtempSync(join(tmpdir(), 'cog-page-'));
 const node = await startNode(['--example', '--db', db]);
@@ -77,7 +77,9 @@ try {
     await page.click('#dump');
     await page.waitForSelector('#result.ok:text("checkpoint")', { timeout: 20000 });
     const id = (await page.textContent('#result')).match(/checkpoint (\d+)/)[1];
-    await page.fill('#ckpt-id', id);
+    // The node lists its checkpoints; a click on one picks it.
+    await page.click(`#checkpoints tr[data-id="${id}"]`, { timeout: 10000 });
+    assert.equal(await page.inputValue('#ckpt-id'), id);
     await clearResult();
     await page.click('#restore');
     await page.waitForSelector('#result.error:text("modules already running here")', { timeout: 20000 });
@@ -134,6 +136,10 @@ try {
       const v = await peak.jsonValue();
       assert.ok(v >= 1 && v <= 1.01, `peak ${v}`);
       await shoot(page, 'page-train.png');
+      // The squeeze is on the learning timeline, with the lesson's phase.
+      await page.waitForSelector('#timeline li[data-kind="person"]:text("touch 1,0,1,0,0,0")', { timeout: 5000 });
+      await page.waitForSelector('#timeline li[data-kind="phase"]', { timeout: 5000 });
+      await page.locator('#timeline-box').screenshot({ path: join(shotsDir(), 'page-timeline.png') });
       // And it is gone once the gesture is over.
       await page.waitForFunction(() => !window.cogPage.graph.cy.nodes().some((n) => n.id().startsWith('page/touch-')), null, { timeout: 10000 });
     });
