@@ -14,10 +14,10 @@ export async function refreshClock() {
     const c = await get('/api/clock');
     paused = c.paused;
     robotNow = c.robot_time_s;
-    $('clock-time').textContent = `robot time ${c.robot_time_s.toFixed(1)} s · x${c.time_scale}${c.paused ? ' · paused' : ''}`;
+    $('clock-time').textContent = `robot time ${c.robot_time_s.toFixed(1)} s${c.paused ? ' (paused)' : ''}`;
     $('clock-time').dataset.scale = c.time_scale;
     $('clock-time').dataset.paused = c.paused;
-    $('clock-run').textContent = c.paused ? '▶ run' : '⏸ pause';
+    $('clock-run').textContent = c.paused ? 'run' : 'pause';
     if (document.activeElement !== $('clock-scale')) $('clock-scale').value = c.time_scale;
   } catch (e) {
     $('clock-time').textContent = 'robot time: ' + e.message;

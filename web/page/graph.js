@@ -44,7 +44,19 @@ export function makeGraph(container, onSelect) {
           if (names.has(src) && names.has(dst)) edges.set(c.src + '>' + c.dst, { src, dst });
         }
       for (const [id, e] of edges) els.push({ group: 'edges', data: { id, source: e.src, target: e.dst } });
-      const now = els.map((e) => e.data.id).sort().join('|');
+      // A gesture's module from the page (page/…) comes and goes in a second: it is added or
+      // removed in place, without laying the graph out anew (a layout costs the page's
+      // thread hundreds of ms on a busy machine, and the person's next tap would wait).
+      const transient = (id) => id === 'sub:page' || id.includes('page/');
+      const now = els.map((e) => e.data.id).filter((id) => !transient(id)).sort().join('|');
+      const have = new Set(cy.elements().map((e) => e.id()));
+      if (now === shape) {
+        const want = new Set(els.map((e) => e.data.id));
+        cy.elements().filter((e) => transient(e.id()) && !want.has(e.id())).remove();
+        const added = els.filter((x) => transient(x.data.id) && !have.has(x.data.id));
+        const order = (x) => (x.group === 'edges' ? 2 : x.data.id.startsWith('sub:') ? 0 : 1);  // parents, nodes, then edges
+        for (const e of added.sort((a, b) => order(a) - order(b))) cy.add(e);
+      }
       if (now !== shape) {  // modules or connections came or went: lay out anew
         shape = now;
         const selected = cy.$(':selected').map((n) => n.id());

@@ -9,12 +9,15 @@
 // robot starts pointing and squeeze when it has stopped there (within POINTED). It passes when the trigger exists.
 // Minutes of wall time: a slow test (ctest -L slow, make bench), not in make test.
 // COG_TEACH_SCALE: the time scale while the robot explores alone (default 10),
-// COG_TEACH_PERSON_SCALE: while the person acts (default 3).
+// COG_TEACH_PERSON_SCALE: while the person squeezes at the posture (default 3),
+// COG_TEACH_CUE_SCALE: while the person taps as the robot starts (default 1: a tap from the
+// page takes two requests, and at x3 on a loaded machine it came a second of robot time late).
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
 import { check, env, launch, shoot, startNode, summary } from './harness.mjs';
 
-const FAST = Number(process.env.COG_TEACH_SCALE || 10), PERSON = Number(process.env.COG_TEACH_PERSON_SCALE || 3);
+const FAST = Number(process.env.COG_TEACH_SCALE || 10), PERSON = Number(process.env.COG_TEACH_PERSON_SCALE || 3),
+  CUE = Number(process.env.COG_TEACH_CUE_SCALE || 1);
 // The posture the person rewards: within NEAR while teaching it, within POINTED of it when
 // the robot points on its own (its goal is where it was squeezed, near but not at it).
 const POSTURE = [0.25, -0.25], NEAR = 0.08, POINTED = 0.15, LIMIT_S = Number(process.env.COG_TEACH_LIMIT_S || 1200);
@@ -73,7 +76,8 @@ try {
         await page.waitForTimeout(500);
         continue;
       }
-      if (s.scale !== PERSON) await setScale(PERSON);
+      const k = s.phase === 'cue' ? CUE : PERSON;
+      if (s.scale !== k) await setScale(k);
       if (s.phase === 'cue' && !watching) {  // the robot points now: watch it start (its actor's AOUT.active)
         const reg = await (await fetch(robot.url + 'api/registry')).json();
         if (reg.actors.length) {
@@ -89,7 +93,8 @@ try {
           counts.onsets++;
           await page.click('#train [data-body="body"] button.tap');  // finger_outer, the default channel
           counts.taps++;
-          log(`onset ${counts.onsets} at robot time ${s.actorT.toFixed(1)} s: tapped`);
+          const late = (await (await fetch(robot.url + 'api/clock')).json()).robot_time_s - s.actorT;
+          log(`onset ${counts.onsets} at robot time ${s.actorT.toFixed(1)} s: tapped, ${late.toFixed(2)} s after it`);
         }
         lastActorT = s.actorT;
       } else if (actorOn && s.t - lastActorT > 0.3) {  // it stopped: if it pointed, squeeze

@@ -59,8 +59,8 @@ try {
     await page.waitForSelector('#result.ok:text("killed example/sine")', { timeout: 5000 });
     await page.waitForSelector('#panel-restarts:text("1")', { timeout: 10000 });
     await page.waitForSelector('#panel-state:text("running")', { timeout: 10000 });
-    const label = await page.evaluate(() => window.cogPage.graph.cy.getElementById('example/sine').data('label'));
-    assert.match(label, /↻1/);
+    // The graph is read once a second: its label follows the panel.
+    await page.waitForFunction(() => /↻1/.test(window.cogPage.graph.cy.getElementById('example/sine').data('label') || ''), null, { timeout: 5000 });
     await shoot(page, 'page-module.png');
   });
 
