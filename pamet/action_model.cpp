@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "common/check.hpp"
+#include "common/rng.hpp"
 #include "pamet/merge_models.hpp"
 
 namespace cog::pamet {
@@ -35,6 +36,10 @@ void validate(const ActionModellerParams& p) {
               "action modeller: area_threshold must be in [0, 1)");
   COG_REQUIRE(std::isfinite(p.var_floor) && p.var_floor > 0, "action modeller: var_floor must be > 0");
   COG_REQUIRE(std::isfinite(p.merge_sigma) && p.merge_sigma > 0, "action modeller: merge_sigma must be > 0");
+  COG_REQUIRE(std::isfinite(p.chance_z) && p.chance_z >= 0, "action modeller: chance_z must be >= 0");
+  COG_REQUIRE(std::isfinite(p.max_batch_s) && p.max_batch_s >= p.batch_s,
+              "action modeller: max_batch_s must be >= batch_s");
+  COG_REQUIRE(std::isfinite(p.chance_sd_floor) && p.chance_sd_floor >= 0, "action modeller: chance_sd_floor must be >= 0");
 }
 
 namespace {
@@ -62,6 +67,30 @@ std::vector<std::vector<double>> select(const std::vector<std::vector<double>>& 
   return out;
 }
 
+// Clears every axis' relevance unless the claimed axes' mean area beats chance by chance_z σ.
+void apply_chance_test(const ActionModellerParams& p, const std::vector<std::vector<double>>& s, std::size_t w,
+                       ActionAnalysis& a) {
+  const auto claimed = claimed_axes(a.relevance.relevant);
+  const auto mean_of = [&claimed](const std::vector<double>& area) {
+    double m = 0;
+    for (std::size_t k : claimed) m += area[k];
+    return m / static_cast<double>(claimed.size());
+  };
+  a.claimed_area = mean_of(a.relevance.area);
+  const auto draws = chance_areas(s, a.rewarded, a.events.size(), w, p.chance_draws, p.min_t_samples);
+  if (draws.size() < 2) return;  // no room for chance windows: the area test alone
+  std::vector<double> x;
+  for (const auto& row : draws) x.push_back(mean_of(row));
+  double m = 0, v = 0;
+  for (double xi : x) m += xi;
+  m /= static_cast<double>(x.size());
+  for (double xi : x) v += (xi - m) * (xi - m);
+  a.chance_mean = m;
+  a.chance_sd = std::sqrt(v / static_cast<double>(x.size() - 1));
+  if (a.claimed_area <= m + p.chance_z * std::max(a.chance_sd, p.chance_sd_floor))
+    a.relevance.relevant.assign(a.relevance.relevant.size(), false);
+}
+
 ActionAnalysis analyse(const ActionModellerParams& p, const std::vector<std::vector<double>>& s,
                        const std::vector<double>& r, ActionKind kind, const std::string& state,
                        const std::string& goal_state) {
@@ -83,6 +112,7 @@ ActionAnalysis analyse(const ActionModellerParams& p, const std::vector<std::vec
   const auto t_rows = select(s, a.rewarded, true, all);
   const auto f_rows = select(s, a.rewarded, false, all);
   a.relevance = axis_relevance(t_rows, f_rows, p.area_threshold);
+  if (a.relevance.any() && p.chance_draws > 0) apply_chance_test(p, s, w, a);
   if (!a.relevance.any()) return a;
   ActionModel m;
   m.kind = kind;
@@ -123,6 +153,34 @@ ActionAnalysis analyse_position_parameter(const ActionModellerParams& p, const s
   return analyse(p, e, r, ActionKind::kPositionParameter, state, goal_state);
 }
 
+std::vector<std::vector<double>> chance_areas(const std::vector<std::vector<double>>& s,
+                                              const std::vector<bool>& rewarded, std::size_t n_events,
+                                              std::size_t w, std::size_t draws, std::size_t min_t) {
+  COG_REQUIRE(s.size() == rewarded.size(), "chance_areas: " << s.size() << " samples but " << rewarded.size() << " flags");
+  std::vector<std::vector<double>> out;
+  const std::size_t n = s.size();
+  if (n == 0 || w == 0 || n_events == 0 || n <= w) return out;
+  const std::size_t dim = s.front().size();
+  Rng rng(0x5eed0000ULL + n * 131 + n_events);
+  for (std::size_t k = 0; k < draws; ++k) {
+    std::vector<char> in(n, 0);
+    for (std::size_t e = 0; e < n_events; ++e) {
+      const std::size_t end = w + rng.below(n - w + 1);  // window [end - w, end)
+      for (std::size_t i = end - w; i < end; ++i) in[i] = 1;
+    }
+    std::vector<std::vector<double>> t(dim), f(dim);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (rewarded[i]) continue;
+      for (std::size_t j = 0; j < dim; ++j) (in[i] ? t : f)[j].push_back(s[i][j]);
+    }
+    if (t[0].size() < min_t || f[0].empty()) continue;
+    std::vector<double> row(dim);
+    for (std::size_t j = 0; j < dim; ++j) row[j] = cdf_area(t[j], f[j]);
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
 double model_distance(const ActionModel& a, const ActionModel& b) {
   if (a.kind != b.kind || a.state != b.state || a.goal_state != b.goal_state)
     return std::numeric_limits<double>::infinity();
@@ -159,7 +217,11 @@ bool record_action_sample(const ActionModellerParams& p, ActionBatch& b, const s
   b.s.push_back(s);
   if (!g.empty()) b.g.push_back(g);
   b.r.push_back(r);
-  return static_cast<double>(b.r.size()) * p.reward.dt >= p.batch_s;
+  const double span = static_cast<double>(b.r.size()) * p.reward.dt;
+  if (span < p.batch_s) return false;
+  if (p.min_events == 0 || span >= p.max_batch_s) return true;
+  const auto per_s = static_cast<std::size_t>(std::max(1.0, std::round(1.0 / p.reward.dt)));
+  return b.r.size() % per_s == 0 && reward_events(p.reward, b.r).size() >= p.min_events;
 }
 
 std::vector<double> goal_offset(const ActionModel& m) {

@@ -44,6 +44,17 @@ struct ActionModellerParams {
   double var_floor = 1e-6;          // variance floor (state units²)
   double merge_sigma = 1.5;         // similar when means are within this many σ (§6.2)
   double batch_s = 120.0;           // analysis batch length (s): "two minute intervals"
+  // The chance test (ours, not the thesis'): a model is made only when the mean area of the
+  // axes it claims beats the same mean for as many windows at random times (chance_areas)
+  // by chance_z standard deviations. A state the reward does not depend on (the arm while the
+  // hand is squeezed, the resting hand while the arm is guided) passes the bare 0.1 area
+  // test with a few events. So that a few events can beat chance, a batch closes only once
+  // it holds min_events reward events, or once it spans max_batch_s.
+  std::size_t min_events = 4;       // reward events a batch waits for (0: close at batch_s)
+  double max_batch_s = 600.0;       // a batch closes at this span whatever it holds (s, >= batch_s)
+  std::size_t chance_draws = 32;    // random placements of the windows (0: no chance test)
+  double chance_z = 3.0;            // standard deviations above the chance areas' mean
+  double chance_sd_floor = 0.02;    // least standard deviation of the chance areas (area units)
 };
 /// Throws cog::InputError unless the params are usable.
 void validate(const ActionModellerParams& p);
@@ -52,7 +63,11 @@ void validate(const ActionModellerParams& p);
 struct ActionAnalysis {
   std::vector<std::size_t> events;  // reward event sample indices
   std::vector<bool> rewarded;       // per sample: inside a window before an event
-  AxisRelevance relevance;          // empty when there were no T or no F samples
+  AxisRelevance relevance;          // empty when there were no T or no F samples; none
+                                    // relevant when the chance test failed
+  double claimed_area = 0;          // mean area over the axes the area test claimed
+  double chance_mean = 0;           // that mean for random windows (0: no chance test)
+  double chance_sd = 0;             // its standard deviation over the draws
   std::optional<ActionModel> model; // the new model, if any axis is relevant
 };
 
@@ -64,6 +79,16 @@ ActionAnalysis analyse_position_constant(const ActionModellerParams& p, const st
 ActionAnalysis analyse_position_parameter(const ActionModellerParams& p, const std::vector<std::vector<double>>& sc,
                                           const std::vector<std::vector<double>>& sg, const std::vector<double>& r,
                                           const std::string& state, const std::string& goal_state);
+
+/// Per-axis areas (CDF area, dimensionless) of `draws` chance placements of as many windows
+/// of w samples as there are reward events (n_events), each at an independent random time,
+/// their samples outside the rewarded ones against the other samples outside them; row d is
+/// draw d. Independent times, not the events' pattern shifted: a trainer who guides every
+/// 12 s would bring a shifted pattern back onto the posture. Deterministic (a fixed seed).
+/// Draws with fewer than min_t such samples are left out.
+std::vector<std::vector<double>> chance_areas(const std::vector<std::vector<double>>& s,
+                                              const std::vector<bool>& rewarded, std::size_t n_events,
+                                              std::size_t w, std::size_t draws, std::size_t min_t);
 
 /// Distance between two models' rewarded means in units of the averaged σ
 /// (sqrt(Σ Δμ²/((σ_a²+σ_b²)/2))) over the axes both claim; +inf when kind or states
@@ -97,8 +122,9 @@ struct ActionBatch {
   std::vector<std::vector<double>> g;  // goal rows s_g (position-parameter only)
   std::vector<double> r;               // raw reward R
 };
-/// Appends one sample (g empty for position-constant). Returns true when the batch spans
-/// batch_s seconds. Throws InputError (batch unchanged) on NaN or a dimension change.
+/// Appends one sample (g empty for position-constant). Returns true when the batch is to be
+/// analysed: it spans batch_s seconds and holds min_events reward events (counted once a
+/// second), or it spans max_batch_s. Throws InputError (batch unchanged) on NaN or a dimension change.
 bool record_action_sample(const ActionModellerParams& p, ActionBatch& b, const std::vector<double>& s,
                           const std::vector<double>& g, double r);
 

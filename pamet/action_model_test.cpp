@@ -215,6 +215,7 @@ TEST(ActionModel, ShapingRefinesOneModel) {
 TEST(ActionModel, BatchRecorder) {
   ActionModellerParams p;
   p.batch_s = 0.06;  // three samples at 50 Hz
+  p.min_events = 0;  // close at batch_s
   ActionBatch b;
   EXPECT_FALSE(record_action_sample(p, b, {1.0}, {}, 0.0));
   EXPECT_FALSE(record_action_sample(p, b, {2.0}, {}, 0.5));

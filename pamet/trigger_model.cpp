@@ -44,6 +44,7 @@ void validate(const TriggerModellerParams& p) {
               "trigger modeller: bad reward association window");
   COG_REQUIRE(std::isfinite(p.area_threshold) && p.area_threshold >= 0 && p.area_threshold < 1,
               "trigger modeller: area_threshold must be in [0, 1)");
+  COG_REQUIRE(std::isfinite(p.min_separation) && p.min_separation >= 0, "trigger modeller: min_separation must be >= 0");
   COG_REQUIRE(std::isfinite(p.var_floor) && p.var_floor > 0, "trigger modeller: var_floor must be > 0");
   COG_REQUIRE(std::isfinite(p.merge_sigma) && p.merge_sigma > 0, "trigger modeller: merge_sigma must be > 0");
   COG_REQUIRE(std::isfinite(p.batch_s) && p.batch_s > 0, "trigger modeller: batch_s must be > 0");
@@ -189,7 +190,15 @@ TriggerAnalysis analyse_trigger(const TriggerModellerParams& p, const std::vecto
   m.actor = actor;
   m.axes = best_rel.relevant;
   m.area = best_rel.area;
+  // Axes whose stimulus mean lies within min_separation background σ of the background's
+  // are left out: their area came from a few windows' noise, not from a stimulus.
+  for (std::size_t ax : claimed_axes(m.axes)) {
+    const auto t = fit_gaussian(rows_of(best_mask, true, {ax}), p.var_floor);
+    const auto f = fit_gaussian(rows_of(best_mask, false, {ax}), p.var_floor);
+    if (std::fabs(t.mean[0] - f.mean[0]) < p.min_separation * std::sqrt(f.var[0])) m.axes[ax] = false;
+  }
   const auto k = claimed_axes(m.axes);
+  if (k.empty()) return a;
   const auto t_rows = rows_of(best_mask, true, k), f_rows = rows_of(best_mask, false, k);
   m.stimulus_g = fit_gaussian(t_rows, p.var_floor);
   m.background_g = fit_gaussian(f_rows, p.var_floor);

@@ -50,6 +50,10 @@ struct TriggerModellerParams {
   double area_threshold = 0.1;         // per-axis CDF-area threshold
   std::size_t min_t_samples = 10;      // fewer stimulus samples: no model
   double var_floor = 1e-6;             // variance floor (stimulus units²)
+  double min_separation = 1.0;         // a claimed axis' stimulus mean is at least this many
+                                       // background σ from the background's (ours: a few
+                                       // windows of noise passed the area test, in a life
+                                       // the toys' phases ended on noise triggers)
   double merge_sigma = 1.5;            // refine when means are within this many σ
   double batch_s = 200.0;              // batch length (s); Fig. 7-14's session is ~200 s
 };

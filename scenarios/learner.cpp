@@ -28,6 +28,13 @@ const std::vector<LearnerSetting>& learner_settings() {
       {"proto-action-modeller.wake_days", "0", "", "",
        "action modellers listen from birth: the first lesson that rewards a posture teaches it"},
       {"proto-action-modeller.child.batch_s", "200", "60", "", "reward-watching seconds per action-modelling batch"},
+      {"proto-action-modeller.child.min_events", "4", "", "",
+       "a batch waits for this many rewards before it is analysed: with fewer, a posture cannot beat the chance test "
+       "(ActionModellerParams::chance_z, 3 sigma over windows at random times), and in a life with both groups the "
+       "arm's modeller made arm 'postures' of where the babbling arm was at the hand's squeezes (stand-in, seed 1: "
+       "3 arm actors in pointing, and the up phase of postures ended on a resting-hand actor)"},
+      {"proto-action-modeller.child.max_batch_s", "1000", "300", "",
+       "a batch is analysed at this span whatever it holds (s)"},
       {"proto-action-modeller.child.var_floor", "0.01", "", "",
        "action models' joint variance floor (0.1 rad)²: a posture held still for the reward window would "
        "otherwise give a Gaussian narrower than the joints' own noise and the trainer's hand"},

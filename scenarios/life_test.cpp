@@ -81,13 +81,12 @@ TEST(Learner, OneTableFastAndCogVariants) {
   EXPECT_EQ(learner_params(kCogBody, true).at("proto-trigger-modeller.on.visual.lag_min_s"), "0.5");
   for (const auto& s : learner_settings()) EXPECT_FALSE(s.why.empty()) << s.key;
   EXPECT_THROW(learner_params("wheel", false), InputError);
-  // The shipped lessons set no learner settings but the documented exception (toys' basis).
+  // The shipped lessons set no learner settings.
   for (const char* name : {"movers", "pointing", "postures", "visual-triggers", "shaping", "pointing-ball", "toys"}) {
     const auto s = load_scenario(scenarios_dir() + "/" + name + ".textproto");
     for (const auto* m : {&s.params(), &s.fast_params(), &s.cog_params()})
       for (const auto& [k, v] : *m)
-        EXPECT_TRUE(k.rfind("body.", 0) == 0 || (std::string(name) == "toys" && k == "proto-trigger-modeller.child.basis"))
-            << name << ": " << k;
+        EXPECT_EQ(k.rfind("body.", 0), 0u) << name << ": " << k;
   }
 }
 

@@ -1,6 +1,7 @@
 // pamet/proto-action-modeller, pamet/action-modeller (position-constant _PCMod/ and position-parameter _PPMod/), pamet/actor (_PCA/, _PPA/) (thesis §5.3.3, §6.2).
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "common/hash.hpp"
 #include "pamet/action_model.hpp"
@@ -91,6 +92,14 @@ ActionModellerParams action_params(const msg::ModuleSpec& s) {
   p.reward.rise_threshold = param_double(s, "rise_threshold", p.reward.rise_threshold);
   p.var_floor = param_double(s, "var_floor", p.var_floor);
   p.merge_sigma = param_double(s, "merge_sigma", p.merge_sigma);
+  p.chance_z = param_double(s, "chance_z", p.chance_z);
+  p.max_batch_s = param_double(s, "max_batch_s", std::max(p.max_batch_s, 3 * p.batch_s));
+  const long events = param_int(s, "min_events", static_cast<long>(p.min_events));
+  COG_REQUIRE(events >= 0 && events <= 1000, s.name() << ": min_events must be in [0, 1000], got " << events);
+  p.min_events = static_cast<std::size_t>(events);
+  const long draws = param_int(s, "chance_draws", static_cast<long>(p.chance_draws));
+  COG_REQUIRE(draws >= 0 && draws <= 1000, s.name() << ": chance_draws must be in [0, 1000], got " << draws);
+  p.chance_draws = static_cast<std::size_t>(draws);
   validate(p);
   return p;
 }
@@ -133,8 +142,12 @@ class ActionModellerBody : public Body {
     if (!ctx.params().empty()) load_into(st_, ctx.params(), action_modeller_state_from_bytes);
     read_controllers(ctx);
   }
-  void on_timer(BodyContext& ctx, int) override { read_controllers(ctx); }
+  void on_timer(BodyContext& ctx, int) override {
+    read_controllers(ctx);
+    if (++timer_ticks_ % kActorCheckEvery == 0) read_actors(ctx);
+  }
   void on_reply(BodyContext& ctx, int tag, const msg::ControlReply& r) override {
+    if (tag == kActorsTag) return forget_expired(ctx, r);
     if (tag != kFindTag) return req_.reply(r);
     ctx.after(1.0, 0);
     if (!r.ok()) return;
@@ -205,6 +218,38 @@ class ActionModellerBody : public Body {
     r.set_with_params(false);  // spawn parameters say all a controller is
     ctx.control(r, kFindTag);
   }
+  void read_actors(BodyContext& ctx) {
+    auto r = find_request(std::string("_") +
+                          (goal_.empty() ? prefix::kPositionConstantActor : prefix::kPositionParameterActor) + "/");
+    r.set_with_params(false);
+    ctx.control(r, kActorsTag);
+  }
+  // An actor that expired unproven has left sok space (§7.2): its model goes too, so that
+  // a posture rewarded again later makes a new actor instead of refining the gone one's
+  // (a life: postures' actors expire during the toys lesson, which guides them again).
+  // A model is forgotten only when its actor was missing at two readings kActorCheckEvery
+  // seconds apart (a restored robot respawns its actors over its first moments).
+  void forget_expired(BodyContext& ctx, const msg::ControlReply& r) {
+    if (!r.ok()) return;
+    std::set<std::string> present;
+    for (const auto& m : r.modules()) present.insert(m.spec().name());
+    bool changed = false;
+    for (std::size_t i = st_.models.size(); i-- > 0;) {
+      const auto id = st_.ids[i];
+      if (present.count(actor_name(id))) { missing_.erase(id); continue; }
+      if (!missing_.insert(id).second) {
+        st_.models.erase(st_.models.begin() + static_cast<std::ptrdiff_t>(i));
+        st_.ids.erase(st_.ids.begin() + static_cast<std::ptrdiff_t>(i));
+        missing_.erase(id);
+        changed = true;
+      }
+    }
+    if (changed) ctx.save_params(to_bytes(st_));
+  }
+  static constexpr int kActorsTag = 3;       // FIND: the actors of this modeller's kind
+  static constexpr int kActorCheckEvery = 10;  // seconds between two readings of them
+  std::set<std::uint32_t> missing_;          // ids whose actor the last reading lacked
+  long timer_ticks_ = 0;
   msg::ModuleSpec spec_;
   ActionModellerParams p_;
   std::string state_, controller_, goal_;
@@ -267,7 +312,17 @@ class ActorBody : public Body {
     rec_.active = false;  // a body (re)starts at rest
   }
   void on_input(BodyContext& ctx, std::size_t port) override {
-    if (port == model_in_ && take_model(ctx, port, rec_, action_model_from_bytes)) ctx.save_params(to_bytes(rec_));
+    // A refined model (its modeller saw the posture rewarded again) proves the actor as an
+    // external activation does, and its random self-activations start again from
+    // initial_rate (the decay clock restarts): a life's later lesson that rewards a posture
+    // learned earlier (toys after postures) keeps the actor past the 1800 s deadline and
+    // sees it act, instead of an actor that expires mid-lesson or, 1,600 s old, acts about
+    // once in the lesson's cue phase (stand-in life, seed 1: toys correct 0).
+    if (port == model_in_ && take_model(ctx, port, rec_, action_model_from_bytes)) {
+      rec_.state.proven = true;
+      rec_.state.created_t = ctx.now();
+      ctx.save_params(to_bytes(rec_));
+    }
   }
   void on_tick(BodyContext& ctx) override {
     if (rec_.state.expired) return;
