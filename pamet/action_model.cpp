@@ -67,7 +67,7 @@ std::vector<std::vector<double>> select(const std::vector<std::vector<double>>& 
   return out;
 }
 
-// Clears every axis' relevance unless the claimed axes' mean area beats chance by chance_z σ.
+// Marks the analysis by_chance unless the claimed axes' mean area beats chance by chance_z σ.
 void apply_chance_test(const ActionModellerParams& p, const std::vector<std::vector<double>>& s, std::size_t w,
                        ActionAnalysis& a) {
   const auto claimed = claimed_axes(a.relevance.relevant);
@@ -87,8 +87,7 @@ void apply_chance_test(const ActionModellerParams& p, const std::vector<std::vec
   for (double xi : x) v += (xi - m) * (xi - m);
   a.chance_mean = m;
   a.chance_sd = std::sqrt(v / static_cast<double>(x.size() - 1));
-  if (a.claimed_area <= m + p.chance_z * std::max(a.chance_sd, p.chance_sd_floor))
-    a.relevance.relevant.assign(a.relevance.relevant.size(), false);
+  a.by_chance = a.claimed_area <= m + p.chance_z * std::max(a.chance_sd, p.chance_sd_floor);
 }
 
 ActionAnalysis analyse(const ActionModellerParams& p, const std::vector<std::vector<double>>& s,
@@ -192,6 +191,12 @@ void merge_into(ActionModel& a, const ActionModel& b, double area_threshold) {
   merge_on_axes<2>(a.axes, a.area, {&a.rewarded, &a.unrewarded}, b.axes, b.area, {&b.rewarded, &b.unrewarded},
                    area_threshold);
   a.merges += 1;
+}
+
+bool would_merge(const ActionModellerParams& p, const ActionModellerState& st, const ActionModel& m) {
+  for (const auto& e : st.models)
+    if (model_distance(e, m) < p.merge_sigma) return true;
+  return false;
 }
 
 MergeDecision incorporate(const ActionModellerParams& p, ActionModellerState& st, const ActionModel& m) {

@@ -63,8 +63,9 @@ void validate(const ActionModellerParams& p);
 struct ActionAnalysis {
   std::vector<std::size_t> events;  // reward event sample indices
   std::vector<bool> rewarded;       // per sample: inside a window before an event
-  AxisRelevance relevance;          // empty when there were no T or no F samples; none
-                                    // relevant when the chance test failed
+  AxisRelevance relevance;          // empty when there were no T or no F samples
+  bool by_chance = false;           // the chance test failed: the model may refine one
+                                    // already made (within merge_sigma), never make a new one
   double claimed_area = 0;          // mean area over the axes the area test claimed
   double chance_mean = 0;           // that mean for random windows (0: no chance test)
   double chance_sd = 0;             // its standard deviation over the draws
@@ -112,6 +113,8 @@ struct ActionModellerState {
   std::vector<std::uint32_t> ids;
   std::uint32_t next_id = 1;
 };
+/// Whether m would merge into one of the modeller's models (within merge_sigma).
+bool would_merge(const ActionModellerParams& p, const ActionModellerState& st, const ActionModel& m);
 /// Offers a new model: merged into the closest existing model within merge_sigma,
 /// otherwise registered as new (spawn an actor). Validates m first (state unchanged on error).
 MergeDecision incorporate(const ActionModellerParams& p, ActionModellerState& st, const ActionModel& m);

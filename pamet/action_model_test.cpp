@@ -212,6 +212,49 @@ TEST(ActionModel, ShapingRefinesOneModel) {
   EXPECT_NEAR(means[0], 0.8, 0.03);
 }
 
+TEST(ActionModel, ChanceTestTellsAPostureFromWhereAWanderingStateHappenedToBe) {
+  ActionModellerParams p;
+  const auto held = analyse_position_constant(p, pointing_batch(11).s, pointing_batch(11).r, "STATE.hand");
+  ASSERT_TRUE(held.model);
+  EXPECT_FALSE(held.by_chance);
+  EXPECT_GT(held.claimed_area, held.chance_mean + p.chance_z * held.chance_sd);
+  // The same rewards over a state that wanders on its own (a slow random walk, as the arm
+  // babbles while the hand is squeezed): any model it gives is marked by_chance.
+  int flagged = 0, models = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    auto b = pointing_batch(seed);
+    Rng rng(100 + seed);
+    double x = 0.5;
+    for (auto& row : b.s) {
+      x = std::clamp(x + 0.02 * rng.normal(), 0.0, 1.0);
+      row[0] = x;
+    }
+    const auto a = analyse_position_constant(p, b.s, b.r, "STATE.hand");
+    models += a.model ? 1 : 0;
+    flagged += a.model && a.by_chance ? 1 : 0;
+  }
+  EXPECT_GT(models, 0);  // the bare area test alone is fooled
+  EXPECT_EQ(flagged, models);
+}
+
+TEST(ActionModel, BatchWaitsForRewardEvents) {
+  ActionModellerParams p;
+  p.batch_s = 0.1;
+  p.max_batch_s = 4.0;
+  p.min_events = 1;
+  ActionBatch b;
+  int n = 0;
+  while (!record_action_sample(p, b, {0.0}, {}, 0.0)) ++n;  // no reward: closes at max_batch_s
+  EXPECT_EQ(n + 1, 200);
+  b = {};
+  n = 0;
+  while (!record_action_sample(p, b, {0.0}, {}, n >= 60 ? 1.0 : 0.0)) ++n;  // a squeeze at 1.2 s
+  EXPECT_LT(n + 1, 200);
+  EXPECT_GE(n + 1, 61);
+  p.max_batch_s = 0.05;
+  EXPECT_THROW(validate(p), InputError);
+}
+
 TEST(ActionModel, BatchRecorder) {
   ActionModellerParams p;
   p.batch_s = 0.06;  // three samples at 50 Hz

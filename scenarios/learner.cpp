@@ -28,9 +28,9 @@ const std::vector<LearnerSetting>& learner_settings() {
       {"proto-action-modeller.wake_days", "0", "", "",
        "action modellers listen from birth: the first lesson that rewards a posture teaches it"},
       {"proto-action-modeller.child.batch_s", "200", "60", "", "reward-watching seconds per action-modelling batch"},
-      {"proto-action-modeller.child.min_events", "4", "", "",
-       "a batch waits for this many rewards before it is analysed: with fewer, a posture cannot beat the chance test "
-       "(ActionModellerParams::chance_z, 3 sigma over windows at random times), and in a life with both groups the "
+      {"proto-action-modeller.child.min_events", "3", "", "",
+       "a batch waits for this many rewards before it is analysed (3; 4 left shaping too few refinements): with fewer, a posture cannot beat the chance test "
+       "(ActionModellerParams::chance_z, 3 sigma over windows at random times; a model that fails it may only refine one already made), and in a life with both groups the "
        "arm's modeller made arm 'postures' of where the babbling arm was at the hand's squeezes (stand-in, seed 1: "
        "3 arm actors in pointing, and the up phase of postures ended on a resting-hand actor)"},
       {"proto-action-modeller.child.max_batch_s", "1000", "300", "",

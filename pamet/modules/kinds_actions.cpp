@@ -186,14 +186,16 @@ class ActionModellerBody : public Body {
                                   : analyse_position_parameter(p_, b_.s, b_.g, b_.r, state_, goal_);
     b_ = {};
     ++batches_;
-    if (an.model) incorporate_model(ctx, *an.model);
+    if (an.model) incorporate_model(ctx, *an.model, an.by_chance);
     ctx.set_status(std::to_string(batches_) + " batches, " + std::to_string(st_.models.size()) + " models" + req_.summary());
   }
 
  private:
-  void incorporate_model(BodyContext& ctx, const ActionModel& found) {
+  // A model that did not beat chance only refines one already made (shaping stretches a
+  // posture, so its rewarded windows spread); it never makes a new actor.
+  void incorporate_model(BodyContext& ctx, const ActionModel& found, bool by_chance) {
     const auto m = restrict_axes(found, controllable_);
-    if (!m) return;
+    if (!m || (by_chance && !would_merge(p_, st_, *m))) return;
     const auto d = incorporate(p_, st_, *m);
     const auto name = actor_name(d.id);
     if (d.merged) {
@@ -313,14 +315,12 @@ class ActorBody : public Body {
   }
   void on_input(BodyContext& ctx, std::size_t port) override {
     // A refined model (its modeller saw the posture rewarded again) proves the actor as an
-    // external activation does, and its random self-activations start again from
-    // initial_rate (the decay clock restarts): a life's later lesson that rewards a posture
-    // learned earlier (toys after postures) keeps the actor past the 1800 s deadline and
-    // sees it act, instead of an actor that expires mid-lesson or, 1,600 s old, acts about
-    // once in the lesson's cue phase (stand-in life, seed 1: toys correct 0).
+    // external activation does: a life's later lesson that rewards a posture learned earlier
+    // (toys after postures) keeps the actor past the 1800 s deadline instead of losing it
+    // mid-lesson. (Its random rate is left to decay: restarting it on a refinement made the
+    // tests after a cue phase see too many random actions, visual-triggers wrong 0.105.)
     if (port == model_in_ && take_model(ctx, port, rec_, action_model_from_bytes)) {
       rec_.state.proven = true;
-      rec_.state.created_t = ctx.now();
       ctx.save_params(to_bytes(rec_));
     }
   }
