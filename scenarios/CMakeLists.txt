@@ -24,5 +24,5 @@ cog_library(cog_scenarios SOURCES measure.cpp lesson.cpp trainer.cpp trainer_mod
   DEPS cog_pamet_modules cog_pamet_experiments cog_devices_modules cog_meso_modules cog_perception_modules cog_scenario_file cog_persistence
        nlohmann_json::nlohmann_json)
 target_compile_definitions(cog_scenarios PRIVATE COG_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-cog_test(scenarios_test SOURCES scenarios_test.cpp scenario_body_test.cpp trainer_test.cpp life_test.cpp reach_schema_test.cpp DEPS cog_scenarios TIMEOUT 900)
+cog_test(scenarios_test SOURCES scenarios_test.cpp scenario_body_test.cpp trainer_test.cpp life_test.cpp reach_schema_test.cpp measure_test.cpp DEPS cog_scenarios TIMEOUT 900)
 cog_bench(lesson_bench SOURCES lesson_bench.cpp DEPS cog_scenarios cog_devices_bench_support cog_perception_bench_support)

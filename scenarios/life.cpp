@@ -31,11 +31,13 @@ std::string value_text(const nlohmann::json& v) {
 }
 
 // Whether a measurement of s is a registry one the retention test keeps (no phase, not a
-// count of what the trainer did).
+// count of what the trainer did; not goal_shift: it measures the shaping while it happens,
+// and nothing is shaped in a test — a shaped posture's retention is its own test phase's
+// `follows` into the shaped posture).
 bool registry_measurement(const scenario::Measurement& m) {
   if (!m.phase().empty()) return false;
   if (m.has_count()) return m.count().what() != "rewards" && m.count().what() != "presentations";
-  return m.has_mover_r2() || m.has_actors_near() || m.has_goal_shift();
+  return m.has_mover_r2() || m.has_actors_near();
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ LoadedLife load_life(const std::string& path);
 
 /// The test of every skill in `learned` (in order): each skill's phases from test_from on
 /// (named "<skill>/<phase>", durations fixed as fast or full), its measurements of those
-/// phases and its registry measurements (named "<skill>/<name>"; reward and presentation
+/// phases and its registry measurements (named "<skill>/<name>"; goal_shift, reward and presentation
 /// counts left out: nothing is rewarded). Its groups and stimuli are the life's.
 scenario::Scenario retention_scenario(const scenario::Life& life, const std::vector<LifeStep>& learned, bool fast);
 

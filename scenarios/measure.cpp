@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <set>
 
 #include "common/check.hpp"
 #include "pamet/mover.hpp"
@@ -241,17 +242,26 @@ double measure(const LessonLog& run, const scenario::Measurement& m, nlohmann::j
     return std::nan("");
   }
   if (m.has_goal_shift()) {
+    // The actors it looks at: those born in this lesson (what a restored robot had before,
+    // e.g. a life's postures, is not what this lesson shaped), or, when the lesson made
+    // none (a retention test), all the group's.
+    const auto& group = m.goal_shift().group();
+    const double lesson_start = run.phase_spans.empty() ? -1e300 : run.phase_spans.front().first;
+    std::set<std::string> born_here;
+    for (const auto& e : reg.events)
+      if (e.what == "action-model" && e.t >= lesson_start) born_here.insert(e.name);
+    auto counts = [&](const std::string& n) {
+      return tr.goals.count(n) && tr.goals.at(n).group == group && (born_here.empty() || born_here.count(n));
+    };
     const ScenarioTrainer::Goal* first = nullptr;
     const ScenarioTrainer::Goal* newest = nullptr;
-    // first: the earliest-created actor of the group (map order is by name; use first.last_t order)
-    double first_t = 1e300;
     for (const auto& [n, g] : tr.goals) {
-      if (g.group != m.goal_shift().group() || g.first.empty()) continue;
+      if (!counts(n) || g.first.empty()) continue;
       if (!newest || g.last_t > newest->last_t) newest = &g;
     }
+    double first_t = 1e300;
     for (const auto& e : reg.events)
-      if (e.what == "action-model" && tr.goals.count(e.name) && tr.goals.at(e.name).group == m.goal_shift().group() &&
-          e.t < first_t) {
+      if (e.what == "action-model" && counts(e.name) && e.t < first_t) {
         first_t = e.t;
         first = &tr.goals.at(e.name);
       }
