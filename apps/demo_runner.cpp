@@ -218,6 +218,13 @@ void print_summary(const std::vector<ChildStage>& stages, const std::vector<Stag
   }
 }
 
+bool criteria_met(const nlohmann::json& stage) {
+  if (!stage.is_object() || !stage.contains("criteria")) return true;
+  for (const auto& c : stage["criteria"])
+    if (!c.is_boolean() || !c.get<bool>()) return false;
+  return true;
+}
+
 int run_demo(const std::string& binary, const std::vector<ChildStage>& stages, int lanes, const std::string& dir,
              bool json, std::ostream& out) {
   const auto outcomes = run_child_stages(binary, stages, lanes, dir, out);
@@ -228,7 +235,11 @@ int run_demo(const std::string& binary, const std::vector<ChildStage>& stages, i
   }
   print_summary(stages, outcomes, out);
   const bool all_ok = std::all_of(outcomes.begin(), outcomes.end(), [](const StageOutcome& o) { return o.ok; });
-  return all_ok ? 0 : 1;
+  std::string missed;
+  for (std::size_t i = 0; i < stages.size(); ++i)
+    if (outcomes[i].ok && !criteria_met(outcomes[i].json)) missed += (missed.empty() ? "" : ", ") + stages[i].key;
+  if (!missed.empty()) out << "[demo] missed a criterion: " << missed << "\n";
+  return all_ok && missed.empty() ? 0 : 1;
 }
 
 }  // namespace cog::apps

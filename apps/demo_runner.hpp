@@ -42,9 +42,14 @@ std::vector<StageOutcome> run_child_stages(const std::string& binary, const std:
 /// rewards, robot time, metrics; a failed stage's row says FAILED, why, and its log.
 void print_summary(const std::vector<ChildStage>& stages, const std::vector<StageOutcome>& outcomes, std::ostream& out);
 
+/// Whether a stage's JSON met every criterion it lists ("criteria": {name: bool}); a stage
+/// with none meets them, a non-boolean is a miss.
+bool criteria_met(const nlohmann::json& stage);
+
 /// The demo once its stage table is made: run_child_stages, then (when `json`) every
 /// stage's JSON as one object, then the summary, all to `out`. Returns the exit status:
-/// 0 when every stage succeeded, 1 otherwise.
+/// 0 when every stage succeeded and met its criteria, 1 otherwise (a line names the
+/// stages that missed one).
 int run_demo(const std::string& binary, const std::vector<ChildStage>& stages, int lanes, const std::string& dir,
              bool json, std::ostream& out);
 

@@ -56,6 +56,14 @@ std::vector<ChildStage> cheap_stages(const std::string& dir) {
   return {stand_in("pointing", 1, dir), stand_in("movers", 4, dir), stand_in("postures", 1, dir)};
 }
 
+// A stage that ran but missed a learning criterion fails the demo as a crash does.
+TEST(DemoRunner, AMissedCriterionIsAFailure) {
+  EXPECT_TRUE(criteria_met(nlohmann::json::parse(R"({"criteria": {"hit_rate >= 0.95": true, "false_rate <= 0.05": true}})")));
+  EXPECT_TRUE(criteria_met(nlohmann::json::parse(R"({"precision": 1})")));
+  EXPECT_FALSE(criteria_met(nlohmann::json::parse(R"({"criteria": {"correct_rate >= 0.9": true, "wrong_rate <= 0.05": false}})")));
+  EXPECT_FALSE(criteria_met(nlohmann::json::parse(R"({"criteria": {"x": null}})")));
+}
+
 TEST(DemoRunner, FileStemsOfStageKeys) {
   EXPECT_EQ(stage_file_stem("movers (Cog, fast)"), "movers-cog-fast");
   EXPECT_EQ(stage_file_stem("visual-triggers"), "visual-triggers");
