@@ -40,6 +40,7 @@ void validate(const ActionModellerParams& p) {
   COG_REQUIRE(std::isfinite(p.max_batch_s) && p.max_batch_s >= p.batch_s,
               "action modeller: max_batch_s must be >= batch_s");
   COG_REQUIRE(std::isfinite(p.chance_sd_floor) && p.chance_sd_floor >= 0, "action modeller: chance_sd_floor must be >= 0");
+  COG_REQUIRE(std::isfinite(p.refine_z) && p.refine_z >= 0, "action modeller: refine_z must be >= 0");
 }
 
 namespace {
@@ -87,7 +88,9 @@ void apply_chance_test(const ActionModellerParams& p, const std::vector<std::vec
   for (double xi : x) v += (xi - m) * (xi - m);
   a.chance_mean = m;
   a.chance_sd = std::sqrt(v / static_cast<double>(x.size() - 1));
-  a.by_chance = a.claimed_area <= m + p.chance_z * std::max(a.chance_sd, p.chance_sd_floor);
+  const double sd = std::max(a.chance_sd, p.chance_sd_floor);
+  a.by_chance = a.claimed_area <= m + p.chance_z * sd;
+  a.below_refine = a.claimed_area <= m + p.refine_z * sd;
 }
 
 ActionAnalysis analyse(const ActionModellerParams& p, const std::vector<std::vector<double>>& s,

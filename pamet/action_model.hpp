@@ -54,6 +54,11 @@ struct ActionModellerParams {
   double max_batch_s = 600.0;       // a batch closes at this span whatever it holds (s, >= batch_s)
   std::size_t chance_draws = 32;    // random placements of the windows (0: no chance test)
   double chance_z = 3.0;            // standard deviations above the chance areas' mean
+  // A refinement of a model already made needs less: refine_z standard deviations above
+  // the chance mean (shaping stretches a posture, so its windows spread). 0: any model
+  // that did not fall below the mean may refine. The learner sets 1 for the hand: the
+  // resting hand at an arm lesson's squeezes refined its pointing toward rest in a life.
+  double refine_z = 0.0;
   double chance_sd_floor = 0.02;    // least standard deviation of the chance areas (area units)
 };
 /// Throws cog::InputError unless the params are usable.
@@ -66,6 +71,7 @@ struct ActionAnalysis {
   AxisRelevance relevance;          // empty when there were no T or no F samples
   bool by_chance = false;           // the chance test failed: the model may refine one
                                     // already made (within merge_sigma), never make a new one
+  bool below_refine = false;        // not even refine_z above chance: it refines nothing either
   double claimed_area = 0;          // mean area over the axes the area test claimed
   double chance_mean = 0;           // that mean for random windows (0: no chance test)
   double chance_sd = 0;             // its standard deviation over the draws

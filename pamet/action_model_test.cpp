@@ -237,6 +237,35 @@ TEST(ActionModel, ChanceTestTellsAPostureFromWhereAWanderingStateHappenedToBe) {
   EXPECT_EQ(flagged, models);
 }
 
+// A state that wanders on its own (the resting hand's drift while the arm is guided and
+// squeezed) is mostly not even refine_z above chance: it may not refine a model either
+// (the area of such a state is drawn as the chance windows' are: above mean + 1 σ about
+// one time in six). The held posture beats refine_z as it beats chance_z.
+TEST(ActionModel, AWanderingStateMostlyRefinesNothing) {
+  ActionModellerParams p;
+  p.refine_z = 1;
+  const auto held = analyse_position_constant(p, pointing_batch(11).s, pointing_batch(11).r, "STATE.hand");
+  EXPECT_FALSE(held.below_refine);
+  int below = 0, models = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    auto b = pointing_batch(seed);
+    Rng rng(100 + seed);
+    double x = 0.5;
+    for (auto& row : b.s) {
+      x = std::clamp(x + 0.02 * rng.normal(), 0.0, 1.0);
+      row[0] = x;
+    }
+    const auto a = analyse_position_constant(p, b.s, b.r, "STATE.hand");
+    if (!a.model) continue;
+    ++models;
+    below += a.below_refine ? 1 : 0;
+  }
+  ASSERT_GT(models, 0);
+  EXPECT_GE(4 * below, 3 * models) << below << " of " << models;
+  p.refine_z = -1;
+  EXPECT_THROW(validate(p), InputError);
+}
+
 TEST(ActionModel, BatchWaitsForRewardEvents) {
   ActionModellerParams p;
   p.batch_s = 0.1;

@@ -44,6 +44,11 @@ const std::vector<LearnerSetting>& learner_settings() {
        "e-folding time of those (robot s): they decay over a lesson's cue phase, so a test after a rest sees few"},
       {"proto-action-modeller.child.child.timeout_s", "6", "", "",
        "a pursuit of the goal gives up after this (s): the arm's postures take several seconds on Cog"},
+      {"proto-action-modeller.on.hand.refine_z", "1", "", "",
+       "a hand model that did not beat chance refines one only when it is 1 sigma above it: in a life the resting "
+       "hand at the shaping lesson's squeezes refined pointing toward rest (stand-in, seed 1: pointing's retention "
+       "after shaping hit 0). The arm keeps 0: a refinement rule on the arm tipped Cog's visual triggers (wrong "
+       "0.05 to 0.10, fast, seed 1)"},
       {"proto-action-modeller.on.hand.child.threshold", "0.02", "", "",
        "a hand action is done when both joints are within this of its goal (rad; the arm's keep pamet's 0.05): the "
        "hand's postures span tenths of a radian, and with 0.05 it stopped short of the posture the trainer rewards "

@@ -93,6 +93,7 @@ ActionModellerParams action_params(const msg::ModuleSpec& s) {
   p.var_floor = param_double(s, "var_floor", p.var_floor);
   p.merge_sigma = param_double(s, "merge_sigma", p.merge_sigma);
   p.chance_z = param_double(s, "chance_z", p.chance_z);
+  p.refine_z = param_double(s, "refine_z", p.refine_z);
   p.max_batch_s = param_double(s, "max_batch_s", std::max(p.max_batch_s, 3 * p.batch_s));
   const long events = param_int(s, "min_events", static_cast<long>(p.min_events));
   COG_REQUIRE(events >= 0 && events <= 1000, s.name() << ": min_events must be in [0, 1000], got " << events);
@@ -186,7 +187,7 @@ class ActionModellerBody : public Body {
                                   : analyse_position_parameter(p_, b_.s, b_.g, b_.r, state_, goal_);
     b_ = {};
     ++batches_;
-    if (an.model) incorporate_model(ctx, *an.model, an.by_chance);
+    if (an.model && !an.below_refine) incorporate_model(ctx, *an.model, an.by_chance);
     ctx.set_status(std::to_string(batches_) + " batches, " + std::to_string(st_.models.size()) + " models" + req_.summary());
   }
 
