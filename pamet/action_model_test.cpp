@@ -212,6 +212,19 @@ TEST(ActionModel, ShapingRefinesOneModel) {
   EXPECT_NEAR(means[0], 0.8, 0.03);
 }
 
+// pointing_batch's rewards over a state that wanders on its own (a slow random walk, as
+// the arm babbles while the hand is squeezed, or the resting hand drifts).
+Batch wandering_batch(std::uint64_t seed) {
+  auto b = pointing_batch(seed);
+  Rng rng(100 + seed);
+  double x = 0.5;
+  for (auto& row : b.s) {
+    x = std::clamp(x + 0.02 * rng.normal(), 0.0, 1.0);
+    row[0] = x;
+  }
+  return b;
+}
+
 TEST(ActionModel, ChanceTestTellsAPostureFromWhereAWanderingStateHappenedToBe) {
   ActionModellerParams p;
   const auto held = analyse_position_constant(p, pointing_batch(11).s, pointing_batch(11).r, "STATE.hand");
@@ -222,13 +235,7 @@ TEST(ActionModel, ChanceTestTellsAPostureFromWhereAWanderingStateHappenedToBe) {
   // babbles while the hand is squeezed): any model it gives is marked by_chance.
   int flagged = 0, models = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    auto b = pointing_batch(seed);
-    Rng rng(100 + seed);
-    double x = 0.5;
-    for (auto& row : b.s) {
-      x = std::clamp(x + 0.02 * rng.normal(), 0.0, 1.0);
-      row[0] = x;
-    }
+    const auto b = wandering_batch(seed);
     const auto a = analyse_position_constant(p, b.s, b.r, "STATE.hand");
     models += a.model ? 1 : 0;
     flagged += a.model && a.by_chance ? 1 : 0;
@@ -248,13 +255,7 @@ TEST(ActionModel, AWanderingStateMostlyRefinesNothing) {
   EXPECT_FALSE(held.below_refine);
   int below = 0, models = 0;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    auto b = pointing_batch(seed);
-    Rng rng(100 + seed);
-    double x = 0.5;
-    for (auto& row : b.s) {
-      x = std::clamp(x + 0.02 * rng.normal(), 0.0, 1.0);
-      row[0] = x;
-    }
+    const auto b = wandering_batch(seed);
     const auto a = analyse_position_constant(p, b.s, b.r, "STATE.hand");
     if (!a.model) continue;
     ++models;
